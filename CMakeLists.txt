@@ -1,0 +1,61 @@
+cmake_minimum_required(VERSION 3.25)
+project(lamas VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(LAMAS_WITH_DDS "Build the networked system over Fast DDS" ON)
+option(LAMAS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+if(LAMAS_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Threads REQUIRED)
+find_package(Protobuf REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(CLI11 REQUIRED)
+find_package(GTest REQUIRED)
+find_package(benchmark REQUIRED)
+
+# Warnings are a per-target property, never a global flag.
+function(lamas_target_defaults target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
+  target_include_directories(${target} PUBLIC ${PROJECT_SOURCE_DIR})
+endfunction()
+
+# lamas_add_library(NAME <name> SRCS ... DEPS ...): one library per area, alias lamas::<name>.
+function(lamas_add_library)
+  cmake_parse_arguments(ARG "" "NAME" "SRCS;DEPS" ${ARGN})
+  add_library(lamas_${ARG_NAME} STATIC ${ARG_SRCS})
+  add_library(lamas::${ARG_NAME} ALIAS lamas_${ARG_NAME})
+  lamas_target_defaults(lamas_${ARG_NAME})
+  target_link_libraries(lamas_${ARG_NAME} PUBLIC ${ARG_DEPS})
+endfunction()
+
+enable_testing()
+include(GoogleTest)
+
+# lamas_add_test(NAME <name> SRCS ... DEPS ... [LABELS ...]): a gtest binary, each TEST a ctest case.
+function(lamas_add_test)
+  cmake_parse_arguments(ARG "" "NAME" "SRCS;DEPS;LABELS" ${ARGN})
+  add_executable(${ARG_NAME} ${ARG_SRCS})
+  lamas_target_defaults(${ARG_NAME})
+  target_link_libraries(${ARG_NAME} PRIVATE ${ARG_DEPS} GTest::gtest_main)
+  if(NOT ARG_LABELS)
+    set(ARG_LABELS unit)
+  endif()
+  gtest_discover_tests(${ARG_NAME} PROPERTIES LABELS "${ARG_LABELS}" DISCOVERY_TIMEOUT 60)
+endfunction()
+
+add_subdirectory(common)
+if(LAMAS_WITH_DDS)
+  add_subdirectory(idl)
+endif()
+add_subdirectory(services)
+add_subdirectory(tests)

@@ -1,0 +1,12 @@
+# The engine: no DDS here except the separate dds/ layer.
+add_subdirectory(core)
+add_subdirectory(proto)
+add_subdirectory(games)
+add_subdirectory(automata)
+add_subdirectory(algorithms)
+add_subdirectory(eval)
+add_subdirectory(experiments)
+add_subdirectory(baselines)
+if(LAMAS_WITH_DDS)
+  add_subdirectory(dds)
+endif()

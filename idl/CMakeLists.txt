@@ -1,0 +1,1 @@
+# fastddsgen targets are added here.
