@@ -38,6 +38,8 @@ function(lamas_add_library)
   target_link_libraries(lamas_${ARG_NAME} PUBLIC ${ARG_DEPS})
 endfunction()
 
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
 enable_testing()
 include(GoogleTest)
 

@@ -1,1 +1,3 @@
-# Sources are added here as they land.
+lamas_add_library(NAME algorithms
+  SRCS learner.cpp la_step.cpp dummy_agents.cpp la_learner.cpp la_algorithms.cpp
+  DEPS lamas::core lamas::automata)

@@ -1,1 +1,3 @@
-# Sources are added here as they land.
+lamas_add_library(NAME automata
+  SRCS s_model.cpp reinforcement.cpp probability_table.cpp
+  DEPS lamas::core)

@@ -57,8 +57,8 @@ class CounterRng {
   // Uniform integer in [0, n), n > 0 (multiply-shift; bias below 2^-32 for n < 2^32).
   std::uint64_t below(std::uint64_t n, std::uint64_t step, Stream stream, std::int64_t state,
                       int agent) const {
-    return static_cast<std::uint64_t>(
-        (static_cast<unsigned __int128>(bits(step, stream, state, agent)) * n) >> 64);
+    __extension__ using Wide = unsigned __int128;
+    return static_cast<std::uint64_t>((static_cast<Wide>(bits(step, stream, state, agent)) * n) >> 64);
   }
 
  private:

@@ -1,1 +1,4 @@
-# Sources are added here as they land.
+lamas_add_library(NAME experiments
+  SRCS json_writer.cpp resource_usage.cpp progress.cpp algorithms.cpp train_runner.cpp
+       train_outputs.cpp policy_io.cpp
+  DEPS lamas::algorithms lamas::eval lamas::games)

@@ -1,1 +1,1 @@
-# Tests are added here as they land.
+lamas_add_test(NAME algorithms_test SRCS la_learner_test.cpp DEPS lamas::algorithms lamas::games)

@@ -1,1 +1,3 @@
-# Tests are added here as they land.
+lamas_add_test(NAME automata_test
+  SRCS s_model_test.cpp reinforcement_test.cpp probability_table_test.cpp
+  DEPS lamas::automata)

@@ -1,1 +1,1 @@
-# Tests are added here as they land.
+lamas_add_test(NAME baselines_test SRCS bimatrix_nash_test.cpp DEPS lamas::baselines)

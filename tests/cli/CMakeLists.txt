@@ -1,1 +1,5 @@
-# Tests are added here as they land.
+lamas_add_test(NAME lamas_cli_test SRCS lamas_cli_test.cpp DEPS lamas::test_support LABELS cli)
+target_compile_definitions(lamas_cli_test PRIVATE
+  LAMAS_BIN="$<TARGET_FILE:lamas>"
+  LAMAS_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/common/games/examples")
+add_dependencies(lamas_cli_test lamas)

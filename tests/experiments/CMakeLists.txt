@@ -1,1 +1,1 @@
-# Tests are added here as they land.
+lamas_add_test(NAME experiments_test SRCS train_runner_test.cpp DEPS lamas::experiments)

@@ -1,0 +1,74 @@
+#include "common/algorithms/dummy_agents.hpp"
+
+#include <string>
+
+#include "common/core/error.hpp"
+
+namespace lamas {
+
+int MaxDummyStates(const MarkovGame& game) {
+  const int m = static_cast<int>(NonTerminalStates(game).size());
+  return m > 0 ? m - 1 : 0;
+}
+
+int ResolveDummyStates(const MarkovGame& game, int requested) {
+  const int max = MaxDummyStates(game);
+  if (requested == -1) return max;
+  if (requested < 0 || requested > max) {
+    throw UsageError("--dummies must be between 0 and " + std::to_string(max) +
+                     " (m - 1) for this game, or 'max'; got " + std::to_string(requested));
+  }
+  return requested;
+}
+
+DummyAgents::DummyAgents(const MarkovGame& game, int num_groups, DummyMode mode,
+                         const CounterRng& rng)
+    : rng_(rng), non_terminal_(NonTerminalStates(game)), occupied_(game.num_states(), 0),
+      mode_(mode) {
+  LAMAS_CHECK(num_groups >= 0 && num_groups <= static_cast<int>(non_terminal_.size()),
+              "dummy group count");
+  // A partial Fisher-Yates shuffle: the first num_groups states of a random permutation.
+  std::vector<StateId> pool = non_terminal_;
+  for (int g = 0; g < num_groups; ++g) {
+    const auto pick = g + rng_.below(pool.size() - g, 0, Stream::kDummyPlacement, g, 0);
+    std::swap(pool[g], pool[pick]);
+    position_.push_back(pool[g]);
+  }
+}
+
+void DummyAgents::acting_groups(StateId real_state, std::vector<int>& out) {
+  out.clear();
+  blocked_.clear();
+  if (mode_ == DummyMode::kAnchored) {
+    for (int g = 0; g < num_groups(); ++g) {
+      if (position_[g] != real_state) out.push_back(g);
+    }
+    return;
+  }
+  for (int g = 0; g < num_groups(); ++g) {
+    const StateId s = position_[g];
+    if (s == real_state) continue;
+    if (occupied_[s]) {
+      blocked_.push_back(g);
+      continue;
+    }
+    occupied_[s] = 1;
+    out.push_back(g);
+  }
+  for (int g : out) occupied_[position_[g]] = 0;
+}
+
+StateId DummyAgents::random_state(std::uint64_t step, int group) const {
+  return non_terminal_[rng_.below(non_terminal_.size(), step, Stream::kWalkerRestart, group + 1, 0)];
+}
+
+void DummyAgents::advance(int group, StateId next, bool next_terminal, std::uint64_t step) {
+  if (mode_ == DummyMode::kAnchored) return;
+  position_[group] = next_terminal ? random_state(step, group) : next;
+}
+
+void DummyAgents::restart_blocked(std::uint64_t step) {
+  for (int g : blocked_) position_[g] = random_state(step, g);
+}
+
+}  // namespace lamas

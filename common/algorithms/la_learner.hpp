@@ -1,0 +1,66 @@
+// File: la_learner.hpp
+// The four learning-automata algorithms of the seed paper as one Learner with two
+// switches (LaVariant):
+//   basic      Fig. 6        no entropy, no dummies
+//   stigmergy  Algorithm 1   dummies, no entropy (Fig. 7)
+//   entropy    Algorithm 2   entropy, no dummies
+//   proposed   Fig. 3        entropy and dummies
+// Parameters (RunConfig): a, b (S-model scheme, S1), K and K_growth (Eq. 13 and
+// Experiment 9), dummy_states and dummy_mode (S6), normalization (S2), start (S8),
+// max_steps.
+//
+// Example:
+//   RunConfig config;  // proposed, a = 0.05, b = 0, K = 1, maximum dummies
+//   LaLearner learner(LoadGame("gg1"), config, LaVariantByName("proposed"), /*seed=*/1, /*run=*/0);
+//   for (int e = 0; e < 1000; ++e) learner.run_episode(e);
+//   JointPolicy policy = learner.greedy_policy();
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "common/algorithms/dummy_agents.hpp"
+#include "common/algorithms/la_step.hpp"
+#include "common/algorithms/learner.hpp"
+
+namespace lamas {
+
+// nullopt for a name that is not one of the four.
+std::optional<LaVariant> LaVariantByName(const std::string& name);
+
+class LaLearner : public Learner {
+ public:
+  LaLearner(GamePtr game, const RunConfig& config, LaVariant variant, std::uint64_t seed, int run);
+
+  EpisodeMetrics run_episode(int episode) override;
+  JointPolicy greedy_policy() const override;
+  void hash_table(Sha256& sha) const override { table_.hash_into(sha); }
+
+  const ProbabilityTable& table() const { return table_; }
+  const DummyAgents& dummies() const { return dummies_; }
+  std::uint64_t steps_taken() const { return step_; }
+  double current_K() const { return params_.K; }
+
+ private:
+  StateId episode_start();
+  // One synchronous step from `state`; returns the real agents' move.
+  ActorMove step(StateId state, EpisodeMetrics& metrics);
+
+  GamePtr game_;
+  RunConfig config_;
+  LaParams params_;
+  CounterRng rng_;
+  ProbabilityTable table_;
+  DummyAgents dummies_;
+  std::optional<RewardHistory> history_;
+  std::vector<StateId> random_starts_;
+  std::vector<PendingUpdate> pending_;
+  std::vector<int> acting_;
+  std::uint64_t step_ = 0;  // global step counter of the run: the randomness key
+};
+
+JointPolicy GreedyPolicy(const MarkovGame& game, const ProbabilityTable& table);
+
+}  // namespace lamas

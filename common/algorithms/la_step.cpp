@@ -1,0 +1,66 @@
+#include "common/algorithms/la_step.hpp"
+
+#include "common/automata/reinforcement.hpp"
+#include "common/core/error.hpp"
+
+namespace lamas {
+
+LaParams LaParamsFromConfig(const RunConfig& config, LaVariant variant) {
+  LaParams params;
+  params.scheme = LinearScheme{config.a, config.b};
+  ValidateScheme(params.scheme);
+  if (!(config.K >= 0.0)) throw UsageError("--K must be >= 0, got " + std::to_string(config.K));
+  params.K = config.K;
+  params.variant = variant;
+  params.normalization = config.normalization;
+  return params;
+}
+
+ActorMove PlayActor(const MarkovGame& game, const ProbabilityTable& table, const CounterRng& rng,
+                    std::uint64_t step, int actor, StateId from) {
+  ActorMove move;
+  move.from = from;
+  const int n = game.num_agents();
+  for (int i = 0; i < n; ++i) {
+    const AutomatonId id = table.automaton(from, i);
+    move.joint[i] = SelectAction(table.probabilities(id),
+                                 rng.uniform(step, Stream::kActionSelection, actor, i));
+  }
+  move.outcome = game.sample(from, std::span<const int>(move.joint.data(), n),
+                             rng.uniform(step, Stream::kTransition, actor, -1));
+  return move;
+}
+
+void AppendReinforcements(const MarkovGame& game, const ProbabilityTable& table,
+                          const ActorMove& move, const LaParams& params, RewardHistory* history,
+                          std::vector<PendingUpdate>& out) {
+  const StateId next = move.outcome.next;
+  const bool next_terminal = game.is_terminal(next);
+  for (int i = 0; i < game.num_agents(); ++i) {
+    const AutomatonId id = table.automaton(move.from, i);
+    double reward = move.outcome.reward[i];
+    if (params.normalization == Normalization::kCumulative) {
+      LAMAS_CHECK(history != nullptr, "cumulative normalisation needs a reward history");
+      reward = history->add_and_mean(id, reward);
+    }
+    ReinforcementInput in;
+    in.reached_own_goal = move.outcome.reached_goal(i);
+    in.next_terminal = next_terminal;
+    in.normalized_reward = NormalizeReward(reward, game.reward_bounds(i));
+    in.use_entropy = params.variant.use_entropy;
+    in.K = params.K;
+    if (!next_terminal && in.use_entropy) {
+      const AutomatonId next_id = table.automaton(next, i);
+      in.next_entropy = table.entropy(next_id);
+      in.next_num_actions = table.num_actions(next_id);
+    }
+    out.push_back({id, move.joint[i], Reinforcement(in)});
+  }
+}
+
+void ApplyUpdates(std::span<const PendingUpdate> updates, const LinearScheme& scheme,
+                  ProbabilityTable& table) {
+  for (const PendingUpdate& u : updates) table.update(u.automaton, u.action, u.beta, scheme);
+}
+
+}  // namespace lamas

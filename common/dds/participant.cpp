@@ -1,0 +1,87 @@
+#include "common/dds/participant.hpp"
+
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+
+#include "common/dds/dds_error.hpp"
+
+namespace lamas::dds {
+namespace {
+
+namespace fdds = eprosima::fastdds::dds;
+
+void CheckDomain(int domain) {
+  if (domain < 0 || domain > kMaxDomainId) {
+    throw DdsError("DDS domain id " + std::to_string(domain) + " is outside 0.." +
+                   std::to_string(kMaxDomainId));
+  }
+}
+
+// Completes `core` (whose participant is set) with its publisher and
+// subscriber; a throw here still deletes the participant via ~ParticipantCore.
+std::shared_ptr<detail::ParticipantCore> Complete(std::shared_ptr<detail::ParticipantCore> core) {
+  core->publisher = RequireEntity(core->participant->create_publisher(fdds::PUBLISHER_QOS_DEFAULT),
+                                  "DDS publisher");
+  core->subscriber = RequireEntity(
+      core->participant->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT), "DDS subscriber");
+  return core;
+}
+
+}  // namespace
+
+namespace detail {
+
+ParticipantCore::~ParticipantCore() {
+  if (participant == nullptr) return;
+  participant->delete_contained_entities();
+  fdds::DomainParticipantFactory::get_instance()->delete_participant(participant);
+}
+
+TopicCore::~TopicCore() {
+  if (topic != nullptr) owner->participant->delete_topic(topic);
+}
+
+std::shared_ptr<TopicCore> MakeTopic(const Participant& participant, fdds::TypeSupport type,
+                                     std::string_view name, TopicKind kind) {
+  const bool keyed = type->m_isGetKeyDefined;
+  LAMAS_CHECK(keyed == PolicyFor(kind).keyed,
+              std::string("type ") + type.get_type_name() + " and its QoS kind agree on @key");
+  fdds::DomainParticipant& dp = participant.native();
+  if (dp.find_type(type.get_type_name()).empty()) {
+    CheckReturn(type.register_type(&dp), "register DDS type " + type.get_type_name());
+  }
+  auto core = std::make_shared<TopicCore>();
+  core->owner = participant.core();
+  core->kind = kind;
+  const std::string topic_name(name);
+  core->topic = RequireEntity(
+      dp.create_topic(topic_name, type.get_type_name(), fdds::TOPIC_QOS_DEFAULT),
+      "DDS topic '" + topic_name + "' (one Topic object per name and participant)");
+  return core;
+}
+
+}  // namespace detail
+
+Participant::Participant(int domain, const ProfileSelection& profile) : domain_(domain) {
+  CheckDomain(domain);
+  LoadProfile(profile);
+  auto core = std::make_shared<detail::ParticipantCore>();
+  core->participant = RequireEntity(
+      fdds::DomainParticipantFactory::get_instance()->create_participant_with_profile(
+          static_cast<fdds::DomainId_t>(domain), profile.name),
+      "DDS participant from profile '" + profile.name + "' in " + profile.file);
+  core_ = Complete(std::move(core));
+}
+
+Participant::Participant(int domain) : Participant(domain, ResolveProfile()) {}
+
+Participant::Participant(int domain, const fdds::DomainParticipantQos& qos) : domain_(domain) {
+  CheckDomain(domain);
+  auto core = std::make_shared<detail::ParticipantCore>();
+  core->participant = RequireEntity(
+      fdds::DomainParticipantFactory::get_instance()->create_participant(
+          static_cast<fdds::DomainId_t>(domain), qos),
+      "DDS participant on domain " + std::to_string(domain));
+  core_ = Complete(std::move(core));
+}
+
+}  // namespace lamas::dds

@@ -1,0 +1,103 @@
+#include "common/dds/profile.hpp"
+
+#include <unistd.h>
+
+#include <array>
+#include <cstdlib>
+#include <filesystem>
+#include <mutex>
+#include <vector>
+
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
+
+#include "common/dds/dds_error.hpp"
+
+namespace lamas::dds {
+namespace {
+
+namespace fs = std::filesystem;
+namespace fdds = eprosima::fastdds::dds;
+
+fs::path ExecutableDir() {
+  std::array<char, 4096> buffer{};
+  const ssize_t n = ::readlink("/proc/self/exe", buffer.data(), buffer.size() - 1);
+  if (n <= 0) return {};
+  return fs::path(std::string(buffer.data(), static_cast<std::size_t>(n))).parent_path();
+}
+
+std::vector<fs::path> DefaultCandidates() {
+  std::vector<fs::path> candidates;
+  const fs::path exe_dir = ExecutableDir();
+  if (!exe_dir.empty()) {
+    candidates.push_back(exe_dir / "../share/lamas/profiles" / kDefaultProfileFile);
+    candidates.push_back(exe_dir / "profiles" / kDefaultProfileFile);
+  }
+  candidates.push_back(fs::path(LAMAS_PROFILES_DIR) / kDefaultProfileFile);
+  return candidates;
+}
+
+ProfileSelection Absolute(ProfileSelection selection, std::string_view origin) {
+  std::error_code error;
+  const fs::path path = fs::canonical(selection.file, error);
+  if (error || !fs::is_regular_file(path)) {
+    throw DdsError("DDS profile file '" + selection.file + "' (from " + std::string(origin) +
+                   ") does not exist");
+  }
+  selection.file = path.string();
+  return selection;
+}
+
+}  // namespace
+
+ProfileSelection ParseProfileSpec(std::string_view spec) {
+  ProfileSelection selection;
+  const auto at = spec.find('@');
+  if (at == std::string_view::npos) {
+    selection.file = std::string(spec);
+  } else {
+    selection.name = std::string(spec.substr(0, at));
+    selection.file = std::string(spec.substr(at + 1));
+  }
+  if (selection.file.empty() || selection.name.empty()) {
+    throw DdsError("DDS profile '" + std::string(spec) + "': expected FILE or NAME@FILE");
+  }
+  return selection;
+}
+
+ProfileSelection ResolveProfile(std::string_view spec) {
+  if (!spec.empty()) return Absolute(ParseProfileSpec(spec), "--dds-profile");
+  const std::string env_var(kProfileEnvVar);
+  if (const char* env = std::getenv(env_var.c_str()); env != nullptr && *env != '\0') {
+    return Absolute(ParseProfileSpec(env), env_var);
+  }
+  std::string tried;
+  for (const fs::path& candidate : DefaultCandidates()) {
+    std::error_code error;
+    if (fs::is_regular_file(candidate, error)) {
+      return Absolute(ProfileSelection{.file = candidate.string()}, "the default location");
+    }
+    tried += " " + candidate.lexically_normal().string();
+  }
+  throw DdsError("no DDS profile found: set --dds-profile or " + env_var + "; tried" + tried);
+}
+
+void LoadProfile(const ProfileSelection& selection) {
+  // Fast DDS caches parsed files by name; the mutex keeps our first-load
+  // error reporting race-free when services share a process (tests).
+  static std::mutex mutex;
+  const std::lock_guard lock(mutex);
+  auto* factory = fdds::DomainParticipantFactory::get_instance();
+  if (factory->load_XML_profiles_file(selection.file) != ReturnCode::RETCODE_OK) {
+    throw DdsError("DDS profile file '" + selection.file +
+                   "' does not parse (or redefines a profile already loaded from another file)");
+  }
+  fdds::DomainParticipantQos qos;
+  if (factory->get_participant_qos_from_profile(selection.name, qos) !=
+      ReturnCode::RETCODE_OK) {
+    throw DdsError("DDS profile file '" + selection.file + "' has no participant profile '" +
+                   selection.name + "'");
+  }
+}
+
+}  // namespace lamas::dds

@@ -1,0 +1,48 @@
+// File: profile.hpp
+// Which Fast DDS XML participant profile a lamas process uses (design.md
+// section 3). Every file in deploy/profiles/ defines one participant profile
+// named "lamas_participant", so switching networks means switching the file:
+//
+//   loopback.xml          the default: SHM + UDPv4 on 127.0.0.1 only, no multicast
+//   discovery-server.xml  CLIENT of a `fastdds discovery` server
+//   cross-host.xml        unicast discovery with explicit peers (a template)
+//
+// Resolution order of ResolveProfile(spec):
+//   1. `spec` (a `--dds-profile` flag), if not empty;
+//   2. the environment variable LAMAS_DDS_PROFILE;
+//   3. loopback.xml next to the executable: <exe dir>/../share/lamas/profiles/,
+//      then <exe dir>/profiles/ (how deploy/ installs it);
+//   4. loopback.xml in the source tree's deploy/profiles/ (builds run in place).
+// A spec is "FILE" or "NAME@FILE" (the syntax of `fastdds discovery -x`).
+// One process loads one profile file: Fast DDS keeps profiles in a process-wide
+// registry, and two files defining "lamas_participant" would collide.
+//
+//   lamas::dds::Participant participant(/*domain=*/0, lamas::dds::ResolveProfile(flag));
+#pragma once
+
+#include <string>
+#include <string_view>
+
+namespace lamas::dds {
+
+inline constexpr std::string_view kProfileName = "lamas_participant";
+inline constexpr std::string_view kProfileEnvVar = "LAMAS_DDS_PROFILE";
+inline constexpr std::string_view kDefaultProfileFile = "loopback.xml";
+
+struct ProfileSelection {
+  std::string file;  // an XML profiles file; absolute after ResolveProfile
+  std::string name = std::string(kProfileName);
+};
+
+// Parses "FILE" or "NAME@FILE"; throws DdsError on an empty part.
+ProfileSelection ParseProfileSpec(std::string_view spec);
+
+// Applies the resolution order above; throws DdsError naming every place it
+// looked when no file exists.
+ProfileSelection ResolveProfile(std::string_view spec = {});
+
+// Loads `selection.file` into the process-wide Fast DDS profile registry (once
+// per process) and checks that it defines `selection.name`. Throws DdsError.
+void LoadProfile(const ProfileSelection& selection);
+
+}  // namespace lamas::dds

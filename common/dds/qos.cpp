@@ -1,0 +1,89 @@
+#include "common/dds/qos.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cstdint>
+
+#include "common/core/error.hpp"
+
+namespace lamas::dds {
+namespace {
+
+namespace fdds = eprosima::fastdds::dds;
+
+using std::chrono::milliseconds;
+
+constexpr TopicPolicy kState{.durable = true};
+constexpr TopicPolicy kStream{.depth = 64, .max_samples_per_instance = 64};
+
+// Indexed by TopicKind.
+constexpr std::array<TopicPolicy, static_cast<std::size_t>(TopicKind::kBench) + 1> kPolicies = {{
+    /*kGameSpec=*/kState,
+    /*kTick=*/kStream,
+    /*kAction=*/{.keyed = true, .depth = 16, .max_instances = 64, .max_samples_per_instance = 16},
+    /*kTransition=*/kStream,
+    /*kReinforcement=*/
+    {.keyed = true, .keep_all = true, .max_instances = 1024, .max_samples_per_instance = 64},
+    /*kShard=*/{.keyed = true, .durable = true, .max_instances = 8192},
+    /*kStoreStats=*/kState,
+    /*kWalkerHeartbeat=*/
+    {.keyed = true, .reliable = false, .max_instances = 1024, .liveliness_lease = milliseconds(1000)},
+    /*kWalkerAssignment=*/{.keyed = true, .durable = true, .max_instances = 1024},
+    /*kEpisodeReport=*/{.durable = true, .depth = 256, .max_samples_per_instance = 256},
+    /*kBench=*/{.keep_all = true, .max_samples_per_instance = 256},
+}};
+
+
+// The policies both endpoint kinds share; the field names match on
+// DataWriterQos and DataReaderQos.
+template <class Qos>
+void ApplyCommon(const TopicPolicy& p, Qos& qos) {
+  LAMAS_CHECK(p.max_instances >= 1 && p.max_samples_per_instance >= 1, "positive limits");
+  LAMAS_CHECK(p.keyed || p.max_instances == 1, "an unkeyed topic has one instance");
+  LAMAS_CHECK(p.keep_all || p.depth <= p.max_samples_per_instance, "depth within limits");
+  qos.reliability().kind = p.reliable ? fdds::RELIABLE_RELIABILITY_QOS : fdds::BEST_EFFORT_RELIABILITY_QOS;
+  qos.durability().kind = p.durable ? fdds::TRANSIENT_LOCAL_DURABILITY_QOS : fdds::VOLATILE_DURABILITY_QOS;
+  qos.history().kind = p.keep_all ? fdds::KEEP_ALL_HISTORY_QOS : fdds::KEEP_LAST_HISTORY_QOS;
+  qos.history().depth = p.keep_all ? p.max_samples_per_instance : p.depth;
+  auto& limits = qos.resource_limits();
+  limits.max_instances = p.max_instances;
+  limits.max_samples_per_instance = p.max_samples_per_instance;
+  limits.max_samples = p.max_instances * p.max_samples_per_instance;
+  limits.allocated_samples = std::min(limits.max_samples, 100);
+  if (p.liveliness_lease.count() > 0) {
+    qos.liveliness().kind = fdds::AUTOMATIC_LIVELINESS_QOS;
+    qos.liveliness().lease_duration = ToDuration(p.liveliness_lease);
+    qos.liveliness().announcement_period = ToDuration(p.liveliness_lease / 4);
+  }
+  qos.data_sharing().off();
+}
+
+}  // namespace
+
+eprosima::fastrtps::Duration_t ToDuration(std::chrono::nanoseconds span) {
+  const auto ns = std::max<std::chrono::nanoseconds::rep>(span.count(), 0);
+  return eprosima::fastrtps::Duration_t(static_cast<std::int32_t>(ns / 1000000000),
+                                        static_cast<std::uint32_t>(ns % 1000000000));
+}
+
+const TopicPolicy& PolicyFor(TopicKind kind) {
+  const auto index = static_cast<std::size_t>(kind);
+  LAMAS_CHECK(index < kPolicies.size(), "known topic kind");
+  return kPolicies[index];
+}
+
+fdds::DataWriterQos WriterQos(const TopicPolicy& policy) {
+  fdds::DataWriterQos qos;
+  ApplyCommon(policy, qos);
+  qos.reliability().max_blocking_time = ToDuration(kMaxBlocking);
+  qos.reliable_writer_qos().times.heartbeatPeriod = ToDuration(kHeartbeatPeriod);
+  return qos;
+}
+
+fdds::DataReaderQos ReaderQos(const TopicPolicy& policy) {
+  fdds::DataReaderQos qos;
+  ApplyCommon(policy, qos);
+  return qos;
+}
+
+}  // namespace lamas::dds

@@ -1,0 +1,52 @@
+// File: shard_view.hpp
+// The layout of the automata table on the wire (idl/lamas_wire.idl,
+// AutomatonShard): the table of `total` automata is cut into shards of
+// `shard_size` consecutive automata (the last may be shorter); shard s holds
+// automata [s * shard_size, min(total, (s + 1) * shard_size)). Inside a shard,
+// num_actions[k] gives automaton k's action count and the probabilities are
+// concatenated in automaton order. ShardView checks a received shard and
+// gives each automaton's probabilities without copying.
+//
+//   const lamas::dds::ShardView view(shard);          // throws UsageError if malformed
+//   std::span<const double> p = view.probabilities(view.first() + 3);
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "lamas_wire.h"
+
+namespace lamas::dds {
+
+inline constexpr std::uint32_t kDefaultShardSize = 1024;
+
+struct ShardRange {
+  std::uint32_t first = 0;
+  std::uint32_t count = 0;
+};
+
+std::uint32_t ShardCount(std::uint32_t total, std::uint32_t shard_size);
+// The automata of shard `shard`; requires shard < ShardCount(total, shard_size).
+ShardRange RangeOfShard(std::uint32_t shard, std::uint32_t total, std::uint32_t shard_size);
+
+class ShardView {
+ public:
+  // Checks count == num_actions.size() >= 1, every num_actions >= 1, and
+  // probabilities.size() == sum(num_actions); throws UsageError naming the shard.
+  explicit ShardView(const wire::AutomatonShard& shard);
+
+  std::uint32_t first() const { return shard_->first_automaton(); }
+  std::uint32_t count() const { return shard_->count(); }
+  bool holds(std::uint32_t automaton) const {
+    return automaton >= first() && automaton - first() < count();
+  }
+  // `automaton` is the table-wide index; requires holds(automaton).
+  std::span<const double> probabilities(std::uint32_t automaton) const;
+
+ private:
+  const wire::AutomatonShard* shard_;
+  std::vector<std::uint32_t> offsets_;  // count + 1 entries
+};
+
+}  // namespace lamas::dds

@@ -1,0 +1,128 @@
+#include "common/experiments/json_writer.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+namespace lamas {
+
+std::string JsonEscape(const std::string& text) {
+  std::string out = "\"";
+  for (char c : text) {
+    switch (c) {
+      case '"': out += "\\\""; break;
+      case '\\': out += "\\\\"; break;
+      case '\n': out += "\\n"; break;
+      case '\t': out += "\\t"; break;
+      default:
+        if (static_cast<unsigned char>(c) < 0x20) {
+          char buffer[8];
+          std::snprintf(buffer, sizeof buffer, "\\u%04x", c);
+          out += buffer;
+        } else {
+          out += c;
+        }
+    }
+  }
+  return out + "\"";
+}
+
+std::string JsonNumber(double value) {
+  if (!std::isfinite(value)) return "null";
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.17g", value);
+  return buffer;
+}
+
+void JsonWriter::separator() {
+  if (first_.empty()) return;
+  if (!first_.back()) out_ += ",";
+  first_.back() = false;
+}
+
+void JsonWriter::write_key(const std::string& k) {
+  separator();
+  out_ += JsonEscape(k) + ":";
+}
+
+JsonWriter& JsonWriter::begin_object() {
+  separator();
+  out_ += "{";
+  first_.push_back(true);
+  return *this;
+}
+
+JsonWriter& JsonWriter::end_object() {
+  out_ += "}";
+  first_.pop_back();
+  return *this;
+}
+
+JsonWriter& JsonWriter::begin_array(const std::string& k) {
+  write_key(k);
+  out_ += "[";
+  first_.push_back(true);
+  return *this;
+}
+
+JsonWriter& JsonWriter::end_array() {
+  out_ += "]";
+  first_.pop_back();
+  return *this;
+}
+
+JsonWriter& JsonWriter::begin_object(const std::string& k) {
+  write_key(k);
+  out_ += "{";
+  first_.push_back(true);
+  return *this;
+}
+
+JsonWriter& JsonWriter::field(const std::string& k, const std::string& v) {
+  write_key(k);
+  out_ += JsonEscape(v);
+  return *this;
+}
+
+JsonWriter& JsonWriter::field(const std::string& k, double v) {
+  write_key(k);
+  out_ += JsonNumber(v);
+  return *this;
+}
+
+JsonWriter& JsonWriter::field(const std::string& k, std::int64_t v) {
+  write_key(k);
+  out_ += std::to_string(v);
+  return *this;
+}
+
+JsonWriter& JsonWriter::field(const std::string& k, bool v) {
+  write_key(k);
+  out_ += v ? "true" : "false";
+  return *this;
+}
+
+JsonWriter& JsonWriter::null_field(const std::string& k) {
+  write_key(k);
+  out_ += "null";
+  return *this;
+}
+
+JsonWriter& JsonWriter::value(double v) {
+  separator();
+  out_ += JsonNumber(v);
+  return *this;
+}
+
+JsonWriter& JsonWriter::value(const std::string& v) {
+  separator();
+  out_ += JsonEscape(v);
+  return *this;
+}
+
+JsonWriter& JsonWriter::raw_field(const std::string& k, const std::string& json) {
+  write_key(k);
+  out_ += json;
+  return *this;
+}
+
+}  // namespace lamas

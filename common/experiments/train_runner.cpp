@@ -1,0 +1,94 @@
+#include "common/experiments/train_runner.hpp"
+
+#include <atomic>
+#include <thread>
+
+#include "common/core/error.hpp"
+#include "common/eval/evaluation.hpp"
+#include "common/eval/nash_path.hpp"
+#include "common/experiments/algorithms.hpp"
+#include "common/experiments/progress.hpp"
+#include "common/experiments/resource_usage.hpp"
+
+namespace lamas {
+namespace {
+
+int EpisodesToNash(const std::vector<std::uint8_t>& nash_after_episode) {
+  int kept_from = -1;
+  for (int e = static_cast<int>(nash_after_episode.size()) - 1; e >= 0 && nash_after_episode[e]; --e) {
+    kept_from = e;
+  }
+  return kept_from < 0 ? -1 : kept_from + 1;
+}
+
+}  // namespace
+
+void ValidateRequest(const TrainRequest& request) {
+  LAMAS_CHECK(request.game != nullptr, "a request needs a game");
+  if (request.runs < 1) throw UsageError("--runs must be >= 1");
+  if (request.threads < 1) throw UsageError("--threads must be >= 1");
+  if (request.config.episodes < 1) throw UsageError("--episodes must be >= 1");
+  if (request.config.max_steps < 1) throw UsageError("--max-steps must be >= 1");
+}
+
+void JudgeFinalPolicy(const MarkovGame& game, RunOutcome& outcome) {
+  outcome.nash_path = FollowsNashPath(game, outcome.final_policy);
+  outcome.nash_conv = JudgePolicy(game, outcome.final_policy, game.start_state()).nash_conv;
+}
+
+RunOutcome RunOne(const TrainRequest& request, int run) {
+  const AlgorithmEntry& algorithm = FindAlgorithm(request.config.algorithm);
+  std::unique_ptr<Learner> learner = algorithm.make(request.game, request.config, request.seed, run);
+  RunOutcome outcome;
+  outcome.episodes.reserve(request.config.episodes);
+  for (int e = 0; e < request.config.episodes; ++e) {
+    outcome.episodes.push_back(learner->run_episode(e));
+    outcome.la_updates += outcome.episodes.back().la_updates;
+    if (request.track_nash) {
+      outcome.nash_after_episode.push_back(FollowsNashPath(*request.game, learner->greedy_policy()));
+    }
+  }
+  outcome.final_policy = learner->greedy_policy();
+  JudgeFinalPolicy(*request.game, outcome);
+  if (request.track_nash) outcome.episodes_to_nash = EpisodesToNash(outcome.nash_after_episode);
+  Sha256 sha;
+  learner->hash_table(sha);
+  outcome.table_sha256 = sha.hex_digest();
+  return outcome;
+}
+
+TrainReport RunTraining(const TrainRequest& request) {
+  ValidateRequest(request);
+  FindAlgorithm(request.config.algorithm);  // fail before starting threads
+  TrainReport report;
+  report.request = request;
+  report.runs.resize(request.runs);
+  Stopwatch clock;
+  ProgressBar progress("runs", request.runs, request.progress);
+  std::atomic<int> next{0};
+  std::exception_ptr failure;
+  std::mutex failure_mutex;
+  auto worker = [&] {
+    for (int run = next++; run < request.runs; run = next++) {
+      try {
+        report.runs[run] = RunOne(request, run);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(failure_mutex);
+        if (!failure) failure = std::current_exception();
+        next = request.runs;
+      }
+      progress.advance();
+    }
+  };
+  std::vector<std::thread> pool;
+  const int threads = std::min(request.threads, request.runs);
+  for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
+  worker();
+  for (std::thread& t : pool) t.join();
+  if (failure) std::rethrow_exception(failure);
+  report.wall_seconds = clock.seconds();
+  report.peak_rss_bytes = PeakRssBytes();
+  return report;
+}
+
+}  // namespace lamas

@@ -1,0 +1,61 @@
+// File: train_runner.hpp
+// Runs R independent runs of one algorithm on one game, on T threads. Run r is a
+// pure function of (game, config, seed, r) (design S7), and results are stored by
+// run index, so every output is byte-identical for any thread count.
+//
+// After every episode the runner judges the learner's greedy policy with
+// FollowsNashPath, which gives `episodes_to_nash`: the number of episodes after
+// which the greedy policy first follows a Nash path and keeps following it until
+// the end of the run.
+//
+// Example:
+//   TrainRequest request{LoadGame("gg1"), config, /*seed=*/1, /*runs=*/200, /*threads=*/2};
+//   TrainReport report = RunTraining(request);
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "common/algorithms/learner.hpp"
+
+namespace lamas {
+
+struct TrainRequest {
+  GamePtr game;
+  RunConfig config;
+  std::uint64_t seed = 1;
+  int runs = 1;
+  int threads = 1;
+  bool track_nash = true;  // judge the greedy policy after every episode
+  bool progress = false;   // draw a progress bar on stderr
+};
+
+struct RunOutcome {
+  std::vector<EpisodeMetrics> episodes;
+  std::vector<std::uint8_t> nash_after_episode;  // per episode, when tracked
+  JointPolicy final_policy;
+  bool nash_path = false;
+  double nash_conv = 0.0;
+  int episodes_to_nash = -1;  // -1: never reached (or not kept)
+  std::string table_sha256;
+  std::int64_t la_updates = 0;
+};
+
+struct TrainReport {
+  TrainRequest request;
+  std::vector<RunOutcome> runs;
+  double wall_seconds = 0.0;
+  std::int64_t peak_rss_bytes = 0;
+};
+
+// Throws UsageError for out-of-range request parameters.
+void ValidateRequest(const TrainRequest& request);
+TrainReport RunTraining(const TrainRequest& request);
+RunOutcome RunOne(const TrainRequest& request, int run);
+
+// Shared by the single-run paths (in-process and networked): judges a final policy.
+void JudgeFinalPolicy(const MarkovGame& game, RunOutcome& outcome);
+
+}  // namespace lamas

@@ -1,0 +1,71 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!--
+  lamas default DDS profile (design.md section 3): every process on this host,
+  nothing leaves loopback, no multicast.
+  * Transports: SHM for user data between local processes, plus UDPv4 bound to
+    127.0.0.1 (interfaceWhiteList) for discovery and as the fallback. The
+    builtin transports are off, so nothing else is opened.
+  * Discovery: unicast only. The custom metatraffic unicast locator replaces
+    the multicast one; the initial peer 127.0.0.1 without a port expands to
+    participant ids 0..maxInitialPeersRange-1 on this domain, so up to 32
+    processes per host find each other (the Fast DDS default is 4).
+  * Liveliness: a participant that dies is dropped after its 2 s lease
+    (announced every 0.5 s); the default 20 s is too slow for walkers.
+  Profile name: lamas_participant (common/dds/profile.hpp). Use it with
+  LAMAS_DDS_PROFILE=/path/to/loopback.xml or the services' dds-profile flag;
+  it is also the default when neither is given.
+-->
+<dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
+  <profiles>
+    <transport_descriptors>
+      <transport_descriptor>
+        <transport_id>lamas_loopback_shm</transport_id>
+        <type>SHM</type>
+      </transport_descriptor>
+      <transport_descriptor>
+        <transport_id>lamas_loopback_udp</transport_id>
+        <type>UDPv4</type>
+        <interfaceWhiteList>
+          <address>127.0.0.1</address>
+        </interfaceWhiteList>
+        <maxInitialPeersRange>32</maxInitialPeersRange>
+      </transport_descriptor>
+    </transport_descriptors>
+
+    <participant profile_name="lamas_participant">
+      <rtps>
+        <name>lamas</name>
+        <useBuiltinTransports>false</useBuiltinTransports>
+        <userTransports>
+          <transport_id>lamas_loopback_shm</transport_id>
+          <transport_id>lamas_loopback_udp</transport_id>
+        </userTransports>
+        <builtin>
+          <discovery_config>
+            <leaseDuration>
+              <sec>2</sec>
+            </leaseDuration>
+            <leaseAnnouncement>
+              <sec>0</sec>
+              <nanosec>500000000</nanosec>
+            </leaseAnnouncement>
+          </discovery_config>
+          <metatrafficUnicastLocatorList>
+            <locator>
+              <udpv4>
+                <address>127.0.0.1</address>
+              </udpv4>
+            </locator>
+          </metatrafficUnicastLocatorList>
+          <initialPeersList>
+            <locator>
+              <udpv4>
+                <address>127.0.0.1</address>
+              </udpv4>
+            </locator>
+          </initialPeersList>
+        </builtin>
+      </rtps>
+    </participant>
+  </profiles>
+</dds>

@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# Installs what lamas needs (Debian packages only; idempotent, and quick when
+# everything is present), then configures and builds into build/.
+# Usage: scripts/setup.sh            (Release build)
+#        LAMAS_BUILD_DIR=dir LAMAS_CMAKE_ARGS="-DLAMAS_SANITIZE=ON" scripts/setup.sh
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+packages=(
+  build-essential cmake pkg-config
+  libeigen3-dev libprotobuf-dev protobuf-compiler libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev
+  libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
+  python3 python3-matplotlib
+  docker-compose iproute2 openssl procps
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  echo "setup: installing ${missing[*]}" >&2
+  sudo_cmd=()
+  [[ $(id -u) -eq 0 ]] || sudo_cmd=(sudo)
+  "${sudo_cmd[@]}" apt-get update -q
+  DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}"
+fi
+
+build_dir=${LAMAS_BUILD_DIR:-build}
+# shellcheck disable=SC2086
+cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release ${LAMAS_CMAKE_ARGS:-} >/dev/null
+cmake --build "$build_dir" -j"${LAMAS_JOBS:-2}"

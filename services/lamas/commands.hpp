@@ -1,0 +1,15 @@
+// File: commands.hpp
+// The `lamas` subcommands. Each Add*Command registers its CLI11 subcommand and the
+// callback that runs it; callbacks throw UsageError for bad input, which `main`
+// turns into one line on stderr and exit code 2.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace lamas {
+
+void AddTrainCommand(CLI::App& app);
+void AddEvaluateCommand(CLI::App& app);
+void AddGamesCommands(CLI::App& app);
+
+}  // namespace lamas

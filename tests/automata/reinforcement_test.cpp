@@ -1,0 +1,86 @@
+#include "common/automata/reinforcement.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "common/automata/entropy.hpp"
+
+namespace lamas {
+namespace {
+
+TEST(Entropy, UniformVectorHasLog2REntropyAndUnitVectorZero) {
+  EXPECT_DOUBLE_EQ(EntropyBits(std::vector<double>{0.25, 0.25, 0.25, 0.25}), 2.0);
+  EXPECT_DOUBLE_EQ(EntropyBits(std::vector<double>{0.5, 0.5}), 1.0);
+  EXPECT_DOUBLE_EQ(EntropyBits(std::vector<double>{0.0, 1.0, 0.0}), 0.0);
+  EXPECT_DOUBLE_EQ(MaxEntropyBits(3), std::log2(3.0));
+}
+
+TEST(Entropy, MatchesHandComputation) {
+  // -(0.5 log2 0.5 + 0.25 log2 0.25 * 2) = 0.5 + 1 = 1.5 bits.
+  EXPECT_DOUBLE_EQ(EntropyBits(std::vector<double>{0.5, 0.25, 0.25}), 1.5);
+}
+
+TEST(NormalizeReward, BestRewardMapsToZeroAndWorstToOne) {
+  const RewardBounds grid{-1.0, 100.0};
+  EXPECT_DOUBLE_EQ(NormalizeReward(100.0, grid), 0.0);
+  EXPECT_DOUBLE_EQ(NormalizeReward(-1.0, grid), 1.0);
+  EXPECT_DOUBLE_EQ(NormalizeReward(0.0, grid), 100.0 / 101.0);
+}
+
+ReinforcementInput Base() {
+  ReinforcementInput in;
+  in.normalized_reward = 100.0 / 101.0;
+  in.next_entropy = 1.5;
+  in.next_num_actions = 4;
+  in.K = 1.0;
+  return in;
+}
+
+TEST(Reinforcement, ReachingTheOwnGoalIsFullReward) {
+  ReinforcementInput in = Base();
+  in.reached_own_goal = true;
+  EXPECT_EQ(Reinforcement(in), 0.0);
+  in.use_entropy = false;
+  EXPECT_EQ(Reinforcement(in), 0.0);
+}
+
+TEST(Reinforcement, TerminalByAnotherAgentGivesTheNormalizedReward) {
+  ReinforcementInput in = Base();
+  in.next_terminal = true;
+  EXPECT_DOUBLE_EQ(Reinforcement(in), 100.0 / 101.0);
+}
+
+TEST(Reinforcement, EntropyTermScalesByHOverHmaxToTheK) {
+  ReinforcementInput in = Base();  // H = 1.5 of Hmax = 2
+  EXPECT_DOUBLE_EQ(Reinforcement(in), (100.0 / 101.0) * 1.5 / 2.0);
+  in.K = 3.0;
+  EXPECT_DOUBLE_EQ(Reinforcement(in), (100.0 / 101.0) * 1.5 / 8.0);
+  in.K = 0.0;  // Hmax^0 = 1: beta = rn * 1.5, clamped to 1
+  EXPECT_DOUBLE_EQ(Reinforcement(in), 1.0);
+}
+
+TEST(Reinforcement, CertainNextStateIsFullReward) {
+  ReinforcementInput in = Base();
+  in.next_entropy = 0.0;
+  EXPECT_EQ(Reinforcement(in), 0.0);
+}
+
+TEST(Reinforcement, SingleActionNextStateHasNoEntropyTerm) {
+  ReinforcementInput in = Base();
+  in.next_num_actions = 1;
+  in.next_entropy = 0.0;
+  EXPECT_EQ(Reinforcement(in), 0.0);
+}
+
+TEST(Reinforcement, WithoutEntropyTheSignalIsTheNormalizedReward) {
+  ReinforcementInput in = Base();
+  in.use_entropy = false;
+  EXPECT_DOUBLE_EQ(Reinforcement(in), 100.0 / 101.0);
+  in.normalized_reward = 1.0;  // a collision
+  EXPECT_DOUBLE_EQ(Reinforcement(in), 1.0);
+}
+
+}  // namespace
+}  // namespace lamas

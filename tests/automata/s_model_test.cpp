@@ -1,0 +1,104 @@
+#include "common/automata/s_model.hpp"
+
+#include <gtest/gtest.h>
+
+#include <numeric>
+#include <vector>
+
+#include "common/core/error.hpp"
+
+namespace lamas {
+namespace {
+
+constexpr double kExact = 1e-15;
+
+// Hand computation, r = 3, chosen = 0, a = 0.1, beta = 0.25, L_R-I:
+// p0 = 0.5 + 0.1*0.75*0.5 = 0.5375; p1 = 0.3 - 0.075*0.3 = 0.2775; p2 = 0.2 - 0.075*0.2 = 0.185.
+TEST(SModel, RewardInactionStepMatchesHandComputation) {
+  std::vector<double> p = {0.5, 0.3, 0.2};
+  UpdateSModel(p, 0, 0.25, LinearScheme::RewardInaction(0.1));
+  EXPECT_NEAR(p[0], 0.5375, kExact);
+  EXPECT_NEAR(p[1], 0.2775, kExact);
+  EXPECT_NEAR(p[2], 0.185, kExact);
+}
+
+// L_R-P, r = 3, chosen = 1, a = b = 0.1, beta = 0.5: reward term 0.05, penalty 0.05.
+// p1 = 0.3 + 0.05*0.7 - 0.05*0.3 = 0.32
+// p0 = 0.5 - 0.05*0.5 + 0.05*(0.5 - 0.5) = 0.475
+// p2 = 0.2 - 0.05*0.2 + 0.05*(0.5 - 0.2) = 0.205
+TEST(SModel, RewardPenaltyStepMatchesHandComputation) {
+  std::vector<double> p = {0.5, 0.3, 0.2};
+  UpdateSModel(p, 1, 0.5, LinearScheme::RewardPenalty(0.1));
+  EXPECT_NEAR(p[0], 0.475, kExact);
+  EXPECT_NEAR(p[1], 0.32, kExact);
+  EXPECT_NEAR(p[2], 0.205, kExact);
+}
+
+// L_R-eP with epsilon 0.1 and a = 0.2: b = 0.02. r = 2, chosen 0, beta = 1 (pure penalty):
+// p0 = 0.6 - 0.02*0.6 = 0.588; p1 = 0.4 + 0.02*(1 - 0.4) = 0.412.
+TEST(SModel, EpsilonPenaltyFullPenaltyMovesMassToTheOtherAction) {
+  std::vector<double> p = {0.6, 0.4};
+  UpdateSModel(p, 0, 1.0, LinearScheme::RewardEpsilonPenalty(0.2, 0.1));
+  EXPECT_NEAR(p[0], 0.588, kExact);
+  EXPECT_NEAR(p[1], 0.412, kExact);
+}
+
+TEST(SModel, RewardInactionIgnoresFullPenalty) {
+  std::vector<double> p = {0.6, 0.4};
+  UpdateSModel(p, 0, 1.0, LinearScheme::RewardInaction(0.2));
+  EXPECT_DOUBLE_EQ(p[0], 0.6);
+  EXPECT_DOUBLE_EQ(p[1], 0.4);
+}
+
+TEST(SModel, FullRewardWithAOneMakesTheActionCertain) {
+  std::vector<double> p = {0.25, 0.25, 0.25, 0.25};
+  UpdateSModel(p, 2, 0.0, LinearScheme::RewardInaction(1.0));
+  EXPECT_EQ(p, (std::vector<double>{0.0, 0.0, 1.0, 0.0}));
+}
+
+TEST(SModel, VectorStaysAProbabilityVectorOverManyUpdates) {
+  std::vector<double> p = {0.25, 0.25, 0.25, 0.25};
+  const LinearScheme scheme{0.3, 0.05};
+  for (int t = 0; t < 100000; ++t) {
+    UpdateSModel(p, t % 4 == 3 ? 3 : t % 3, (t % 7) / 6.0, scheme);
+    double sum = 0.0;
+    for (double q : p) {
+      ASSERT_GE(q, 0.0);
+      ASSERT_LE(q, 1.0);
+      sum += q;
+    }
+    ASSERT_NEAR(sum, 1.0, 1e-12);
+  }
+}
+
+TEST(SModel, SchemesAreNamedByTheirPenalty) {
+  EXPECT_EQ(LinearScheme::RewardInaction(0.05).name(), "L_R-I");
+  EXPECT_EQ(LinearScheme::RewardPenalty(0.05).name(), "L_R-P");
+  EXPECT_EQ(LinearScheme::RewardEpsilonPenalty(0.05, 0.1).name(), "L_R-eP");
+}
+
+TEST(SModel, OutOfRangeParametersAreUsageErrors) {
+  EXPECT_THROW(ValidateScheme({0.0, 0.0}), UsageError);
+  EXPECT_THROW(ValidateScheme({1.5, 0.0}), UsageError);
+  EXPECT_THROW(ValidateScheme({0.1, -0.1}), UsageError);
+  EXPECT_NO_THROW(ValidateScheme({1.0, 1.0}));
+}
+
+TEST(SModel, SelectActionWalksTheCumulativeDistribution) {
+  const std::vector<double> p = {0.2, 0.5, 0.3};
+  EXPECT_EQ(SelectAction(p, 0.0), 0);
+  EXPECT_EQ(SelectAction(p, 0.1999), 0);
+  EXPECT_EQ(SelectAction(p, 0.2), 1);
+  EXPECT_EQ(SelectAction(p, 0.69), 1);
+  EXPECT_EQ(SelectAction(p, 0.7), 2);
+  EXPECT_EQ(SelectAction(p, 0.9999999), 2);
+}
+
+TEST(SModel, GreedyActionBreaksTiesToTheLowestIndex) {
+  EXPECT_EQ(GreedyAction(std::vector<double>{0.4, 0.4, 0.2}), 0);
+  EXPECT_EQ(GreedyAction(std::vector<double>{0.2, 0.4, 0.4}), 1);
+  EXPECT_EQ(GreedyAction(std::vector<double>{0.1, 0.2, 0.7}), 2);
+}
+
+}  // namespace
+}  // namespace lamas

@@ -1,0 +1,149 @@
+#include "common/eval/nash_path.hpp"
+
+#include <gtest/gtest.h>
+
+#include "common/eval/evaluation.hpp"
+#include "common/games/grid_games.hpp"
+#include "tests/eval/grid_policies.hpp"
+#include "tests/eval/scripted_game.hpp"
+
+namespace lamas {
+namespace {
+
+using namespace lamas::testing;  // NOLINT: test vocabulary (Move shorthands, tables)
+
+TEST(FollowsNashPath, GG1NonInterferingShortestPathsAreANashPath) {
+  const GamePtr gg1 = MakeGG1();
+  EXPECT_TRUE(FollowsNashPath(*gg1, CellPolicy(gg1, {kGG1Agent1, kGG1Agent2})));
+}
+
+TEST(FollowsNashPath, GG1AgentsHeadingForTheSameCellAreNotANashPath) {
+  // Agent 1 Right and agent 2 Left from (0 2): both aim at cell 1 and bounce forever.
+  const GamePtr gg1 = MakeGG1();
+  CellMoves agent1 = kGG1Agent1;
+  CellMoves agent2 = kGG1Agent2;
+  agent1[0] = R;
+  agent2[2] = L;
+  EXPECT_FALSE(FollowsNashPath(*gg1, CellPolicy(gg1, {agent1, agent2})));
+}
+
+TEST(FollowsNashPath, GG1ACollisionOnTheWayIsNotANashPath) {
+  // H&W's agent 1 path against its mirror image: both step into cell 4 at step 2.
+  const GamePtr gg1 = MakeGG1();
+  const CellMoves mirror = {U, L, U, U, L, L, R, L, L};  // 2 -> 5 -> 4 -> 3 -> 6
+  EXPECT_FALSE(FollowsNashPath(*gg1, CellPolicy(gg1, {kGG1Agent1, mirror})));
+}
+
+TEST(FollowsNashPath, GG1ADetourIsNotANashPath) {
+  // Agent 2 turns Down at 7 (2 -> 5 -> 8 -> 7 -> 4 ...): agent 1 ends the game at
+  // step 4 while agent 2 is still on its way.
+  const GamePtr gg1 = MakeGG1();
+  CellMoves agent2 = kGG1Agent2;
+  agent2[7] = D;
+  EXPECT_FALSE(FollowsNashPath(*gg1, CellPolicy(gg1, {kGG1Agent1, agent2})));
+}
+
+TEST(FollowsNashPath, GG2CentrePlusBarrierIsANashPathForEitherAssignment) {
+  for (bool two_way : {false, true}) {
+    const GamePtr gg2 = MakeGG2(two_way);
+    EXPECT_TRUE(FollowsNashPath(*gg2, CellPolicy(gg2, {kGG2Centre, kGG2Barrier}))) << two_way;
+    EXPECT_TRUE(FollowsNashPath(*gg2, CellPolicy(gg2, {kGG2Barrier, kGG2Centre}))) << two_way;
+  }
+}
+
+TEST(FollowsNashPath, GG2BothAgentsThroughTheCentreIsNotANashPath) {
+  const GamePtr gg2 = MakeGG2();
+  EXPECT_FALSE(FollowsNashPath(*gg2, CellPolicy(gg2, {kGG2Centre, kGG2Centre})));
+}
+
+TEST(FollowsNashPath, GG2BothAgentsThroughTheBarriersIsNotANashPath) {
+  // In the branch where both barriers let them through they arrive together in
+  // three steps, but either agent would rather take the centre.
+  const GamePtr gg2 = MakeGG2();
+  const JointPolicy both = CellPolicy(gg2, {kGG2Barrier, kGG2Barrier});
+  EXPECT_FALSE(FollowsNashPath(*gg2, both));
+  EXPECT_GT(JudgePolicy(*gg2, both, gg2->start_state()).nash_conv, 1.0);
+}
+
+// The repeated prisoner's dilemma as a one-state game (C = 0, D = 1).
+ScriptedGame PrisonersDilemma() {
+  ScriptedGame game(2, 1);
+  game.set_actions(0, {2, 2});
+  game.set_outcomes(0, {0, 0}, {Step(0, {3.0, 3.0})});
+  game.set_outcomes(0, {0, 1}, {Step(0, {0.0, 5.0})});
+  game.set_outcomes(0, {1, 0}, {Step(0, {5.0, 0.0})});
+  game.set_outcomes(0, {1, 1}, {Step(0, {1.0, 1.0})});
+  return game;
+}
+
+JointPolicy Pure(int row, int column) {
+  JointPolicy policy(1, 2);
+  policy.set_action(0, 0, row);
+  policy.set_action(0, 1, column);
+  return policy;
+}
+
+TEST(FollowsNashPath, NonGridGamesUseNashConvOfThePurePolicy) {
+  const ScriptedGame pd = PrisonersDilemma();
+  EXPECT_TRUE(FollowsNashPath(pd, Pure(1, 1)));
+  EXPECT_FALSE(FollowsNashPath(pd, Pure(0, 0)));
+  EXPECT_FALSE(FollowsNashPath(pd, Pure(0, 1)));  // agent 1 would rather defect too
+}
+
+TEST(PolicyPaths, GG1ListsEveryVisitedCellFromTheStart) {
+  const GamePtr gg1 = MakeGG1();
+  const auto paths = PolicyPaths(*gg1, CellPolicy(gg1, {kGG1Agent1, kGG1Agent2}));
+  EXPECT_EQ(paths, (std::vector<std::vector<int>>{{0, 3, 4, 5, 8}, {2, 5, 8, 7, 6}}));
+}
+
+TEST(PolicyPaths, GG2FollowsTheBranchWhereTheBarrierLetsTheAgentThrough) {
+  const GamePtr gg2 = MakeGG2();
+  const auto paths = PolicyPaths(*gg2, CellPolicy(gg2, {kGG2Barrier, kGG2Centre}));
+  EXPECT_EQ(paths, (std::vector<std::vector<int>>{{0, 3, 6, 7}, {2, 1, 4, 7}}));
+}
+
+TEST(PolicyPaths, StopsAtMaxStepsWhenThePolicyLoops) {
+  const GamePtr gg1 = MakeGG1();
+  const auto paths = PolicyPaths(*gg1, CellPolicy(gg1, {kGG2Centre, kGG2Centre}), 3);
+  EXPECT_EQ(paths, (std::vector<std::vector<int>>{{0, 0, 0, 0}, {2, 2, 2, 2}}));
+}
+
+TEST(RenderPolicy, GG1DrawsBothPathsInStepOrderWithTheGoals) {
+  const GamePtr gg1 = MakeGG1();
+  // Cell 8: agent 2 passes at step 2, agent 1 arrives at step 4, and it is goal a.
+  EXPECT_EQ(RenderPolicy(*gg1, CellPolicy(gg1, {kGG1Agent1, kGG1Agent2})),
+            "2b  2   21a\n"
+            "1   1   21\n"
+            "1   .   2\n"
+            "agent 1: Up Right Right Up\n"
+            "agent 2: Up Up Left Left\n");
+}
+
+TEST(RenderPolicy, GG2MarksTheBarrierCells) {
+  const GamePtr gg2 = MakeGG2();
+  EXPECT_EQ(RenderPolicy(*gg2, CellPolicy(gg2, {kGG2Centre, kGG2Barrier})),
+            ".    12ab 2\n"
+            ".    1    2\n"
+            "1^   1    2^\n"
+            "agent 1: Right Up Up\n"
+            "agent 2: Up Up Left\n");
+}
+
+TEST(RenderPolicy, NonGridGamesListTheActionsOfEveryReachableState) {
+  // s0 -> s1 (s2 is never reached), s1 loops.
+  ScriptedGame game(2, 3);
+  game.set_actions(0, {2, 1});
+  game.set_actions(1, {1, 3});
+  game.set_actions(2, {1, 1});
+  game.set_outcomes(0, {1, 0}, {Step(1, {0.0, 0.0})});
+  game.set_outcomes(1, {0, 2}, {Step(1, {0.0, 0.0})});
+  JointPolicy policy(3, 2);
+  policy.set_action(0, 0, 1);
+  policy.set_action(0, 1, 0);
+  policy.set_action(1, 0, 0);
+  policy.set_action(1, 1, 2);
+  EXPECT_EQ(RenderPolicy(game, policy), "s0: a1 a0\ns1: a0 a2\n");
+}
+
+}  // namespace
+}  // namespace lamas
