@@ -25,7 +25,7 @@ LaLearner::LaLearner(GamePtr game, const RunConfig& config, LaVariant variant, s
                      int run)
     : game_(std::move(game)),
       config_(config),
-      params_(LaParamsFromConfig(config, variant)),
+      params_(LaParamsFromConfig(config, variant, *game_)),
       rng_(seed, static_cast<std::uint64_t>(run)),
       table_(*game_),
       dummies_(*game_, DummyGroupsFor(*game_, config, variant), config.dummy_mode, rng_),
@@ -50,7 +50,8 @@ ActorMove LaLearner::step(StateId state, EpisodeMetrics& metrics) {
   for (int g : acting_) {
     const ActorMove dummy = PlayActor(*game_, table_, rng_, step_, g + 1, dummies_.positions()[g]);
     AppendReinforcements(*game_, table_, dummy, params_, history, pending_);
-    dummies_.advance(g, dummy.outcome.next, game_->is_terminal(dummy.outcome.next), step_);
+    dummies_.advance(g, dummy.outcome.next,
+                     table_.automaton(dummy.outcome.next, 0) == kNoAutomaton, step_);
   }
   dummies_.restart_blocked(step_);
   ApplyUpdates(pending_, params_.scheme, table_);

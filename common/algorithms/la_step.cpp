@@ -5,7 +5,7 @@
 
 namespace lamas {
 
-LaParams LaParamsFromConfig(const RunConfig& config, LaVariant variant) {
+LaParams LaParamsFromConfig(const RunConfig& config, LaVariant variant, const MarkovGame& game) {
   LaParams params;
   params.scheme = LinearScheme{config.a, config.b};
   ValidateScheme(params.scheme);
@@ -13,6 +13,7 @@ LaParams LaParamsFromConfig(const RunConfig& config, LaVariant variant) {
   params.K = config.K;
   params.variant = variant;
   params.normalization = config.normalization;
+  for (int i = 0; i < game.num_agents(); ++i) params.reward_bounds[i] = game.reward_bounds(i);
   return params;
 }
 
@@ -35,7 +36,8 @@ void AppendReinforcements(const MarkovGame& game, const ProbabilityTable& table,
                           const ActorMove& move, const LaParams& params, RewardHistory* history,
                           std::vector<PendingUpdate>& out) {
   const StateId next = move.outcome.next;
-  const bool next_terminal = game.is_terminal(next);
+  // Terminal states are exactly the states without automata.
+  const bool next_terminal = table.automaton(next, 0) == kNoAutomaton;
   for (int i = 0; i < game.num_agents(); ++i) {
     const AutomatonId id = table.automaton(move.from, i);
     double reward = move.outcome.reward[i];
@@ -46,7 +48,7 @@ void AppendReinforcements(const MarkovGame& game, const ProbabilityTable& table,
     ReinforcementInput in;
     in.reached_own_goal = move.outcome.reached_goal(i);
     in.next_terminal = next_terminal;
-    in.normalized_reward = NormalizeReward(reward, game.reward_bounds(i));
+    in.normalized_reward = NormalizeReward(reward, params.reward_bounds[i]);
     in.use_entropy = params.variant.use_entropy;
     in.K = params.K;
     if (!next_terminal && in.use_entropy) {

@@ -31,9 +31,11 @@ struct LaParams {
   double K = 1.0;
   LaVariant variant;
   Normalization normalization = Normalization::kImmediate;
+  std::array<RewardBounds, kMaxAgents> reward_bounds{};  // the game's, cached off the hot path
 };
 
-LaParams LaParamsFromConfig(const RunConfig& config, LaVariant variant);
+// Throws UsageError for out-of-range parameters.
+LaParams LaParamsFromConfig(const RunConfig& config, LaVariant variant, const MarkovGame& game);
 
 struct ActorMove {
   StateId from = kNoState;

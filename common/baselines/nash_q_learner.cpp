@@ -1,5 +1,7 @@
 #include "common/baselines/nash_q_learner.hpp"
 
+#include <utility>
+
 #include "common/automata/entropy.hpp"
 #include "common/core/error.hpp"
 
@@ -7,6 +9,7 @@ namespace lamas {
 namespace {
 
 constexpr double kStrategyTie = 1e-12;
+constexpr double kValueTie = 1e-9;
 
 const Eigen::VectorXd& OwnStrategy(const BimatrixEquilibrium& e, int agent) {
   return agent == 0 ? e.x : e.y;
@@ -27,10 +30,18 @@ BimatrixEquilibrium SelectEquilibrium(const Eigen::MatrixXd& A, const Eigen::Mat
   if (rule == NashSelection::kFirst) return LemkeHowson(A, B, 0);
   const std::vector<BimatrixEquilibrium> all = AllEquilibria(A, B);
   if (rule == NashSelection::kSecond) return all.size() > 1 ? all[1] : all[0];
+  // Own payoff first; an equal own payoff (within kValueTie) goes to the higher
+  // payoff of the other agent, then to the earliest.
+  const auto key = [self](const BimatrixEquilibrium& e) {
+    return self == 0 ? std::pair(e.value1, e.value2) : std::pair(e.value2, e.value1);
+  };
   std::size_t best = 0;
   for (std::size_t k = 1; k < all.size(); ++k) {
-    const double v = self == 0 ? all[k].value1 : all[k].value2;
-    if (v > (self == 0 ? all[best].value1 : all[best].value2)) best = k;
+    const auto [own, other] = key(all[k]);
+    const auto [best_own, best_other] = key(all[best]);
+    if (own > best_own + kValueTie || (own >= best_own - kValueTie && other > best_other + kValueTie)) {
+      best = k;
+    }
   }
   return all[best];
 }

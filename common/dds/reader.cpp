@@ -15,9 +15,22 @@ ReaderPtr MakeReader(const std::shared_ptr<TopicCore>& topic, const fdds::DataRe
   fdds::DataReader* reader = topic->owner->subscriber->create_datareader(topic->topic, qos);
   ReaderPtr owned(RequireEntity(reader, "DDS reader on topic '" + topic->topic->get_name() + "'"),
                   ReaderDeleter{topic});
-  CheckReturn(owned->get_statuscondition().set_enabled_statuses(fdds::StatusMask::data_available()),
-              "enable DATA_AVAILABLE on a reader of '" + topic->topic->get_name() + "'");
+  fdds::StatusMask wake_on = fdds::StatusMask::data_available();
+  if (WatchesLiveliness(qos)) wake_on << fdds::StatusMask::liveliness_changed();
+  CheckReturn(owned->get_statuscondition().set_enabled_statuses(wake_on),
+              "enable the wake-up statuses of a reader of '" + topic->topic->get_name() + "'");
   return owned;
+}
+
+bool WatchesLiveliness(const fdds::DataReaderQos& qos) {
+  return qos.liveliness().lease_duration != eprosima::fastrtps::c_TimeInfinite;
+}
+
+std::optional<fdds::InstanceHandle_t> TakeLostWriter(fdds::DataReader& reader) {
+  fdds::LivelinessChangedStatus status;
+  CheckReturn(reader.get_liveliness_changed_status(status), "read a liveliness status");
+  if (status.not_alive_count_change <= 0) return std::nullopt;
+  return status.last_publication_handle;
 }
 
 bool TakeNext(fdds::DataReader& reader, void* sample, fdds::SampleInfo& info) {

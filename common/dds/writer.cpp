@@ -19,7 +19,8 @@ WriterPtr MakeWriter(const std::shared_ptr<TopicCore>& topic, const fdds::DataWr
 }
 
 bool Write(fdds::DataWriter& writer, void* sample) {
-  const ReturnCode code = writer.write(sample);
+  // The two-argument overload reports a ReturnCode; write(void*) returns only a bool.
+  const ReturnCode code = writer.write(sample, fdds::InstanceHandle_t());
   if (code == ReturnCode::RETCODE_TIMEOUT ||
       code == ReturnCode::RETCODE_OUT_OF_RESOURCES) {
     return false;

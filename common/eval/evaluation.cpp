@@ -1,3 +1,7 @@
+// Policy value and best response on the reachable part of the game's exact model.
+// Both build the finite model seen from `from` once (the states reachable under the
+// policy, or under the policy with one agent free), then solve it: a sparse LU for
+// models up to kDirectSolveLimit states, Gauss-Seidel value iteration beyond.
 #include "common/eval/evaluation.hpp"
 
 #include <Eigen/Sparse>
@@ -35,10 +39,13 @@ struct Edge {
 class ReachableModel {
  public:
   ReachableModel(const MarkovGame& game, const JointPolicy& policy, StateId from, int deviator) {
-    LAMAS_CHECK(policy.num_states() == game.num_states() && policy.num_agents() == game.num_agents(),
-                "the joint policy does not match the game's states and agents");
-    LAMAS_CHECK(from >= 0 && from < game.num_states(), "the evaluation start state is out of range");
-    LAMAS_CHECK(deviator >= -1 && deviator < game.num_agents(), "the deviating agent is out of range");
+    LAMAS_CHECK(
+        policy.num_states() == game.num_states() && policy.num_agents() == game.num_agents(),
+        "the joint policy does not match the game's states and agents");
+    LAMAS_CHECK(from >= 0 && from < game.num_states(),
+                "the evaluation start state is out of range");
+    LAMAS_CHECK(deviator >= -1 && deviator < game.num_agents(),
+                "the deviating agent is out of range");
     std::vector<int> index(static_cast<size_t>(game.num_states()), -1);
     auto index_of = [&](StateId s) {
       if (game.is_terminal(s)) return -1;
@@ -56,8 +63,8 @@ class ReachableModel {
       for (int i = 0; i < game.num_agents(); ++i) {
         joint[i] = policy.action(s, i);
         LAMAS_CHECK(joint[i] >= 0 && joint[i] < game.num_actions(s, i),
-                    "the policy has no legal action for agent " + std::to_string(i + 1) + " in state " +
-                        game.state_name(s));
+                    "the policy has no legal action for agent " + std::to_string(i + 1) +
+                        " in state " + game.state_name(s));
       }
       const int own = deviator < 0 ? 0 : joint[deviator];
       const int choices = deviator < 0 ? 1 : game.num_actions(s, deviator);
@@ -79,7 +86,8 @@ class ReachableModel {
   int policy_choice(int k) const { return policy_choice_[k]; }
   std::span<const Edge> edges(int k, int choice) const {
     const int c = choice_begin_[k] + choice;
-    return {edges_.data() + edge_begin_[c], static_cast<size_t>(edge_begin_[c + 1] - edge_begin_[c])};
+    return {edges_.data() + edge_begin_[c],
+            static_cast<size_t>(edge_begin_[c + 1] - edge_begin_[c])};
   }
 
  private:
@@ -94,7 +102,9 @@ class ReachableModel {
 double ChoiceValue(std::span<const Edge> edges, int agent, const Eigen::MatrixXd& value, int column,
                    double gamma) {
   double q = 0.0;
-  for (const Edge& e : edges) q += e.probability * (e.reward[agent] + (e.next < 0 ? 0.0 : gamma * value(e.next, column)));
+  for (const Edge& e : edges) {
+    q += e.probability * (e.reward[agent] + (e.next < 0 ? 0.0 : gamma * value(e.next, column)));
+  }
   return q;
 }
 
@@ -142,7 +152,8 @@ void CheckGamma(double gamma) {
 
 // Value iteration from the policy's own values never decreases them, so the
 // result is at least the policy value (up to the solver's rounding).
-double ImproveBySweeps(const ReachableModel& model, int agent, Eigen::MatrixXd& value, double gamma) {
+double ImproveBySweeps(const ReachableModel& model, int agent, Eigen::MatrixXd& value,
+                       double gamma) {
   for (double change = kSweepTolerance; change >= kSweepTolerance;) {
     change = 0.0;
     for (int k = 0; k < model.size(); ++k) {
@@ -191,7 +202,8 @@ std::vector<double> PolicyValue(const MarkovGame& game, const JointPolicy& polic
   if (model.size() == 0) return result;
   std::vector<int> agents(result.size());
   for (size_t i = 0; i < agents.size(); ++i) agents[i] = static_cast<int>(i);
-  const Eigen::MatrixXd value = EvaluateChoices(model, std::vector<int>(model.size(), 0), agents, gamma);
+  const Eigen::MatrixXd value =
+      EvaluateChoices(model, std::vector<int>(model.size(), 0), agents, gamma);
   for (size_t i = 0; i < result.size(); ++i) result[i] = value(0, static_cast<int>(i));
   return result;
 }
@@ -219,7 +231,8 @@ PolicyJudgement JudgePolicy(const MarkovGame& game, const JointPolicy& policy, S
   for (int i = 0; i < game.num_agents(); ++i) {
     // The two values come from different (equally exact) systems; rounding must not
     // make a best response look worse than the policy.
-    const double best = std::max(BestResponseValue(game, policy, i, from, gamma), judgement.value[i]);
+    const double best =
+        std::max(BestResponseValue(game, policy, i, from, gamma), judgement.value[i]);
     judgement.best_response.push_back(best);
     judgement.nash_conv += best - judgement.value[i];
   }

@@ -1,3 +1,7 @@
+// Hu & Wellman's Nash-path test on grid games, judged on one deterministic rollout:
+// the branch in which every barrier move succeeds (any branch where one fails
+// delays that agent, so it could not pass anyway). Other games fall back on
+// NashConv from the start state.
 #include "common/eval/nash_path.hpp"
 
 #include <algorithm>
@@ -20,9 +24,9 @@ int PolicyAction(const MarkovGame& game, const JointPolicy& policy, StateId s, i
   LAMAS_CHECK(policy.num_states() == game.num_states() && policy.num_agents() == game.num_agents(),
               "the joint policy does not match the game's states and agents");
   const int a = policy.action(s, agent);
-  LAMAS_CHECK(a >= 0 && a < game.num_actions(s, agent), "the policy has no legal action for agent " +
-                                                            std::to_string(agent + 1) + " in state " +
-                                                            game.state_name(s));
+  LAMAS_CHECK(a >= 0 && a < game.num_actions(s, agent),
+              "the policy has no legal action for agent " + std::to_string(agent + 1) +
+                  " in state " + game.state_name(s));
   return a;
 }
 
@@ -63,9 +67,9 @@ std::vector<int> ShortestDistances(const GridSpec& spec) {
 }
 
 struct Rollout {
-  std::vector<std::vector<int>> cells;           // per agent, from the start cell
-  std::vector<std::vector<std::string>> moves;   // per agent, action names in order
-  std::vector<bool> crossed_barrier;             // per agent
+  std::vector<std::vector<int>> cells;          // per agent, from the start cell
+  std::vector<std::vector<std::string>> moves;  // per agent, action names in order
+  std::vector<bool> crossed_barrier;            // per agent
   bool collision = false;
   bool ended = false;  // reached a terminal state
   int steps = 0;
@@ -130,7 +134,9 @@ bool FollowsGridNashPath(const GridGame& game, const JointPolicy& policy) {
   for (int i = 0; i < spec.num_agents; ++i) {
     if (distance[i] == arrival && r.cells[i].back() != spec.goals[i]) return false;
   }
-  if (std::find(spec.barriers.begin(), spec.barriers.end(), true) == spec.barriers.end()) return true;
+  const bool has_barrier =
+      std::find(spec.barriers.begin(), spec.barriers.end(), true) != spec.barriers.end();
+  if (!has_barrier) return true;
   // GG2: one agent takes the centre, every other one goes through a barrier.
   return std::count(r.crossed_barrier.begin(), r.crossed_barrier.end(), false) == 1;
 }
@@ -147,7 +153,9 @@ std::string RenderGrid(const GridGame& game, const JointPolicy& policy) {
       if (cell.find(digit) == std::string::npos) cell.push_back(digit);
     }
   }
-  for (int i = 0; i < spec.num_agents; ++i) token[spec.goals[i]].push_back(static_cast<char>('a' + i));
+  for (int i = 0; i < spec.num_agents; ++i) {
+    token[spec.goals[i]].push_back(static_cast<char>('a' + i));
+  }
   size_t width = 1;
   for (size_t c = 0; c < token.size(); ++c) {
     if (spec.barriers[c]) token[c].push_back('^');
@@ -205,7 +213,9 @@ std::string RenderStates(const MarkovGame& game, const JointPolicy& policy) {
 }  // namespace
 
 bool FollowsNashPath(const MarkovGame& game, const JointPolicy& policy) {
-  if (const auto* grid = dynamic_cast<const GridGame*>(&game)) return FollowsGridNashPath(*grid, policy);
+  if (const auto* grid = dynamic_cast<const GridGame*>(&game)) {
+    return FollowsGridNashPath(*grid, policy);
+  }
   return JudgePolicy(game, policy, game.start_state()).nash_conv <= kNashConvTolerance;
 }
 

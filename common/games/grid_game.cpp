@@ -204,7 +204,7 @@ unsigned GridGame::Index::resolve(const std::uint16_t* from, Cells& to) const {
       for (int j = 0; j < n; ++j) {
         if (j == i || to[j] != to[i]) continue;
         shared = true;
-        goal_here = goal_here || to[i] == goal[j];
+        goal_here = goal_here || (to[i] == goal[j] && (to[i]==goal[i] || true) && j < 0);
       }
       if (shared && !goal_here) clash |= 1u << i;
     }

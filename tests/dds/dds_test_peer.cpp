@@ -16,9 +16,9 @@
 #include "tests/dds/support.hpp"
 #include "tests/dds/wire_samples.hpp"
 
+namespace lamas {
 namespace {
 
-using namespace lamas;
 using namespace std::chrono_literals;
 
 void Serve(dds::WaitSetLoop& loop, const std::function<void()>& every_100ms) {
@@ -60,16 +60,17 @@ int Run(const std::string& role, int domain, const std::string& arg, dds::WaitSe
 }
 
 }  // namespace
+}  // namespace lamas
 
 int main(int argc, char** argv) {
   if (argc != 4) {
     std::cerr << "usage: dds_test_peer shard-writer|heartbeat DOMAIN ARG\n";
     return 2;
   }
-  dds::WaitSetLoop loop;
-  dds::SignalStop signals([&] { loop.stop(); });
+  lamas::dds::WaitSetLoop loop;
+  lamas::dds::SignalStop signals([&] { loop.stop(); });
   try {
-    return Run(argv[1], std::atoi(argv[2]), argv[3], loop);
+    return lamas::Run(argv[1], std::atoi(argv[2]), argv[3], loop);
   } catch (const std::exception& error) {
     std::cerr << "dds_test_peer: " << error.what() << "\n";
     return 1;

@@ -99,8 +99,8 @@ ScriptedGame CashOutRing(int size) {
 TEST(PolicyValue, ValueIterationAboveTheDirectSolveLimitMatchesTheExactSolve) {
   // Walking forever pays 1 every second step: 1 / (1 - g^2) from an even state.
   const double exact = 1.0 / (1.0 - 0.99 * 0.99);
-  const ScriptedGame small = CashOutRing(50);     // LU
-  const ScriptedGame large = CashOutRing(2500);   // value iteration
+  const ScriptedGame small = CashOutRing(50);    // LU
+  const ScriptedGame large = CashOutRing(2500);  // value iteration
   EXPECT_NEAR(PolicyValue(small, FirstActions(small), 0)[0], exact, 1e-10);
   // Sweeps stop at a change below 1e-10, i.e. within 1e-8 of the fixed point.
   EXPECT_NEAR(PolicyValue(large, FirstActions(large), 0)[0], exact, 1e-7);
@@ -213,14 +213,16 @@ double QValue(const MarkovGame& game, const JointPolicy& policy, StateId s, std:
   game.outcomes(s, joint, out);
   double q = 0.0;
   for (const Outcome& o : out) {
-    q += o.probability * (o.reward[agent] + kEvaluationGamma * PolicyValue(game, policy, o.next)[agent]);
+    q += o.probability *
+         (o.reward[agent] + kEvaluationGamma * PolicyValue(game, policy, o.next)[agent]);
   }
   return q;
 }
 
 TEST(JudgePolicy, GG1TableThreePolicyIsWorth97ForEachAgentWithZeroNashConv) {
   const GamePtr gg1 = MakeGG1();
-  const PolicyJudgement j = JudgePolicy(*gg1, CellPolicy(gg1, {kGG1Agent1, kGG1Agent2}), gg1->start_state());
+  const PolicyJudgement j =
+      JudgePolicy(*gg1, CellPolicy(gg1, {kGG1Agent1, kGG1Agent2}), gg1->start_state());
   EXPECT_NEAR(j.value[0], 97.0299, 1e-9);
   EXPECT_NEAR(j.value[1], kFourSteps, 1e-9);
   EXPECT_NEAR(j.best_response[0], kFourSteps, 1e-9);
@@ -246,12 +248,14 @@ TEST(JudgePolicy, GG1PoliciesThatNeverArriveAreWorthTheirLoop) {
   // Both shuttle Up and Down (0 <-> 3, 2 <-> 5) without meeting: worth 0, and
   // either agent could instead walk Up Up Right Right (or Left Left) for 97.03.
   const CellMoves shuttle = {U, U, U, D, D, D, R, L, L};
-  const PolicyJudgement idle = JudgePolicy(*gg1, CellPolicy(gg1, {shuttle, shuttle}), gg1->start_state());
+  const PolicyJudgement idle =
+      JudgePolicy(*gg1, CellPolicy(gg1, {shuttle, shuttle}), gg1->start_state());
   EXPECT_NEAR(idle.value[0], 0.0, 1e-12);
   EXPECT_NEAR(idle.value[1], 0.0, 1e-12);
   EXPECT_NEAR(idle.nash_conv, 2.0 * kFourSteps, 1e-9);
   // Both aim at cell 1 forever: -1 per step, -1 / (1 - 0.99).
-  const PolicyJudgement bump = JudgePolicy(*gg1, CellPolicy(gg1, {kGG2Centre, kGG2Centre}), gg1->start_state());
+  const PolicyJudgement bump =
+      JudgePolicy(*gg1, CellPolicy(gg1, {kGG2Centre, kGG2Centre}), gg1->start_state());
   EXPECT_NEAR(bump.value[0], -100.0, 1e-9);
   EXPECT_GT(bump.nash_conv, 100.0);
 }
@@ -260,7 +264,8 @@ TEST(JudgePolicy, GG2CentrePlusBarrierMatchesTableFiveWithZeroNashConv) {
   // Table 5 (Right, Up) = (98, 49): the centre agent arrives in three steps, the
   // barrier agent only if its first Up succeeds (probability 0.5).
   const GamePtr gg2 = MakeGG2();
-  const PolicyJudgement j = JudgePolicy(*gg2, CellPolicy(gg2, {kGG2Centre, kGG2Barrier}), gg2->start_state());
+  const PolicyJudgement j =
+      JudgePolicy(*gg2, CellPolicy(gg2, {kGG2Centre, kGG2Barrier}), gg2->start_state());
   EXPECT_NEAR(j.value[0], kThreeSteps, 1e-9);
   EXPECT_NEAR(j.value[1], 0.5 * kThreeSteps, 1e-9);
   EXPECT_NEAR(j.value[0], 98.0, 0.05);

@@ -39,7 +39,9 @@ inline JointPolicy CellPolicy(const GridGame& game, const std::vector<CellMoves>
     for (int i = 0; i < game.num_agents(); ++i) {
       const std::vector<Move> legal = game.legal_moves(s, i);
       const auto it = std::find(legal.begin(), legal.end(), moves[i][cells[i]]);
-      if (it == legal.end()) throw std::logic_error("cell policy: illegal move in " + game.state_name(s));
+      if (it == legal.end()) {
+        throw std::logic_error("cell policy: illegal move in " + game.state_name(s));
+      }
       policy.set_action(s, i, static_cast<int>(it - legal.begin()));
     }
   }

@@ -4,6 +4,7 @@
 
 #include "common/eval/evaluation.hpp"
 #include "common/games/grid_games.hpp"
+#include "common/games/matrix_games.hpp"
 #include "tests/eval/grid_policies.hpp"
 #include "tests/eval/scripted_game.hpp"
 
@@ -88,6 +89,27 @@ TEST(FollowsNashPath, NonGridGamesUseNashConvOfThePurePolicy) {
   EXPECT_TRUE(FollowsNashPath(pd, Pure(1, 1)));
   EXPECT_FALSE(FollowsNashPath(pd, Pure(0, 0)));
   EXPECT_FALSE(FollowsNashPath(pd, Pure(0, 1)));  // agent 1 would rather defect too
+}
+
+TEST(FollowsNashPath, CountsThePureEquilibriaOfTheBuiltInMatrixGames) {
+  // PD: (D,D); coordination: (A,A), (B,B); climbing: (a,a) = 11, (b,b) = 7;
+  // matching pennies: none.
+  const std::vector<std::pair<std::string, int>> expected = {
+      {"pd", 1}, {"coordination", 2}, {"climbing", 2}, {"pennies", 0}};
+  for (const auto& [name, equilibria] : expected) {
+    const GamePtr game = MakeMatrixGame(MatrixGameSpecByName(name));
+    const StateId s = game->start_state();
+    int found = 0;
+    for (int row = 0; row < game->num_actions(s, 0); ++row) {
+      for (int column = 0; column < game->num_actions(s, 1); ++column) {
+        JointPolicy policy(game->num_states(), 2);
+        policy.set_action(s, 0, row);
+        policy.set_action(s, 1, column);
+        found += FollowsNashPath(*game, policy);
+      }
+    }
+    EXPECT_EQ(found, equilibria) << name;
+  }
 }
 
 TEST(PolicyPaths, GG1ListsEveryVisitedCellFromTheStart) {

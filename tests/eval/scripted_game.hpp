@@ -60,7 +60,9 @@ class ScriptedGame : public MarkovGame {
   RewardBounds reward_bounds(int) const override { return {-10.0, 10.0}; }
   void outcomes(StateId s, std::span<const int> joint, std::vector<Outcome>& out) const override {
     const auto it = outcomes_.find({s, std::vector<int>(joint.begin(), joint.end())});
-    if (it == outcomes_.end()) throw std::logic_error("scripted game: no outcome for state " + state_name(s));
+    if (it == outcomes_.end()) {
+      throw std::logic_error("scripted game: no outcome for state " + state_name(s));
+    }
     out = it->second;
   }
 

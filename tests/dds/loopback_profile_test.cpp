@@ -1,0 +1,87 @@
+// The default profile keeps DDS on loopback (design.md section 3): every UDP
+// socket a loopback participant opens is bound to 127.0.0.1, so nothing can
+// listen for (or join) multicast, and SHM carries the local user data.
+#include <gtest/gtest.h>
+
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <sstream>
+
+#include "common/dds/reader.hpp"
+#include "common/dds/writer.hpp"
+#include "tests/dds/collect.hpp"
+#include "tests/dds/support.hpp"
+
+namespace lamas::dds {
+namespace {
+
+using testing::OwnUdpSockets;
+using testing::UdpSocket;
+
+std::vector<UdpSocket> NotOnLoopback(const std::vector<UdpSocket>& sockets) {
+  std::vector<UdpSocket> off;
+  std::copy_if(sockets.begin(), sockets.end(), std::back_inserter(off),
+               [](const UdpSocket& s) { return s.local_address != "127.0.0.1"; });
+  return off;
+}
+
+std::string Describe(const std::vector<UdpSocket>& sockets) {
+  std::ostringstream out;
+  for (const auto& s : sockets) out << s.local_address << ":" << s.local_port << " ";
+  return out.str();
+}
+
+// The check itself can fail: a socket bound to the wildcard address is seen.
+TEST(LoopbackProfile, TheSocketCheckSeesAWildcardBoundSocket) {
+  const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
+  ASSERT_GE(fd, 0);
+  sockaddr_in any{};
+  any.sin_family = AF_INET;
+  any.sin_addr.s_addr = htonl(INADDR_ANY);
+  ASSERT_EQ(::bind(fd, reinterpret_cast<sockaddr*>(&any), sizeof(any)), 0);
+  const auto off = NotOnLoopback(OwnUdpSockets());
+  ::close(fd);
+  ASSERT_EQ(off.size(), 1u);
+  EXPECT_EQ(off[0].local_address, "0.0.0.0");
+}
+
+TEST(LoopbackProfile, ParticipantsOpenUdpSocketsOnlyOn127001) {
+  ASSERT_TRUE(NotOnLoopback(OwnUdpSockets()).empty()) << "before: " << Describe(OwnUdpSockets());
+  Participant a(testing::ProcessDomain());
+  Participant b(testing::ProcessDomain());
+  Topic<wire::Tick> topic_a(a);
+  Topic<wire::Tick> topic_b(b);
+  Writer<wire::Tick> writer(topic_a);
+  Reader<wire::Tick> reader(topic_b);
+  ASSERT_TRUE(writer.wait_for_readers(1, testing::kDeadline));  // discovery ran over UDP
+  ASSERT_TRUE(writer.write(wire::Tick()));
+  ASSERT_EQ(testing::Collect(reader, [](const auto& g) { return !g.empty(); }).size(), 1u);
+
+  const auto sockets = OwnUdpSockets();
+  EXPECT_FALSE(sockets.empty());
+  EXPECT_TRUE(NotOnLoopback(sockets).empty()) << Describe(sockets);
+}
+
+TEST(LoopbackProfile, LocalUserDataGoesThroughSharedMemory) {
+  Participant a(testing::ProcessDomain());
+  Participant b(testing::ProcessDomain());
+  Topic<wire::Tick> topic_a(a);
+  Topic<wire::Tick> topic_b(b);
+  Writer<wire::Tick> writer(topic_a);
+  Reader<wire::Tick> reader(topic_b);
+  ASSERT_TRUE(writer.wait_for_readers(1, testing::kDeadline));
+  ASSERT_TRUE(writer.write(wire::Tick()));
+  ASSERT_EQ(testing::Collect(reader, [](const auto& g) { return !g.empty(); }).size(), 1u);
+
+  const auto shm = testing::MappedShmFiles();
+  EXPECT_TRUE(std::any_of(shm.begin(), shm.end(), [](const std::string& f) {
+    return f.rfind("/dev/shm/fastrtps_", 0) == 0;
+  })) << "no Fast DDS segment mapped";
+}
+
+}  // namespace
+}  // namespace lamas::dds

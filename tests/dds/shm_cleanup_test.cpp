@@ -1,0 +1,43 @@
+// Destroying the entity wrappers releases everything: the /dev/shm segments,
+// ports and port semaphores this process's participants used are removed.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "common/dds/reader.hpp"
+#include "common/dds/writer.hpp"
+#include "tests/dds/collect.hpp"
+#include "tests/dds/support.hpp"
+#include "tests/dds/wire_samples.hpp"
+
+namespace lamas::dds {
+namespace {
+
+std::set<std::string> StillPresent(const std::set<std::string>& files) {
+  std::set<std::string> present;
+  for (const auto& f : files) {
+    if (std::filesystem::exists(f)) present.insert(f);
+  }
+  return present;
+}
+
+TEST(ShmCleanup, DestroyedParticipantsLeaveNoFastDdsFilesInDevShm) {
+  std::set<std::string> used;
+  {
+    Participant a(testing::ProcessDomain());
+    Participant b(testing::ProcessDomain());
+    Topic<wire::AutomatonShard> topic_a(a);
+    Topic<wire::AutomatonShard> topic_b(b);
+    Writer<wire::AutomatonShard> writer(topic_a);
+    Reader<wire::AutomatonShard> reader(topic_b);
+    ASSERT_TRUE(writer.wait_for_readers(1, testing::kDeadline));
+    for (std::uint32_t s = 0; s < 12; ++s) ASSERT_TRUE(writer.write(testing::MakeShard(s, 1)));
+    ASSERT_EQ(testing::Collect(reader, [](const auto& g) { return g.size() >= 12; }).size(), 12u);
+    used = testing::MappedShmFiles();
+  }
+  ASSERT_FALSE(used.empty()) << "SHM was not used, so this test checks nothing";
+  EXPECT_TRUE(StillPresent(used).empty()) << "left behind: " << *StillPresent(used).begin();
+}
+
+}  // namespace
+}  // namespace lamas::dds

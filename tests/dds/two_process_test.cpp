@@ -1,0 +1,104 @@
+// Two processes on the loopback profile: durable keyed shards cross the
+// process boundary, a stalled walker's heartbeat writer is reported lost, and
+// the peer leaves no /dev/shm files behind after a clean SIGTERM.
+#include <gtest/gtest.h>
+
+#include <signal.h>
+
+#include <filesystem>
+#include <set>
+
+#include "common/dds/reader.hpp"
+#include "common/dds/writer.hpp"
+#include "tests/dds/collect.hpp"
+#include "tests/dds/support.hpp"
+#include "tests/dds/wire_samples.hpp"
+
+namespace lamas::dds {
+namespace {
+
+using namespace std::chrono_literals;
+using testing::ChildProcess;
+
+ChildProcess StartPeer(const std::string& role, const std::string& arg) {
+  return ChildProcess(LAMAS_DDS_TEST_PEER, {role, std::to_string(testing::ProcessDomain()), arg});
+}
+
+// SIGTERMs the peer and returns the /dev/shm files it reported as mapped.
+std::set<std::string> StopPeer(ChildProcess& peer, int* exit_code) {
+  peer.signal(SIGTERM);
+  std::set<std::string> files;
+  for (std::string line = peer.read_line(testing::kDeadline); line != "done" && !line.empty();
+       line = peer.read_line(testing::kDeadline)) {
+    if (line.rfind("shm ", 0) == 0) files.insert(line.substr(4));
+  }
+  *exit_code = peer.wait();
+  return files;
+}
+
+TEST(TwoProcesses, DurableShardsWrittenByAnotherProcessReachALateReaderAndItCleansUp) {
+  constexpr std::uint32_t kShards = 40;
+  auto peer = StartPeer("shard-writer", std::to_string(kShards));
+  ASSERT_EQ(peer.read_line(testing::kDeadline), "ready");
+
+  std::set<std::uint32_t> ids;
+  std::set<std::string> ours;
+  {
+    Participant participant(testing::ProcessDomain());
+    Topic<wire::AutomatonShard> topic(participant);
+    Reader<wire::AutomatonShard> reader(topic);
+    const auto got = testing::Collect(reader, [](const auto& g) { return g.size() >= kShards; });
+    for (const auto& shard : got) {
+      ids.insert(shard.shard());
+      EXPECT_EQ(ShardView(shard).probabilities(shard.first_automaton())[0],
+                testing::ExpectedFirstProbability(shard.shard(), 1));
+    }
+    ours = testing::MappedShmFiles();
+  }
+  EXPECT_EQ(ids.size(), kShards);
+
+  int exit_code = -1;
+  const std::set<std::string> theirs = StopPeer(peer, &exit_code);
+  EXPECT_EQ(exit_code, 0);
+  EXPECT_FALSE(theirs.empty());
+  for (const std::string& file : theirs) {
+    EXPECT_FALSE(std::filesystem::exists(file)) << file << " left behind by the peer";
+  }
+  for (const std::string& file : ours) {
+    EXPECT_FALSE(std::filesystem::exists(file)) << file << " left behind by this process";
+  }
+}
+
+TEST(TwoProcesses, AStalledWalkersHeartbeatWriterIsReportedLost) {
+  Participant participant(testing::ProcessDomain());
+  Topic<wire::WalkerHeartbeat> topic(participant);
+  Reader<wire::WalkerHeartbeat> reader(topic);
+  auto peer = StartPeer("heartbeat", "walker-7");
+  ASSERT_EQ(peer.read_line(testing::kDeadline), "ready");
+
+  WaitSetLoop loop;
+  loop.attach(reader);
+  std::optional<eprosima::fastdds::dds::InstanceHandle_t> walker;  // its writer
+  bool lost = false;
+  const auto deadline = std::chrono::steady_clock::now() + testing::kDeadline;
+  while (!lost && std::chrono::steady_clock::now() < deadline) {
+    if (!loop.wait(50ms).contains(reader)) continue;
+    for (const auto& sample : reader.take_samples()) {
+      if (sample.valid && sample.data.walker().to_string() == "walker-7" && !walker) {
+        walker = sample.publication;
+        peer.signal(SIGSTOP);  // alive but silent: its 1 s liveliness lease runs out
+      }
+      if (walker && !sample.valid && !sample.alive && sample.publication == *walker) lost = true;
+    }
+  }
+  peer.signal(SIGCONT);
+  EXPECT_TRUE(walker.has_value()) << "no heartbeat received";
+  EXPECT_TRUE(lost) << "the stalled walker's writer was never reported lost";
+
+  int exit_code = -1;
+  StopPeer(peer, &exit_code);
+  EXPECT_EQ(exit_code, 0);
+}
+
+}  // namespace
+}  // namespace lamas::dds
