@@ -11,8 +11,7 @@ AbtahiLearner::AbtahiLearner(GamePtr game, const RunConfig& config, std::uint64_
       runner_(std::move(game), config, seed, run),
       rng_(seed, static_cast<std::uint64_t>(run)),
       table_(*game_),
-      average_cost_(game_->num_agents(), 0.0),
-      costs_seen_(game_->num_agents(), 0),
+      costs_(game_->num_agents()),
       paths_(game_->num_agents()) {
   ValidateScheme(scheme_);
   for (int j = 0; j < game_->num_agents(); ++j) {
@@ -23,15 +22,16 @@ AbtahiLearner::AbtahiLearner(GamePtr game, const RunConfig& config, std::uint64_
   }
 }
 
-std::int64_t AbtahiLearner::reinforce(int agent, bool reached_goal, int steps) {
+bool ReinforcePath(ProbabilityTable& table, const AutomatonPath& path, bool reached_goal, int steps,
+                   double goal_reward, PathCost& cost, const LinearScheme& scheme) {
   bool reward = false;
   if (reached_goal) {
-    const double cost = steps / game_->reward_bounds(agent).max;
-    reward = cost < average_cost_[agent];
-    average_cost_[agent] += (cost - average_cost_[agent]) / ++costs_seen_[agent];
+    const double cp = steps / goal_reward;
+    reward = cp < cost.average;
+    cost.average += (cp - cost.average) / ++cost.samples;
   }
-  for (const auto& [id, action] : paths_[agent]) table_.update(id, action, reward ? 0.0 : 1.0, scheme_);
-  return static_cast<std::int64_t>(paths_[agent].size());
+  for (const auto& [id, action] : path) table.update(id, action, reward ? 0.0 : 1.0, scheme);
+  return reward;
 }
 
 EpisodeMetrics AbtahiLearner::run_episode(int /*episode*/) {
@@ -42,13 +42,16 @@ EpisodeMetrics AbtahiLearner::run_episode(int /*episode*/) {
       [&](StateId s, std::uint64_t step, std::span<int> joint) {
         for (int i = 0; i < n; ++i) {
           const AutomatonId id = table_.automaton(s, i);
-          joint[i] = SelectAction(table_.probabilities(id), rng_.uniform(step, Stream::kBaseline, s, i));
+          joint[i] =
+              SelectAction(table_.probabilities(id), rng_.uniform(step, Stream::kBaseline, s, i));
           paths_[i].emplace_back(id, joint[i]);
         }
       },
       [&](const StepView& view) { last_goals = view.outcome->goal_mask; });
   for (int j = 0; j < n; ++j) {
-    metrics.la_updates += reinforce(j, (last_goals >> j) & 1u, metrics.steps);
+    ReinforcePath(table_, paths_[j], (last_goals >> j) & 1u, metrics.steps,
+                  game_->reward_bounds(j).max, costs_[j], scheme_);
+    metrics.la_updates += static_cast<std::int64_t>(paths_[j].size());
   }
   const AutomatonId start = table_.automaton(game_->start_state(), 0);
   metrics.start_entropy = start == kNoAutomaton ? 0.0 : table_.entropy(start);

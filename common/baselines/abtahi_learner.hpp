@@ -39,6 +39,20 @@
 
 namespace lamas {
 
+// One agent's running path cost T(j) and the number of costs in it.
+struct PathCost {
+  double average = 0.0;
+  int samples = 0;
+};
+
+using AutomatonPath = std::vector<std::pair<AutomatonId, int>>;  // (automaton, action) visits
+
+// Fig. 1's end-of-episode step for one agent: rewards (beta 0) or penalises (beta
+// 1) every visit on `path` as described above and updates `cost`; returns whether
+// the path was rewarded.
+bool ReinforcePath(ProbabilityTable& table, const AutomatonPath& path, bool reached_goal, int steps,
+                   double goal_reward, PathCost& cost, const LinearScheme& scheme);
+
 class AbtahiLearner : public Learner {
  public:
   // Throws UsageError for a bad a, b or max_steps, or a non-positive goal reward.
@@ -50,20 +64,16 @@ class AbtahiLearner : public Learner {
 
   const ProbabilityTable& table() const { return table_; }
   // T(j): the running mean of agent j's path costs.
-  double average_cost(int agent) const { return average_cost_[agent]; }
+  double average_cost(int agent) const { return costs_[agent].average; }
 
  private:
-  // Rewards or penalises agent j's path; returns the number of updates.
-  std::int64_t reinforce(int agent, bool reached_goal, int steps);
-
   GamePtr game_;
   LinearScheme scheme_;
   EpisodeRunner runner_;
   CounterRng rng_;
   ProbabilityTable table_;
-  std::vector<double> average_cost_;
-  std::vector<int> costs_seen_;
-  std::vector<std::vector<std::pair<AutomatonId, int>>> paths_;  // per agent
+  std::vector<PathCost> costs_;       // per agent
+  std::vector<AutomatonPath> paths_;  // per agent, this episode
 };
 
 }  // namespace lamas

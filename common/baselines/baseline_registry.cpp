@@ -8,7 +8,8 @@
 namespace lamas {
 
 void RegisterBaselines(AlgorithmRegistry& registry) {
-  registry.add({"nash-q", "Nash-Q (Hu & Wellman 2003), Lemke-Howson stage games", MakeNashQLearner});
+  registry.add(
+      {"nash-q", "Nash-Q (Hu & Wellman 2003), Lemke-Howson stage games", MakeNashQLearner});
   registry.add({"nash-bargaining", "Nash bargaining Q-learning (Qiao et al. 2006)",
                 MakeNashBargainingLearner});
   registry.add({"single-q", "independent single-agent Q-learning", MakeSingleQLearner});

@@ -17,9 +17,10 @@
 // * AllEquilibria: the deduplicated union in a FIXED ORDER, which defines Nash-Q's
 //   "first" and "second" equilibrium: the results of LemkeHowson for initial labels
 //   0, 1, ..., m+n-1 in that order (each new one appended), then the
-//   SupportEnumeration results not found by Lemke-Howson, in its order (row
-//   vertices in lexicographic order of their tight-constraint sets, for each the
-//   column vertices in the same order).
+//   SupportEnumeration results not found by Lemke-Howson, in its order: row
+//   player's vertices by support bitmask ascending (bit k = action k), then by the
+//   bitmask of the column player's actions that are tight best responses; for
+//   each, the column player's vertices in the same order.
 //
 // Payoffs are shifted and scaled per player to [1, 2] first (equilibria are
 // invariant under positive affine maps), which makes the polytopes bounded and the
@@ -32,6 +33,7 @@
 #pragma once
 
 #include <Eigen/Dense>
+#include <cstddef>
 #include <vector>
 
 namespace lamas {
@@ -51,6 +53,11 @@ BimatrixEquilibrium LemkeHowson(const Eigen::MatrixXd& A, const Eigen::MatrixXd&
 std::vector<BimatrixEquilibrium> SupportEnumeration(const Eigen::MatrixXd& A,
                                                     const Eigen::MatrixXd& B);
 std::vector<BimatrixEquilibrium> AllEquilibria(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B);
+// AllEquilibria(A, B)[index], or its last element if there are fewer, computing
+// only as much of the order as it needs (no enumeration once enough Lemke-Howson
+// paths have given distinct equilibria).
+BimatrixEquilibrium EquilibriumAt(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
+                                  std::size_t index);
 
 // The largest payoff gain of a pure deviation by either player from (x, y); <= 0
 // (up to rounding) exactly at an equilibrium.

@@ -13,7 +13,8 @@ EpisodeRunner::EpisodeRunner(GamePtr game, const RunConfig& config, std::uint64_
   if (max_steps_ < 1) throw UsageError("--max-steps must be >= 1");
   if (random_start_) {
     random_starts_ = game_->random_start_states();
-    if (random_starts_.empty()) throw UsageError("game " + game_->name() + " has no random start states");
+    if (random_starts_.empty())
+      throw UsageError("game " + game_->name() + " has no random start states");
   }
 }
 

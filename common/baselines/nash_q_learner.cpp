@@ -26,10 +26,9 @@ NashSelection ParseNashSelection(const std::string& name) {
 
 BimatrixEquilibrium SelectEquilibrium(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
                                       NashSelection rule, int self) {
-  // AllEquilibria starts with LemkeHowson(A, B, 0), so "first" needs one path only.
-  if (rule == NashSelection::kFirst) return LemkeHowson(A, B, 0);
+  if (rule == NashSelection::kFirst) return EquilibriumAt(A, B, 0);
+  if (rule == NashSelection::kSecond) return EquilibriumAt(A, B, 1);
   const std::vector<BimatrixEquilibrium> all = AllEquilibria(A, B);
-  if (rule == NashSelection::kSecond) return all.size() > 1 ? all[1] : all[0];
   // Own payoff first; an equal own payoff (within kValueTie) goes to the higher
   // payoff of the other agent, then to the earliest.
   const auto key = [self](const BimatrixEquilibrium& e) {
@@ -39,9 +38,8 @@ BimatrixEquilibrium SelectEquilibrium(const Eigen::MatrixXd& A, const Eigen::Mat
   for (std::size_t k = 1; k < all.size(); ++k) {
     const auto [own, other] = key(all[k]);
     const auto [best_own, best_other] = key(all[best]);
-    if (own > best_own + kValueTie || (own >= best_own - kValueTie && other > best_other + kValueTie)) {
-      best = k;
-    }
+    const bool tie = own >= best_own - kValueTie;
+    if (own > best_own + kValueTie || (tie && other > best_other + kValueTie)) best = k;
   }
   return all[best];
 }
@@ -71,7 +69,8 @@ Eigen::MatrixXd NashQAgent::stage_matrix(int layer, StateId s) const {
 
 const BimatrixEquilibrium& NashQAgent::equilibrium(StateId s) const {
   LAMAS_CHECK(!game_->is_terminal(s), "no stage game in a terminal state");
-  if (!cache_[s]) cache_[s] = SelectEquilibrium(stage_matrix(0, s), stage_matrix(1, s), rule_, agent_);
+  if (!cache_[s])
+    cache_[s] = SelectEquilibrium(stage_matrix(0, s), stage_matrix(1, s), rule_, agent_);
   return *cache_[s];
 }
 
@@ -110,8 +109,8 @@ double NashQAgent::policy_entropy(StateId s) const {
   return EntropyBits({p.data(), static_cast<std::size_t>(p.size())});
 }
 
-std::unique_ptr<Learner> MakeNashQLearner(GamePtr game, const RunConfig& config,
-                                          std::uint64_t seed, int run) {
+std::unique_ptr<Learner> MakeNashQLearner(GamePtr game, const RunConfig& config, std::uint64_t seed,
+                                          int run) {
   const NashSelection rule = ParseNashSelection(config.nash_selection);
   std::vector<std::unique_ptr<AgentRule>> agents;
   for (int i = 0; i < game->num_agents(); ++i) {

@@ -9,7 +9,9 @@
 // Selection (config.nash_selection): "first" and "second" in the fixed order of
 // AllEquilibria (bimatrix_nash.hpp; "second" is the first when there is only one),
 // "best-expected" the equilibrium with the highest expected payoff to the agent
-// itself (ties: the earliest). alpha and exploration as in q_common.hpp; the
+// itself (ties within 1e-9: the higher payoff to the other agent, then the
+// earliest; without this, indifferent models in GG1 drift to equilibria that
+// leave the other agent 0). alpha and exploration as in q_common.hpp; the
 // exploiting action is the greedy one. Greedy action: the agent's action of the
 // selected equilibrium at s (argmax of its mixed strategy, ties within 1e-12 to
 // the lowest index).
@@ -72,7 +74,7 @@ class NashQAgent : public AgentRule {
 };
 
 // Both agents Nash-Q with config.nash_selection.
-std::unique_ptr<Learner> MakeNashQLearner(GamePtr game, const RunConfig& config,
-                                          std::uint64_t seed, int run);
+std::unique_ptr<Learner> MakeNashQLearner(GamePtr game, const RunConfig& config, std::uint64_t seed,
+                                          int run);
 
 }  // namespace lamas

@@ -21,8 +21,9 @@ std::unique_ptr<AgentRule> MakeAgentRule(const std::string& name, const MarkovGa
     return std::make_unique<NashBargainingAgent>(game, config, seed, run, agent);
   }
   if (name == "single-q") return std::make_unique<SingleQAgent>(game, config, seed, run, agent);
-  throw UsageError("unknown per-agent algorithm '" + name +
-                   "' (nash-q, nash-q-first, nash-q-second, nash-q-best, nash-bargaining, single-q)");
+  throw UsageError(
+      "unknown per-agent algorithm '" + name +
+      "' (nash-q, nash-q-first, nash-q-second, nash-q-best, nash-bargaining, single-q)");
 }
 
 std::unique_ptr<Learner> MakePairedLearner(GamePtr game, const RunConfig& config,

@@ -4,8 +4,8 @@
 
 namespace lamas {
 
-PerAgentLearner::PerAgentLearner(GamePtr game, const RunConfig& config, std::uint64_t seed,
-                                 int run, std::vector<std::unique_ptr<AgentRule>> agents)
+PerAgentLearner::PerAgentLearner(GamePtr game, const RunConfig& config, std::uint64_t seed, int run,
+                                 std::vector<std::unique_ptr<AgentRule>> agents)
     : game_(game), runner_(std::move(game), config, seed, run), agents_(std::move(agents)) {
   LAMAS_CHECK(static_cast<int>(agents_.size()) == game_->num_agents(), "one rule per agent");
 }
@@ -30,7 +30,8 @@ EpisodeMetrics PerAgentLearner::run_episode(int /*episode*/) {
 JointPolicy PerAgentLearner::greedy_policy() const {
   JointPolicy policy(game_->num_states(), game_->num_agents());
   for (StateId s : NonTerminalStates(*game_)) {
-    for (int i = 0; i < game_->num_agents(); ++i) policy.set_action(s, i, agents_[i]->greedy_action(s));
+    for (int i = 0; i < game_->num_agents(); ++i)
+      policy.set_action(s, i, agents_[i]->greedy_action(s));
   }
   return policy;
 }

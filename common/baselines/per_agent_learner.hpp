@@ -30,6 +30,8 @@
 
 namespace lamas {
 
+// One agent's learning rule. Rules keep a reference to the game they were built
+// for; the game must outlive them (PerAgentLearner holds it).
 class AgentRule {
  public:
   virtual ~AgentRule() = default;

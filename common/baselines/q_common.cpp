@@ -47,8 +47,7 @@ int ActionInJoint(const MarkovGame& game, StateId s, int index, int agent) {
   return index % game.num_actions(s, agent);
 }
 
-QTable::QTable(const MarkovGame& game, bool joint, int layers, int owner)
-    : values_(layers) {
+QTable::QTable(const MarkovGame& game, bool joint, int layers, int owner) : values_(layers) {
   LAMAS_CHECK(layers >= 1 && owner >= 0 && owner < game.num_agents(), "Q table shape");
   offsets_.reserve(game.num_states() + 1);
   offsets_.push_back(0);

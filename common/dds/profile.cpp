@@ -10,6 +10,7 @@
 
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
+#include <fastdds/rtps/attributes/PropertyPolicy.h>
 
 #include "common/dds/dds_error.hpp"
 
@@ -97,6 +98,15 @@ void LoadProfile(const ProfileSelection& selection) {
       ReturnCode::RETCODE_OK) {
     throw DdsError("DDS profile file '" + selection.file + "' has no participant profile '" +
                    selection.name + "'");
+  }
+  const std::string* required = eprosima::fastrtps::rtps::PropertyPolicyHelper::find_property(
+      qos.properties(), std::string(kRequireEnvProperty));
+  if (required != nullptr && !required->empty()) {
+    const char* value = std::getenv(required->c_str());
+    if (value == nullptr || *value == '\0') {
+      throw DdsError("DDS profile '" + selection.name + "' in " + selection.file + " needs " +
+                     *required + " (e.g. " + *required + "=127.0.0.1:11811)");
+    }
   }
 }
 

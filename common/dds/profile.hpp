@@ -13,6 +13,9 @@
 //   3. loopback.xml next to the executable: <exe dir>/../share/lamas/profiles/,
 //      then <exe dir>/profiles/ (how deploy/ installs it);
 //   4. loopback.xml in the source tree's deploy/profiles/ (builds run in place).
+// A profile may list an environment variable it cannot work without in the
+// participant property "lamas.require_env" (discovery-server.xml needs
+// ROS_DISCOVERY_SERVER); LoadProfile refuses to go on without it.
 // A spec is "FILE" or "NAME@FILE" (the syntax of `fastdds discovery -x`).
 // One process loads one profile file: Fast DDS keeps profiles in a process-wide
 // registry, and two files defining "lamas_participant" would collide.
@@ -28,6 +31,7 @@ namespace lamas::dds {
 inline constexpr std::string_view kProfileName = "lamas_participant";
 inline constexpr std::string_view kProfileEnvVar = "LAMAS_DDS_PROFILE";
 inline constexpr std::string_view kDefaultProfileFile = "loopback.xml";
+inline constexpr std::string_view kRequireEnvProperty = "lamas.require_env";
 
 struct ProfileSelection {
   std::string file;  // an XML profiles file; absolute after ResolveProfile
@@ -42,7 +46,8 @@ ProfileSelection ParseProfileSpec(std::string_view spec);
 ProfileSelection ResolveProfile(std::string_view spec = {});
 
 // Loads `selection.file` into the process-wide Fast DDS profile registry (once
-// per process) and checks that it defines `selection.name`. Throws DdsError.
+// per process), checks that it defines `selection.name` and that the
+// variable named by its lamas.require_env property is set. Throws DdsError.
 void LoadProfile(const ProfileSelection& selection);
 
 }  // namespace lamas::dds

@@ -23,7 +23,11 @@ constexpr std::array<TopicPolicy, static_cast<std::size_t>(TopicKind::kBench) + 
     /*kAction=*/{.keyed = true, .depth = 16, .max_instances = 64, .max_samples_per_instance = 16},
     /*kTransition=*/kStream,
     /*kReinforcement=*/
-    {.keyed = true, .keep_all = true, .max_instances = 1024, .max_samples_per_instance = 64},
+    {.keyed = true,
+     .keep_all = true,
+     .max_instances = 1024,
+     .max_samples_per_instance = 64,
+     .writer_max_instances = 1},
     /*kShard=*/{.keyed = true, .durable = true, .max_instances = 8192},
     /*kStoreStats=*/kState,
     /*kWalkerHeartbeat=*/
@@ -37,6 +41,15 @@ constexpr std::array<TopicPolicy, static_cast<std::size_t>(TopicKind::kBench) + 
 // The policies both endpoint kinds share; the field names match on
 // DataWriterQos and DataReaderQos.
 template <class Qos>
+void ApplyLimits(int instances, int per_instance, Qos& qos) {
+  auto& limits = qos.resource_limits();
+  limits.max_instances = instances;
+  limits.max_samples_per_instance = per_instance;
+  limits.max_samples = instances * per_instance;
+  limits.allocated_samples = std::min(limits.max_samples, 100);
+}
+
+template <class Qos>
 void ApplyCommon(const TopicPolicy& p, Qos& qos) {
   LAMAS_CHECK(p.max_instances >= 1 && p.max_samples_per_instance >= 1, "positive limits");
   LAMAS_CHECK(p.keyed || p.max_instances == 1, "an unkeyed topic has one instance");
@@ -45,11 +58,7 @@ void ApplyCommon(const TopicPolicy& p, Qos& qos) {
   qos.durability().kind = p.durable ? fdds::TRANSIENT_LOCAL_DURABILITY_QOS : fdds::VOLATILE_DURABILITY_QOS;
   qos.history().kind = p.keep_all ? fdds::KEEP_ALL_HISTORY_QOS : fdds::KEEP_LAST_HISTORY_QOS;
   qos.history().depth = p.keep_all ? p.max_samples_per_instance : p.depth;
-  auto& limits = qos.resource_limits();
-  limits.max_instances = p.max_instances;
-  limits.max_samples_per_instance = p.max_samples_per_instance;
-  limits.max_samples = p.max_instances * p.max_samples_per_instance;
-  limits.allocated_samples = std::min(limits.max_samples, 100);
+  ApplyLimits(p.max_instances, p.max_samples_per_instance, qos);
   if (p.liveliness_lease.count() > 0) {
     qos.liveliness().kind = fdds::AUTOMATIC_LIVELINESS_QOS;
     qos.liveliness().lease_duration = ToDuration(p.liveliness_lease);
@@ -75,6 +84,12 @@ const TopicPolicy& PolicyFor(TopicKind kind) {
 fdds::DataWriterQos WriterQos(const TopicPolicy& policy) {
   fdds::DataWriterQos qos;
   ApplyCommon(policy, qos);
+  if (policy.writer_max_instances > 0) {
+    // A full writer history piggybacks a heartbeat on every write, so the
+    // reader acks at once; a per-instance limit alone would wait for the
+    // periodic heartbeat (at most depth samples per period).
+    ApplyLimits(policy.writer_max_instances, policy.max_samples_per_instance, qos);
+  }
   qos.reliability().max_blocking_time = ToDuration(kMaxBlocking);
   qos.reliable_writer_qos().times.heartbeatPeriod = ToDuration(kHeartbeatPeriod);
   return qos;
@@ -83,6 +98,9 @@ fdds::DataWriterQos WriterQos(const TopicPolicy& policy) {
 fdds::DataReaderQos ReaderQos(const TopicPolicy& policy) {
   fdds::DataReaderQos qos;
   ApplyCommon(policy, qos);
+  // Answer a heartbeat at once (default 5 ms): a writer blocked on a full
+  // keep-all history waits for exactly this acknowledgement.
+  qos.reliable_reader_qos().times.heartbeatResponseDelay = ToDuration(kHeartbeatResponseDelay);
   return qos;
 }
 

@@ -7,7 +7,7 @@
 //   | GameSpec          | reliable    | transient-local | keep-last 1    | 1 x 1                    |
 //   | Tick, Transition  | reliable    | volatile        | keep-last 64   | 1 x 64                   |
 //   | Action            | reliable    | volatile        | keep-last 16   | 64 x 16                  |
-//   | Reinforcement     | reliable    | volatile        | keep-all       | 1024 x 64                |
+//   | Reinforcement     | reliable    | volatile        | keep-all       | 1024 x 64 (writer 1 x 64)|
 //   | AutomatonShard    | reliable    | transient-local | keep-last 1    | 8192 x 1                 |
 //   | StoreStats        | reliable    | transient-local | keep-last 1    | 1 x 1                    |
 //   | WalkerHeartbeat   | best-effort | volatile        | keep-last 1    | 1024 x 1, liveliness 1 s |
@@ -19,9 +19,14 @@
 // keyed topic, so every kind sets finite, consistent limits (max_samples =
 // instances x per-instance). Data-sharing is off everywhere (crash in 2.9.1).
 // Keep-all on reinforcements turns a slow store into back-pressure (write()
-// blocks up to kMaxBlocking) instead of silent loss; state topics are keep-last
-// 1 because only the newest value matters. Reliable writers heartbeat every
-// 100 ms, so a lost fragment is repaired quickly on a 2-core box.
+// blocks up to kMaxBlocking) instead of silent loss; a reinforcement writer
+// publishes ONE source (its history holds one instance: when it is full each
+// write carries a heartbeat and the store acks at once; measured with
+// lamas-dds-bench, 1-reinforcement batches went from ~640/s to ~20k/s). State
+// topics are keep-last 1 because only the newest value matters. Reliable
+// writers heartbeat every 20 ms while samples are unacknowledged (nothing when
+// idle) and readers answer at once, so repairs and keep-all back-pressure
+// resolve in milliseconds, not Fast DDS's default 3 s / 5 ms.
 //
 //   auto* writer = publisher->create_datawriter(topic, WriterQos(TopicKind::kShard));
 #pragma once
@@ -44,9 +49,12 @@ struct TopicPolicy {
   int max_instances = 1;
   int max_samples_per_instance = 1;
   std::chrono::milliseconds liveliness_lease{0};  // 0 = infinite
+  // Writers that publish fewer instances than readers hold (0 = max_instances).
+  int writer_max_instances = 0;
 };
 
-inline constexpr std::chrono::milliseconds kHeartbeatPeriod{100};
+inline constexpr std::chrono::milliseconds kHeartbeatPeriod{20};
+inline constexpr std::chrono::milliseconds kHeartbeatResponseDelay{0};
 inline constexpr std::chrono::milliseconds kMaxBlocking{500};
 
 const TopicPolicy& PolicyFor(TopicKind kind);

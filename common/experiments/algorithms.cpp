@@ -1,6 +1,7 @@
 #include "common/experiments/algorithms.hpp"
 
 #include "common/algorithms/la_algorithms.hpp"
+#include "common/baselines/baseline_registry.hpp"
 #include "common/core/error.hpp"
 
 namespace lamas {
@@ -9,6 +10,7 @@ const AlgorithmRegistry& AllAlgorithms() {
   static const AlgorithmRegistry registry = [] {
     AlgorithmRegistry r;
     RegisterLaAlgorithms(r);
+    RegisterBaselines(r);
     return r;
   }();
   return registry;

@@ -5,8 +5,8 @@
 // 2. Agents whose targets coincide collide unless that cell is the goal of one of
 //    them; colliding agents bounce back to their cells and get collision_reward.
 // 3. A bounced agent blocks its cell: an agent whose target is that cell collides
-//    with it (both get collision_reward, the mover bounces), unless the cell is the
-//    mover's goal. Step 3 repeats until nothing changes (at most n rounds).
+//    with it (both get collision_reward, the mover bounces), unless the cell is a
+//    goal of one of the agents on it. Step 3 repeats until nothing changes.
 // Swaps and rotations are allowed. With two agents step 3 never fires, because
 // two agents only bounce when they target the same cell. Agents therefore share a
 // cell only on a goal of one of them, so such a state is always terminal.
@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <unordered_map>
 
 #include "common/core/error.hpp"
@@ -41,8 +42,9 @@ bool SameOutcome(const Outcome& a, const Outcome& b) {
 }
 
 // The merged, ordered outcomes of a joint action with barrier moves, on the stack.
+template <std::size_t kCapacity>
 struct OutcomeSet {
-  std::array<Outcome, std::size_t{1} << kMaxGridAgents> item;
+  std::array<Outcome, kCapacity> item;
   int size = 0;
 
   void add(const Outcome& o) {
@@ -57,6 +59,18 @@ struct OutcomeSet {
     ++size;
   }
 };
+
+// Calls f with an empty OutcomeSet big enough for 2^(barrier movers) outcomes; the
+// common case of one or two barrier movers avoids clearing sixteen slots.
+template <typename F>
+decltype(auto) WithOutcomeSet(unsigned random, F&& f) {
+  if (std::popcount(random) <= 2) {
+    OutcomeSet<4> set;
+    return f(set);
+  }
+  OutcomeSet<std::size_t{1} << kMaxGridAgents> set;
+  return f(set);
+}
 
 }  // namespace
 
@@ -77,6 +91,12 @@ struct GridGame::Index {
     double success = 1.0;
     Move move = Move::kLeft;
   };
+  // Each agent's intended cell and its chance of arriving; `random` marks barrier moves.
+  struct Intent {
+    Cells to{};
+    std::array<double, kMaxGridAgents> success{};
+    unsigned random = 0;
+  };
 
   explicit Index(const GridSpec& spec);
 
@@ -92,18 +112,12 @@ struct GridGame::Index {
     const auto it = sparse.find(key);
     return it == sparse.end() ? kNoState : it->second;
   }
-  // Each agent's intended cell and its chance of arriving; `random` marks barrier moves.
-  struct Intent {
-    Cells to{};
-    std::array<double, kMaxGridAgents> success{};
-    unsigned random = 0;
-  };
-
   bool admissible(const Cells& c) const;
   Intent intent(StateId s, std::span<const int> joint) const;
   unsigned resolve(const std::uint16_t* from, Cells& to) const;
   Outcome finish(const std::uint16_t* from, Cells& to, double probability) const;
-  void expand(StateId s, const Intent& intent, OutcomeSet& set) const;
+  template <typename Set>
+  void expand(StateId s, const Intent& intent, Set& set) const;
 
   int n = 0;
   int num_cells = 0;
@@ -204,15 +218,19 @@ unsigned GridGame::Index::resolve(const std::uint16_t* from, Cells& to) const {
       for (int j = 0; j < n; ++j) {
         if (j == i || to[j] != to[i]) continue;
         shared = true;
-        goal_here = goal_here || (to[i] == goal[j] && (to[i]==goal[i] || true) && j < 0);
+        goal_here = goal_here || to[i] == goal[j];
       }
       if (shared && !goal_here) clash |= 1u << i;
     }
-    if (clash == 0) return involved;
     involved |= clash;
+    bool bounced = false;  // each round bounces a mover, so this ends within n rounds
     for (int i = 0; i < n; ++i) {
-      if (clash >> i & 1u) to[i] = from[i];
+      if ((clash >> i & 1u) && to[i] != from[i]) {
+        to[i] = from[i];
+        bounced = true;
+      }
     }
+    if (!bounced) return involved;
   }
 }
 
@@ -232,7 +250,8 @@ Outcome GridGame::Index::finish(const std::uint16_t* from, Cells& to, double pro
 }
 
 // Every combination of barrier successes (bit set) and failures (the agent stays).
-void GridGame::Index::expand(StateId s, const Intent& intent, OutcomeSet& set) const {
+template <typename Set>
+void GridGame::Index::expand(StateId s, const Intent& intent, Set& set) const {
   const std::uint16_t* from = at(s);
   for (unsigned success = intent.random;; success = (success - 1) & intent.random) {
     Cells to = intent.to;
@@ -349,23 +368,25 @@ void GridGame::outcomes(StateId s, std::span<const int> joint, std::vector<Outco
     out.assign(1, index_->finish(index_->at(s), intent.to, 1.0));
     return;
   }
-  OutcomeSet set;
-  index_->expand(s, intent, set);
-  out.assign(set.item.begin(), set.item.begin() + set.size);
+  WithOutcomeSet(intent.random, [&](auto& set) {
+    index_->expand(s, intent, set);
+    out.assign(set.item.begin(), set.item.begin() + set.size);
+  });
 }
 
 // Deterministic joint actions (all of GG1) skip the outcome list entirely.
 Outcome GridGame::sample(StateId s, std::span<const int> joint, double u) const {
   Index::Intent intent = index_->intent(s, joint);
   if (intent.random == 0) return index_->finish(index_->at(s), intent.to, 1.0);
-  OutcomeSet set;
-  index_->expand(s, intent, set);
-  double cumulative = 0.0;
-  for (int k = 0; k < set.size; ++k) {
-    cumulative += set.item[k].probability;
-    if (u < cumulative) return set.item[k];
-  }
-  return set.item[set.size - 1];
+  return WithOutcomeSet(intent.random, [&](auto& set) {
+    index_->expand(s, intent, set);
+    double cumulative = 0.0;
+    for (int k = 0; k < set.size; ++k) {
+      cumulative += set.item[k].probability;
+      if (u < cumulative) return set.item[k];
+    }
+    return set.item[set.size - 1];
+  });
 }
 
 }  // namespace lamas

@@ -4,6 +4,7 @@
 
 #include "common/core/error.hpp"
 #include "services/lamas/commands.hpp"
+#include "services/lamas/reproduce_command.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"lamas: learning automata for Markov games, sped up by stigmergy and entropy"};
@@ -11,6 +12,7 @@ int main(int argc, char** argv) {
   lamas::AddTrainCommand(app);
   lamas::AddEvaluateCommand(app);
   lamas::AddGamesCommands(app);
+  lamas::AddReproduceCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <vector>
 
 #include "common/core/counter_rng.hpp"
@@ -26,7 +27,8 @@ Eigen::VectorXd Vec(std::vector<double> values) {
 bool Contains(const std::vector<BimatrixEquilibrium>& set, const Eigen::VectorXd& x,
               const Eigen::VectorXd& y) {
   for (const BimatrixEquilibrium& e : set) {
-    if ((e.x - x).cwiseAbs().maxCoeff() < 1e-9 && (e.y - y).cwiseAbs().maxCoeff() < 1e-9) return true;
+    if ((e.x - x).cwiseAbs().maxCoeff() < 1e-9 && (e.y - y).cwiseAbs().maxCoeff() < 1e-9)
+      return true;
   }
   return false;
 }
@@ -169,7 +171,8 @@ Eigen::MatrixXd RandomMatrix(const CounterRng& rng, int rows, int cols, int game
 // Cross-check on 3x3 and 4x4 games, continuous payoffs (nondegenerate with
 // probability 1, so the equilibrium count is odd) and payoffs in {0, 1, 2}
 // (degenerate ties): every Lemke-Howson result is one of the enumerated extreme
-// equilibria and no returned profile admits a gainful pure deviation.
+// equilibria, no returned profile admits a gainful pure deviation, and the lazy
+// EquilibriumAt agrees with the full AllEquilibria order.
 TEST(BimatrixNash, LemkeHowsonResultsAppearInTheEnumerationOfRandomGames) {
   const CounterRng rng(2024, 0);
   int game = 0;
@@ -189,7 +192,14 @@ TEST(BimatrixNash, LemkeHowsonResultsAppearInTheEnumerationOfRandomGames) {
           EXPECT_LE(MaxDeviationGain(A, B, e.x, e.y), kGainTolerance);
           EXPECT_TRUE(Contains(enumerated, e.x, e.y)) << "game " << game << " label " << label;
         }
-        EXPECT_EQ(AllEquilibria(A, B).size(), enumerated.size()) << "game " << game;
+        const auto all = AllEquilibria(A, B);
+        EXPECT_EQ(all.size(), enumerated.size()) << "game " << game;
+        for (std::size_t index = 0; index < 3; ++index) {
+          const BimatrixEquilibrium e = EquilibriumAt(A, B, index);
+          const BimatrixEquilibrium& want = all[std::min(index, all.size() - 1)];
+          EXPECT_TRUE((e.x - want.x).isZero(1e-12) && (e.y - want.y).isZero(1e-12))
+              << "game " << game << " index " << index;
+        }
       }
     }
   }

@@ -1,14 +1,20 @@
-// The other process of the two-process DDS tests (two_process_test.cpp).
+// The other process of the multi-process DDS tests (two_process_test.cpp,
+// discovery_server_test.cpp). The participant uses the default profile
+// resolution (LAMAS_DDS_PROFILE or loopback.xml).
 //   dds_test_peer shard-writer DOMAIN SHARDS   publish SHARDS durable shards, serve until SIGTERM
+//   dds_test_peer shard-reader DOMAIN SHARDS   print "got SHARDS" once it has them all
 //   dds_test_peer heartbeat DOMAIN WALKER      heartbeat every 100 ms until SIGTERM
-// It prints "ready" once it has written, then on SIGTERM "shm <file>" for each
-// /dev/shm file it had mapped, destroys its entities, and prints "done".
+//   dds_test_peer check-profile - SPEC         load profile SPEC only; print "ok"
+// Writers print "ready" once they have written; on SIGTERM every role prints
+// "shm <file>" for each /dev/shm file it had mapped, destroys its entities and
+// prints "done". Errors print "error: <message>" and exit 1.
 #include <cstdlib>
 #include <functional>
 #include <iostream>
 #include <set>
 #include <string>
 
+#include "common/dds/profile.hpp"
 #include "common/dds/reader.hpp"
 #include "common/dds/signal_stop.hpp"
 #include "common/dds/waitset_loop.hpp"
@@ -25,7 +31,14 @@ void Serve(dds::WaitSetLoop& loop, const std::function<void()>& every_100ms) {
   while (!loop.wait(100ms).stopped) every_100ms();
 }
 
-int Run(const std::string& role, int domain, const std::string& arg, dds::WaitSetLoop& loop) {
+int Run(const std::string& role, const std::string& domain_arg, const std::string& arg,
+        dds::WaitSetLoop& loop) {
+  if (role == "check-profile") {
+    dds::LoadProfile(dds::ResolveProfile(arg));
+    std::cout << "ok" << std::endl;
+    return 0;
+  }
+  const int domain = std::stoi(domain_arg);
   std::set<std::string> mapped;
   {
     dds::Participant participant(domain);
@@ -35,6 +48,18 @@ int Run(const std::string& role, int domain, const std::string& arg, dds::WaitSe
       const int shards = std::stoi(arg);
       for (int s = 0; s < shards; ++s) writer.write(dds::testing::MakeShard(s, /*version=*/1));
       std::cout << "ready" << std::endl;
+      Serve(loop, [] {});
+      mapped = dds::testing::MappedShmFiles();
+    } else if (role == "shard-reader") {
+      dds::Topic<wire::AutomatonShard> topic(participant);
+      dds::Reader<wire::AutomatonShard> reader(topic);
+      const std::size_t wanted = std::stoul(arg);
+      loop.attach(reader);
+      std::set<std::uint32_t> ids;
+      while (ids.size() < wanted && !loop.wait(100ms).stopped) {
+        for (const auto& shard : reader.take()) ids.insert(shard.shard());
+      }
+      std::cout << "got " << ids.size() << std::endl;
       Serve(loop, [] {});
       mapped = dds::testing::MappedShmFiles();
     } else if (role == "heartbeat") {
@@ -64,15 +89,15 @@ int Run(const std::string& role, int domain, const std::string& arg, dds::WaitSe
 
 int main(int argc, char** argv) {
   if (argc != 4) {
-    std::cerr << "usage: dds_test_peer shard-writer|heartbeat DOMAIN ARG\n";
+    std::cerr << "usage: dds_test_peer shard-writer|shard-reader|heartbeat|check-profile DOMAIN ARG\n";
     return 2;
   }
   lamas::dds::WaitSetLoop loop;
   lamas::dds::SignalStop signals([&] { loop.stop(); });
   try {
-    return lamas::Run(argv[1], std::atoi(argv[2]), argv[3], loop);
+    return lamas::Run(argv[1], argv[2], argv[3], loop);
   } catch (const std::exception& error) {
-    std::cerr << "dds_test_peer: " << error.what() << "\n";
+    std::cout << "error: " << error.what() << std::endl;
     return 1;
   }
 }

@@ -83,5 +83,19 @@ TEST(LoopbackProfile, LocalUserDataGoesThroughSharedMemory) {
   })) << "no Fast DDS segment mapped";
 }
 
+// Fast DDS's default maxInitialPeersRange of 4 means participants 4 and 5 of
+// a domain on one host never contact each other; the profile raises it to 32.
+TEST(LoopbackProfile, TheFifthAndSixthParticipantOnAHostFindEachOther) {
+  std::vector<Participant> participants;
+  for (int i = 0; i < 6; ++i) participants.emplace_back(testing::ProcessDomain());
+  Topic<wire::Tick> topic_4(participants[4]);
+  Topic<wire::Tick> topic_5(participants[5]);
+  Writer<wire::Tick> writer(topic_4);
+  Reader<wire::Tick> reader(topic_5);
+  ASSERT_TRUE(writer.wait_for_readers(1, testing::kDeadline));
+  ASSERT_TRUE(writer.write(wire::Tick()));
+  EXPECT_EQ(testing::Collect(reader, [](const auto& g) { return !g.empty(); }).size(), 1u);
+}
+
 }  // namespace
 }  // namespace lamas::dds

@@ -1,8 +1,6 @@
 // Destroying the entity wrappers releases everything: the /dev/shm segments,
-// ports and port semaphores this process's participants used are removed.
+// ports, lock files and port semaphores this process's participants used are removed.
 #include <gtest/gtest.h>
-
-#include <filesystem>
 
 #include "common/dds/reader.hpp"
 #include "common/dds/writer.hpp"
@@ -12,14 +10,6 @@
 
 namespace lamas::dds {
 namespace {
-
-std::set<std::string> StillPresent(const std::set<std::string>& files) {
-  std::set<std::string> present;
-  for (const auto& f : files) {
-    if (std::filesystem::exists(f)) present.insert(f);
-  }
-  return present;
-}
 
 TEST(ShmCleanup, DestroyedParticipantsLeaveNoFastDdsFilesInDevShm) {
   std::set<std::string> used;
@@ -33,10 +23,11 @@ TEST(ShmCleanup, DestroyedParticipantsLeaveNoFastDdsFilesInDevShm) {
     ASSERT_TRUE(writer.wait_for_readers(1, testing::kDeadline));
     for (std::uint32_t s = 0; s < 12; ++s) ASSERT_TRUE(writer.write(testing::MakeShard(s, 1)));
     ASSERT_EQ(testing::Collect(reader, [](const auto& g) { return g.size() >= 12; }).size(), 12u);
-    used = testing::MappedShmFiles();
+    used = testing::WithCompanionFiles(testing::MappedShmFiles());
+    ASSERT_FALSE(testing::ExistingFiles(used).empty()) << "SHM unused: this test checks nothing";
   }
-  ASSERT_FALSE(used.empty()) << "SHM was not used, so this test checks nothing";
-  EXPECT_TRUE(StillPresent(used).empty()) << "left behind: " << *StillPresent(used).begin();
+  const auto left = testing::ExistingFiles(used);
+  EXPECT_TRUE(left.empty()) << "left behind: " << *left.begin();
 }
 
 }  // namespace

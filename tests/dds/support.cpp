@@ -1,10 +1,12 @@
 #include "tests/dds/support.hpp"
 
 #include <arpa/inet.h>
+#include <netinet/in.h>
 #include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
 #include <spawn.h>
+#include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -39,7 +41,44 @@ std::set<unsigned long> OwnSocketInodes() {
   return inodes;
 }
 
+// environ with `changes` applied ("NAME=value" sets, "NAME" removes).
+std::vector<std::string> ChangedEnvironment(const std::vector<std::string>& changes) {
+  std::vector<std::string> env;
+  const auto name_of = [](const std::string& entry) { return entry.substr(0, entry.find('=')); };
+  for (char** e = environ; *e != nullptr; ++e) {
+    const std::string entry(*e);
+    bool replaced = false;
+    for (const std::string& change : changes) replaced = replaced || name_of(change) == name_of(entry);
+    if (!replaced) env.push_back(entry);
+  }
+  for (const std::string& change : changes) {
+    if (change.find('=') != std::string::npos) env.push_back(change);
+  }
+  return env;
+}
+
+std::vector<char*> Pointers(const std::vector<std::string>& strings) {
+  std::vector<char*> pointers;
+  for (const std::string& s : strings) pointers.push_back(const_cast<char*>(s.c_str()));
+  pointers.push_back(nullptr);
+  return pointers;
+}
+
 }  // namespace
+
+int FreeUdpPort() {
+  const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
+  Require(fd >= 0, "socket");
+  sockaddr_in address{};
+  address.sin_family = AF_INET;
+  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  socklen_t length = sizeof(address);
+  const bool ok = ::bind(fd, reinterpret_cast<sockaddr*>(&address), sizeof(address)) == 0 &&
+                  ::getsockname(fd, reinterpret_cast<sockaddr*>(&address), &length) == 0;
+  ::close(fd);
+  Require(ok, "bind to a free UDP port");
+  return ntohs(address.sin_port);
+}
 
 int ProcessDomain() {
   if (const char* env = std::getenv("LAMAS_TEST_DOMAIN"); env != nullptr && *env != '\0') {
@@ -48,7 +87,8 @@ int ProcessDomain() {
   return 10 + static_cast<int>(::getpid() % 200);
 }
 
-ChildProcess::ChildProcess(const std::string& path, const std::vector<std::string>& args) {
+ChildProcess::ChildProcess(const std::string& path, const std::vector<std::string>& args,
+                           const std::vector<std::string>& env) {
   int fds[2];
   Require(::pipe2(fds, O_CLOEXEC) == 0, "pipe2");
   posix_spawn_file_actions_t actions;
@@ -60,11 +100,12 @@ ChildProcess::ChildProcess(const std::string& path, const std::vector<std::strin
   sigemptyset(&none);
   posix_spawnattr_setsigmask(&attr, &none);  // the child must see SIGTERM
   posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSIGMASK);
-  std::vector<char*> argv;
-  argv.push_back(const_cast<char*>(path.c_str()));
-  for (const std::string& arg : args) argv.push_back(const_cast<char*>(arg.c_str()));
-  argv.push_back(nullptr);
-  const int rc = ::posix_spawn(&pid_, path.c_str(), &actions, &attr, argv.data(), environ);
+  std::vector<std::string> argv_strings{path};
+  argv_strings.insert(argv_strings.end(), args.begin(), args.end());
+  const std::vector<std::string> env_strings = ChangedEnvironment(env);
+  std::vector<char*> argv = Pointers(argv_strings);
+  std::vector<char*> envp = Pointers(env_strings);
+  const int rc = ::posix_spawn(&pid_, path.c_str(), &actions, &attr, argv.data(), envp.data());
   posix_spawn_file_actions_destroy(&actions);
   posix_spawnattr_destroy(&attr);
   ::close(fds[1]);
@@ -131,6 +172,24 @@ std::set<std::string> MappedShmFiles() {
     if (at != std::string::npos) files.insert(line.substr(at));
   }
   return files;
+}
+
+std::set<std::string> WithCompanionFiles(const std::set<std::string>& files) {
+  std::set<std::string> all;
+  for (const std::string& file : files) {
+    const fs::path path(file);
+    all.insert({file, file + "_el", file + "_sl",
+                (path.parent_path() / ("sem." + path.filename().string() + "_mutex")).string()});
+  }
+  return all;
+}
+
+std::set<std::string> ExistingFiles(const std::set<std::string>& files) {
+  std::set<std::string> existing;
+  for (const std::string& file : files) {
+    if (fs::exists(file)) existing.insert(file);
+  }
+  return existing;
 }
 
 std::vector<UdpSocket> OwnUdpSockets() {

@@ -21,10 +21,16 @@ namespace lamas::dds::testing {
 // LAMAS_TEST_DOMAIN if set, else 10 + pid % 200 (within Fast DDS's 0..232).
 int ProcessDomain();
 
+// A UDP port on 127.0.0.1 that was free a moment ago (the kernel's choice).
+int FreeUdpPort();
+
 class ChildProcess {
  public:
-  // Starts `path` with `args`; its stdout is readable with read_line().
-  ChildProcess(const std::string& path, const std::vector<std::string>& args);
+  // Starts `path` with `args` and this process's environment changed by
+  // `env`: "NAME=value" sets, "NAME" removes. Its stdout is readable with
+  // read_line().
+  ChildProcess(const std::string& path, const std::vector<std::string>& args,
+               const std::vector<std::string>& env = {});
   // Ends a child still running: SIGTERM, then SIGKILL after 10 s.
   ~ChildProcess();
   ChildProcess(const ChildProcess&) = delete;
@@ -44,9 +50,14 @@ class ChildProcess {
   std::string buffer_;
 };
 
-// /dev/shm files this process has mapped (Fast DDS segments, ports, port
-// semaphores): every SHM file a participant here created or opened.
+// /dev/shm files this process has mapped (Fast DDS segments and ports): every
+// SHM file a participant here created or opened ...
 std::set<std::string> MappedShmFiles();
+// ... with the companions Fast DDS creates next to each (never mapped): the
+// "_el"/"_sl" lock files and the port's "sem.<name>_mutex" semaphore.
+std::set<std::string> WithCompanionFiles(const std::set<std::string>& files);
+// The subset of `files` that exists now.
+std::set<std::string> ExistingFiles(const std::set<std::string>& files);
 
 struct UdpSocket {
   std::string local_address;  // dotted IPv4, e.g. "127.0.0.1"

@@ -5,7 +5,6 @@
 
 #include <signal.h>
 
-#include <filesystem>
 #include <set>
 
 #include "common/dds/reader.hpp"
@@ -61,11 +60,11 @@ TEST(TwoProcesses, DurableShardsWrittenByAnotherProcessReachALateReaderAndItClea
   const std::set<std::string> theirs = StopPeer(peer, &exit_code);
   EXPECT_EQ(exit_code, 0);
   EXPECT_FALSE(theirs.empty());
-  for (const std::string& file : theirs) {
-    EXPECT_FALSE(std::filesystem::exists(file)) << file << " left behind by the peer";
+  for (const std::string& file : testing::ExistingFiles(testing::WithCompanionFiles(theirs))) {
+    ADD_FAILURE() << file << " left behind by the peer";
   }
-  for (const std::string& file : ours) {
-    EXPECT_FALSE(std::filesystem::exists(file)) << file << " left behind by this process";
+  for (const std::string& file : testing::ExistingFiles(testing::WithCompanionFiles(ours))) {
+    ADD_FAILURE() << file << " left behind by this process";
   }
 }
 

@@ -7,6 +7,7 @@
 // * outcomes() replaces its output, its probabilities are positive and sum to 1
 //   within 1e-12, next states are in range, rewards lie within the declared bounds,
 //   goal bits name real agents and a reached goal ends the episode (design S8);
+// * outcomes() gives the same list on every call;
 // * sample(u) equals the cumulative walk over outcomes() at every cumulative
 //   boundary, just below it, at 0, just below 1 and at random u.
 // Joint actions are checked exhaustively when the game has at most
@@ -129,6 +130,12 @@ inline void CheckJointAction(const MarkovGame& game, StateId s, std::span<const 
     }
   }
   ASSERT_NEAR(total, 1.0, 1e-12) << where;
+  std::vector<Outcome> again;
+  game.outcomes(s, joint, again);
+  ASSERT_EQ(again.size(), all.size()) << where << ": outcomes() is not deterministic";
+  for (std::size_t k = 0; k < all.size(); ++k) {
+    ExpectSameOutcome(all[k], again[k], game.num_agents(), where + " (repeated call)");
+  }
   CheckSampling(game, s, joint, all, rng, where);
 }
 

@@ -252,6 +252,20 @@ TEST(GridGame, BarrierProbabilityOneMakesTheMoveCertain) {
   EXPECT_EQ(Play(*game, game->start_state(), {kUp, kUp}).size(), 1u);
 }
 
+TEST(GridGame, ThreeBarrierMovesGiveEightOrderedOutcomes) {
+  const auto game = Grid("a . b . c\nA^ . B^ . C^\n");
+  const auto out = Play(*game, game->start_state(), {kUp, kUp, kUp});
+  ASSERT_EQ(out.size(), 8u);
+  for (std::size_t k = 0; k < out.size(); ++k) {
+    EXPECT_EQ(out[k].probability, 0.125);
+    if (k > 0) {
+      EXPECT_LT(out[k - 1].next, out[k].next);
+    }
+  }
+  EXPECT_EQ(game->state_name(out[0].next), "(0 2 4)");
+  EXPECT_EQ(game->state_name(out[7].next), "(5 7 9)");
+}
+
 TEST(GridGame, SampleReturnsTheOutcomeTheUniformFallsIn) {
   const auto game = Grid("barrier_probability: 0.25\nb . a\nA^ . B\n");
   const auto joint = Joint(*game, game->start_state(), {kUp, kUp});

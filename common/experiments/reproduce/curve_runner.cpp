@@ -1,0 +1,211 @@
+#include "common/experiments/reproduce/curve_runner.hpp"
+
+#include <atomic>
+#include <cstdio>
+#include <exception>
+#include <mutex>
+#include <thread>
+
+#include "common/baselines/baseline_registry.hpp"
+#include "common/baselines/paired_learner.hpp"
+#include "common/core/error.hpp"
+#include "common/eval/evaluation.hpp"
+#include "common/eval/nash_path.hpp"
+#include "common/experiments/algorithms.hpp"
+#include "common/experiments/progress.hpp"
+#include "common/experiments/reproduce/lock_in.hpp"
+#include "common/experiments/reproduce/stats.hpp"
+#include "common/experiments/resource_usage.hpp"
+
+namespace lamas {
+namespace {
+
+// The baselines, until AllAlgorithms() registers them itself.
+const AlgorithmEntry* FindBaseline(const std::string& name) {
+  static const AlgorithmRegistry registry = [] {
+    AlgorithmRegistry r;
+    RegisterBaselines(r);
+    return r;
+  }();
+  return registry.find(name);
+}
+
+std::string Number(double value) {
+  char text[40];
+  std::snprintf(text, sizeof text, "%.17g", value);
+  return text;
+}
+
+// One run's per-episode values of every metric, and its scalars.
+struct RunTrace {
+  std::array<std::vector<double>, kNumMetrics> values;
+  RunRecord record;
+};
+
+double MeanOver(const std::vector<double>& v, std::size_t from) {
+  double sum = 0.0;
+  for (std::size_t i = from; i < v.size(); ++i) sum += v[i];
+  return v.size() > from ? sum / static_cast<double>(v.size() - from) : 0.0;
+}
+
+int EpisodesToNash(const std::vector<double>& nash_after_episode) {
+  int kept_from = -1;
+  for (int e = static_cast<int>(nash_after_episode.size()) - 1; e >= 0 && nash_after_episode[e] > 0.5;
+       --e) {
+    kept_from = e;
+  }
+  return kept_from < 0 ? -1 : kept_from + 1;
+}
+
+RunTrace TraceOne(const CurveJob& job, int run) {
+  std::unique_ptr<Learner> learner = MakeSpecLearner(job.game, job.spec, job.seed, run);
+  const int episodes = job.spec.config.episodes;
+  RunTrace trace;
+  for (auto& v : trace.values) v.reserve(episodes);
+  auto& values = trace.values;
+  for (int e = 0; e < episodes; ++e) {
+    const EpisodeMetrics m = learner->run_episode(e);
+    values[static_cast<int>(Metric::kReward1)].push_back(m.reward[0]);
+    values[static_cast<int>(Metric::kCollisions)].push_back(m.collisions);
+    values[static_cast<int>(Metric::kStartEntropy)].push_back(m.start_entropy);
+    values[static_cast<int>(Metric::kGeneralEntropy)].push_back(m.general_entropy);
+    values[static_cast<int>(Metric::kSteps)].push_back(m.steps);
+    if (job.track_nash) {
+      values[static_cast<int>(Metric::kNashRate)].push_back(
+          FollowsNashPath(*job.game, learner->greedy_policy()) ? 1.0 : 0.0);
+    }
+  }
+  RunRecord& r = trace.record;
+  r.final_policy = learner->greedy_policy();
+  r.nash_path = FollowsNashPath(*job.game, r.final_policy);
+  r.nash_conv = JudgePolicy(*job.game, r.final_policy, job.game->start_state()).nash_conv;
+  if (job.track_nash) r.episodes_to_nash = EpisodesToNash(values[static_cast<int>(Metric::kNashRate)]);
+  const LockIn lock = DetectLockIn(*job.game, r.final_policy, AutomataOf(*learner));
+  r.cycles = lock.cycles;
+  r.locked = lock.locked;
+  r.cycle = lock.cycle;
+  const auto late_from = static_cast<std::size_t>(episodes - std::max(1, static_cast<int>(episodes * kLateFraction)));
+  r.late_reward = MeanOver(values[static_cast<int>(Metric::kReward1)], late_from);
+  r.mean_reward = MeanOver(values[static_cast<int>(Metric::kReward1)], 0);
+  r.late_collisions = MeanOver(values[static_cast<int>(Metric::kCollisions)], late_from);
+  r.mean_collisions = MeanOver(values[static_cast<int>(Metric::kCollisions)], 0);
+  return trace;
+}
+
+SeriesStats Reduce(const std::vector<RunTrace>& traces, int metric) {
+  SeriesStats stats;
+  const std::size_t episodes = traces.front().values[metric].size();
+  std::vector<double> column(traces.size());
+  for (std::size_t e = 0; e < episodes; ++e) {
+    for (std::size_t r = 0; r < traces.size(); ++r) column[r] = traces[r].values[metric][e];
+    const MeanCi m = MeanWithCi(column);
+    stats.mean.push_back(m.mean);
+    stats.lo.push_back(m.lo);
+    stats.hi.push_back(m.hi);
+  }
+  return stats;
+}
+
+template <typename F>
+std::vector<double> Collect(const std::vector<RunRecord>& runs, F&& f) {
+  std::vector<double> out;
+  out.reserve(runs.size());
+  for (const RunRecord& r : runs) out.push_back(f(r));
+  return out;
+}
+
+}  // namespace
+
+std::string SpecKey(const std::string& game_name, const LearnerSpec& spec) {
+  const RunConfig& c = spec.config;
+  std::string key = game_name + "|" + spec.algorithm + "|" + spec.agent2;
+  for (double v : {static_cast<double>(c.episodes), static_cast<double>(c.max_steps), c.a, c.b, c.K,
+                   c.K_growth, static_cast<double>(c.dummy_states), c.alpha, c.gamma, c.epsilon,
+                   c.disagreement}) {
+    key += "|" + Number(v);
+  }
+  key += "|" + std::to_string(static_cast<int>(c.dummy_mode)) +
+         std::to_string(static_cast<int>(c.normalization)) + std::to_string(static_cast<int>(c.start)) +
+         (c.explore_uniform ? "u" : "g") + "|" + c.nash_selection;
+  return key;
+}
+
+std::unique_ptr<Learner> MakeSpecLearner(GamePtr game, const LearnerSpec& spec, std::uint64_t seed,
+                                         int run) {
+  if (!spec.agent2.empty()) {
+    return MakePairedLearner(std::move(game), spec.config, seed, run, spec.algorithm, spec.agent2);
+  }
+  RunConfig config = spec.config;
+  config.algorithm = spec.algorithm;
+  const AlgorithmEntry* entry = AllAlgorithms().find(spec.algorithm);
+  if (entry == nullptr) entry = FindBaseline(spec.algorithm);
+  if (entry == nullptr) return FindAlgorithm(spec.algorithm).make(game, config, seed, run);  // throws
+  return entry->make(std::move(game), config, seed, run);
+}
+
+const char* MetricName(Metric metric) {
+  static const char* const kNames[kNumMetrics] = {"reward_1",        "collisions", "start_entropy",
+                                                  "general_entropy", "nash_rate",  "steps"};
+  return kNames[static_cast<int>(metric)];
+}
+
+int CurveResult::nash_paths() const {
+  int count = 0;
+  for (const RunRecord& r : runs) count += r.nash_path ? 1 : 0;
+  return count;
+}
+
+int CurveResult::locked_runs() const {
+  int count = 0;
+  for (const RunRecord& r : runs) count += r.locked ? 1 : 0;
+  return count;
+}
+
+std::vector<double> CurveResult::late_rewards() const {
+  return Collect(runs, [](const RunRecord& r) { return r.late_reward; });
+}
+std::vector<double> CurveResult::mean_rewards() const {
+  return Collect(runs, [](const RunRecord& r) { return r.mean_reward; });
+}
+std::vector<double> CurveResult::mean_collisions() const {
+  return Collect(runs, [](const RunRecord& r) { return r.mean_collisions; });
+}
+std::vector<double> CurveResult::late_collisions() const {
+  return Collect(runs, [](const RunRecord& r) { return r.late_collisions; });
+}
+
+CurveResult RunCurve(const CurveJob& job, int threads, ProgressBar* progress) {
+  LAMAS_CHECK(job.game != nullptr && job.runs >= 1 && threads >= 1, "a curve needs a game, runs and threads");
+  MakeSpecLearner(job.game, job.spec, job.seed, 0);  // fail on a bad name before starting threads
+  Stopwatch clock;
+  std::vector<RunTrace> traces(job.runs);
+  std::atomic<int> next{0};
+  std::exception_ptr failure;
+  std::mutex failure_mutex;
+  auto worker = [&] {
+    for (int run = next++; run < job.runs; run = next++) {
+      try {
+        traces[run] = TraceOne(job, run);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(failure_mutex);
+        if (!failure) failure = std::current_exception();
+        next = job.runs;
+      }
+      if (progress != nullptr) progress->advance();
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < std::min(threads, job.runs); ++t) pool.emplace_back(worker);
+  worker();
+  for (std::thread& t : pool) t.join();
+  if (failure) std::rethrow_exception(failure);
+  CurveResult result;
+  for (int m = 0; m < kNumMetrics; ++m) {
+    if (!traces.front().values[m].empty()) result.series[m] = Reduce(traces, m);
+  }
+  for (RunTrace& t : traces) result.runs.push_back(std::move(t.record));
+  result.wall_seconds = clock.seconds();
+  return result;
+}
+
+}  // namespace lamas

@@ -1,0 +1,8 @@
+# The networked services as libraries (design.md section 2): DDS-facing
+# components whose game logic is common/algorithms. Added from
+# services/CMakeLists.txt when LAMAS_WITH_DDS is on.
+lamas_add_library(NAME net
+  SRCS run_spec.cpp table_replica.cpp step_rules.cpp store_core.cpp assignment.cpp
+       service.cpp net_node.cpp automata_store.cpp referee.cpp referee_report.cpp
+       real_agent.cpp dummy_walker.cpp
+  DEPS lamas::dds lamas::experiments lamas::games lamas::algorithms CLI11::CLI11)

@@ -1,0 +1,44 @@
+// File: assignment.hpp
+// Who computes which dummy groups (design section 2: walkers join and leave at
+// any time). Walkers announce themselves on the heartbeat topic; the roster
+// keeps the live ones (a heartbeat within `timeout`, and DDS liveliness not
+// lost); the assignment gives dummy group g to the (g mod W)-th live walker in
+// id order. Because every draw is keyed by (step, actor, agent) (S7), who
+// computes a group never changes what it computes.
+//
+//   WalkerRoster roster(std::chrono::milliseconds(1500));
+//   if (roster.seen("walker-a", now) || roster.expire(now))
+//     for (const auto& [walker, groups] : AssignGroups(spec.dummy_groups, roster.live())) ...
+#pragma once
+
+#include <chrono>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace lamas::net {
+
+class WalkerRoster {
+ public:
+  using Clock = std::chrono::steady_clock;
+  explicit WalkerRoster(std::chrono::milliseconds timeout) : timeout_(timeout) {}
+
+  // Each returns true when the set of live walkers changed.
+  bool seen(const std::string& walker, Clock::time_point now);
+  bool lost(const std::string& walker);
+  bool expire(Clock::time_point now);
+
+  // Sorted by id.
+  std::vector<std::string> live() const;
+  std::size_t size() const { return last_seen_.size(); }
+
+ private:
+  std::chrono::milliseconds timeout_;
+  std::map<std::string, Clock::time_point> last_seen_;
+};
+
+// Group g goes to walkers[g % walkers.size()]; every walker gets an entry.
+std::map<std::string, std::vector<int>> AssignGroups(int num_groups,
+                                                     const std::vector<std::string>& walkers);
+
+}  // namespace lamas::net

@@ -1,0 +1,51 @@
+// File: dummy_walker.hpp
+// A dummy-walker process (design section 2, S6): it computes the stigmergic
+// dummy agents of the dummy groups the store assigns to it, on its replica of
+// the table, and sends their reinforcements to the store in batches. It needs
+// only the DDS domain: the game and the run arrive on GameSpec, and it refuses
+// (UsageError, exit 2) a run whose protocol version or game hash it does not
+// match.
+//   lockstep  on Tick(t), with the table at version t, it plays every acting
+//             assigned group (PlayActor, actor g + 1) and sends one batch; a
+//             new assignment or a repeated Tick makes it send again (the
+//             store drops duplicates, S7 makes them identical)
+//   async     it loops over its groups at its own pace on the latest table,
+//             `batch` reinforcements per sample; the keep-all reliable topic
+//             turns a saturated store into back-pressure
+// It heartbeats every `heartbeat_ms`, so the assigner sees it join and leave.
+//
+//   DummyWalker walker(options, stop);
+//   RunEnd end = walker.run();   // until the final EpisodeReport
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <cstdint>
+#include <string>
+
+#include "common/net/service.hpp"
+
+namespace lamas::net {
+
+struct WalkerOptions {
+  NodeOptions node;
+  std::string id;                 // "" = walker-<host>-<pid>
+  std::uint64_t run_id = 0;
+  std::string expect_game_hash;
+  int heartbeat_ms = 200;
+  int batch = 2048;               // async: reinforcements per sample (~32 KB)
+  bool verbose = false;
+};
+
+void AddWalkerFlags(CLI::App& app, WalkerOptions& options);
+
+class DummyWalker {
+ public:
+  DummyWalker(WalkerOptions options, StopSource& stop);
+  RunEnd run();
+
+ private:
+  WalkerOptions options_;
+  StopSource& stop_;
+};
+
+}  // namespace lamas::net

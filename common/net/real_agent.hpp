@@ -1,0 +1,41 @@
+// File: real_agent.hpp
+// A real-agent process (design section 2): agent i of the game. It learns the
+// run from GameSpec and keeps a replica of the table from the store's shards.
+// On Tick(t) it answers with its action drawn from its automaton in
+// Tick.old_state (lockstep: from the table at version t, the start of step t);
+// on Transition(t) it sends its one reinforcement (Eq. 13) to the store. Both
+// answers are pure functions of (seed, step, table), so answering a repeated
+// Tick or Transition again is harmless.
+//
+//   RealAgent agent(options, stop);   // options.agent = 0
+//   RunEnd end = agent.run();         // until the final EpisodeReport
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <cstdint>
+#include <string>
+
+#include "common/net/service.hpp"
+
+namespace lamas::net {
+
+struct AgentOptions {
+  NodeOptions node;
+  int agent = 0;
+  std::uint64_t run_id = 0;
+  std::string expect_game_hash;
+};
+
+void AddAgentFlags(CLI::App& app, AgentOptions& options);
+
+class RealAgent {
+ public:
+  RealAgent(AgentOptions options, StopSource& stop);
+  RunEnd run();
+
+ private:
+  AgentOptions options_;
+  StopSource& stop_;
+};
+
+}  // namespace lamas::net

@@ -1,0 +1,316 @@
+#include "common/net/referee.hpp"
+
+#include <iostream>
+#include <map>
+
+#include "common/algorithms/la_learner.hpp"
+#include "common/core/error.hpp"
+#include "common/eval/nash_path.hpp"
+#include "common/experiments/progress.hpp"
+#include "common/experiments/train_outputs.hpp"
+#include "common/net/net_node.hpp"
+#include "common/net/referee_report.hpp"
+#include "common/net/step_rules.hpp"
+#include "common/net/table_replica.hpp"
+
+namespace lamas::net {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using std::chrono::milliseconds;
+
+double Micros(Clock::duration d) { return std::chrono::duration<double, std::micro>(d).count(); }
+
+// Walkers that hold groups, as the assigner (the store) last published them.
+class WalkerPresence {
+ public:
+  void on_assignment(const wire::WalkerAssignment& a, std::uint64_t run_id) {
+    if (a.run_id() != run_id) return;
+    latest_[a.walker().to_string()] = {a.epoch(), !a.dummy_states().empty()};
+    epoch_ = std::max(epoch_, a.epoch());
+  }
+  int count() const {
+    int n = 0;
+    for (const auto& [walker, entry] : latest_) n += entry.first == epoch_ && entry.second ? 1 : 0;
+    return n;
+  }
+
+ private:
+  std::map<std::string, std::pair<std::uint64_t, bool>> latest_;
+  std::uint64_t epoch_ = 0;
+};
+
+class RefereeSession {
+ public:
+  RefereeSession(const RefereeOptions& options, NetNode& node, RunSpec spec)
+      : options_(options),
+        spec_(std::move(spec)),
+        game_spec_(node.game_spec),
+        ticks_(node.tick),
+        transitions_(node.transition),
+        reports_(node.episode_report),
+        actions_(node.action),
+        shards_(node.shard),
+        stats_(node.store_stats),
+        assignments_(node.assignment),
+        replica_(spec_),
+        layout_(spec_),
+        joint_(spec_.game->num_agents(), -1) {
+    for (const dds::ReaderBase* r : std::initializer_list<const dds::ReaderBase*>{
+             &actions_, &shards_, &stats_, &assignments_}) {
+      loop_.attach(*r);
+    }
+  }
+
+  RunEnd run(StopSource& stop) {
+    StopScope scope(stop, loop_);
+    const Clock::time_point wall_start = Clock::now();
+    game_spec_.write(ToGameSpec(spec_));
+    if (!await_start()) return RunEnd::kStopped;
+    ProgressBar progress("episodes", spec_.config.episodes, options_.progress);
+    const Clock::time_point loop_start = Clock::now();
+    for (int e = 0; e < spec_.config.episodes; ++e) {
+      if (!play_episode(e)) return RunEnd::kStopped;
+      progress.advance();
+    }
+    if (spec_.mode == RunMode::kAsync && !await([&] { return replica_.at_version(kFinalVersion); },
+                                                "the store's final table")) {
+      return RunEnd::kStopped;
+    }
+    figures_.loop_seconds = std::chrono::duration<double>(Clock::now() - loop_start).count();
+    figures_.steps = step_;
+    figures_.wait_walkers = options_.wait_walkers;
+    finish(std::chrono::duration<double>(Clock::now() - wall_start).count());
+    Flush(reports_, milliseconds(2000));
+    return RunEnd::kFinished;
+  }
+
+ private:
+  // Takes everything the referee reads except actions of a step it is not collecting.
+  void take_common() {
+    for (const wire::AutomatonShard& shard : shards_.take()) replica_.apply(shard);
+    for (const wire::StoreStats& stats : stats_.take()) {
+      if (stats.run_id() != spec_.run_id) continue;
+      figures_.store = stats;
+      figures_.store_peak_updates_per_second =
+          std::max(figures_.store_peak_updates_per_second, stats.updates_per_second());
+    }
+    for (const wire::WalkerAssignment& a : assignments_.take()) walkers_.on_assignment(a, spec_.run_id);
+    const int walkers = walkers_.count();
+    figures_.walkers_max = std::max(figures_.walkers_max, walkers);
+    if (walkers > 0) {
+      ever_walkers_ = true;
+      last_walkers_ = Clock::now();
+    }
+  }
+
+  // Waits (taking samples) until `done()`; false when stopped. Throws after
+  // the startup timeout when `what` never happens.
+  template <class Done>
+  bool await(Done done, const std::string& what) {
+    const Clock::time_point deadline = Clock::now() + std::chrono::seconds(options_.startup_timeout_s);
+    for (;;) {
+      take_common();
+      actions_.take();
+      if (done()) return true;
+      if (Clock::now() > deadline) {
+        throw UsageError("timed out after " + std::to_string(options_.startup_timeout_s) +
+                         " s waiting for " + what + " on domain " +
+                         std::to_string(options_.node.domain));
+      }
+      if (loop_.wait(milliseconds(50)).stopped) return false;
+    }
+  }
+
+  bool await_start() {
+    const int n = spec_.game->num_agents();
+    const int walkers = spec_.dummy_groups > 0 ? std::min(options_.wait_walkers, spec_.dummy_groups) : 0;
+    return await([&] { return replica_.at_version(0); }, "the automata store") &&
+           await([&] { return actions_.wait_for_writers(n, milliseconds(0)); },
+                 std::to_string(n) + " agent(s)") &&
+           await([&] { return walkers_.count() >= walkers; }, std::to_string(walkers) + " walker(s)");
+  }
+
+  bool dummies_may_act() const {
+    if (spec_.dummy_groups == 0) return false;
+    if (walkers_.count() > 0) return true;
+    return ever_walkers_ &&
+           std::chrono::duration<double>(Clock::now() - last_walkers_).count() < options_.walker_grace_s;
+  }
+
+  bool play_episode(int episode) {
+    EpisodeMetrics metrics;
+    StateId state = EpisodeStart(spec_, step_);
+    while (metrics.steps < spec_.config.max_steps && !spec_.game->is_terminal(state)) {
+      wire::Tick tick;
+      tick.run_id(spec_.run_id);
+      tick.episode(static_cast<std::uint32_t>(episode));
+      tick.episode_step(static_cast<std::uint32_t>(metrics.steps));
+      tick.step(step_);
+      tick.old_state(state);
+      tick.dummies_act(dummies_may_act());
+      const std::optional<ActorMove> move = play_step(tick);
+      if (!move) return false;
+      ++metrics.steps;
+      for (int i = 0; i < spec_.game->num_agents(); ++i) metrics.reward[i] += move->outcome.reward[i];
+      metrics.collisions += move->outcome.collision ? 1 : 0;
+      metrics.la_updates += static_cast<std::int64_t>(
+          spec_.game->num_agents() * (1 + layout_.acting(state, tick_.dummies_act()).size()));
+      figures_.entropy_only_steps += spec_.dummy_groups > 0 && !tick_.dummies_act() ? 1 : 0;
+      state = move->outcome.next;
+      ++step_;
+    }
+    end_episode(episode, metrics);
+    return true;
+  }
+
+  // One step; nullopt when stopped.
+  std::optional<ActorMove> play_step(const wire::Tick& tick) {
+    tick_ = tick;
+    std::fill(joint_.begin(), joint_.end(), -1);
+    const Clock::time_point start = Clock::now();
+    ticks_.write(tick_);
+    Clock::time_point sent = start;
+    int missing = spec_.game->num_agents();
+    while (missing > 0) {
+      if (loop_.wait(milliseconds(options_.retick_ms)).stopped) return std::nullopt;
+      take_common();
+      missing -= take_actions();
+      if (missing > 0 && Clock::now() - sent >= milliseconds(options_.retick_ms)) {
+        ticks_.write(tick_);
+        sent = Clock::now();
+      }
+    }
+    figures_.round_trip_us.push_back(Micros(Clock::now() - start));
+    const ActorMove move = RealTransition(spec_, tick_.step(), tick_.old_state(), joint_);
+    const wire::Transition transition = ToTransition(spec_, tick_.episode(), tick_.step(), move);
+    transitions_.write(transition);
+    if (spec_.mode == RunMode::kLockstep) {
+      if (!await_applied(transition)) return std::nullopt;
+      figures_.step_us.push_back(Micros(Clock::now() - start));
+    }
+    return move;
+  }
+
+  // Returns how many agents' actions for the current step were new.
+  int take_actions() {
+    int fresh = 0;
+    for (const wire::AgentAction& a : actions_.take()) {
+      if (a.run_id() != spec_.run_id || a.step() != tick_.step()) continue;
+      const auto agent = static_cast<int>(a.agent());
+      if (agent >= static_cast<int>(joint_.size()) || joint_[agent] >= 0) continue;
+      if (a.action() >= spec_.game->num_actions(tick_.old_state(), agent)) continue;
+      joint_[agent] = a.action();
+      ++fresh;
+    }
+    return fresh;
+  }
+
+  // Lockstep: waits for the table at version step + 1, re-announcing the step
+  // when it stalls; with no walker for walker_grace_s the step goes on without
+  // its dummies (the store then expects only the agents' updates).
+  bool await_applied(const wire::Transition& transition) {
+    Clock::time_point sent = Clock::now();
+    while (!replica_.at_version(tick_.step() + 1)) {
+      if (loop_.wait(milliseconds(options_.retick_ms)).stopped) return false;
+      take_common();
+      actions_.take();
+      if (Clock::now() - sent < milliseconds(options_.retick_ms)) continue;
+      if (tick_.dummies_act() && !dummies_may_act()) {
+        std::cerr << "lamas-referee: no walker for " << options_.walker_grace_s << " s; step "
+                  << tick_.step() << " goes on without dummies (entropy only)\n";
+        tick_.dummies_act(false);
+      }
+      ticks_.write(tick_);
+      transitions_.write(transition);
+      sent = Clock::now();
+    }
+    return true;
+  }
+
+  void end_episode(int episode, EpisodeMetrics& metrics) {
+    const ProbabilityTable& table = replica_.table();
+    const AutomatonId start = table.automaton(spec_.game->start_state(), 0);
+    metrics.start_entropy = start == kNoAutomaton ? 0.0 : table.entropy(start);
+    metrics.general_entropy = table.mean_entropy();
+    if (options_.track_nash) nash_.push_back(FollowsNashPath(*spec_.game, GreedyPolicy(*spec_.game, table)));
+    wire::EpisodeReport report;
+    report.run_id(spec_.run_id);
+    report.episode(static_cast<std::uint32_t>(episode));
+    report.steps(static_cast<std::uint32_t>(metrics.steps));
+    for (int i = 0; i < spec_.game->num_agents(); ++i) report.rewards().push_back(metrics.reward[i]);
+    report.collisions(static_cast<std::uint32_t>(metrics.collisions));
+    report.start_entropy(metrics.start_entropy);
+    report.general_entropy(metrics.general_entropy);
+    report.la_updates(metrics.la_updates);
+    reports_.write(report);
+    episodes_.push_back(metrics);
+  }
+
+  void finish(double wall_seconds) {
+    RunOutcome outcome = FinishOutcome(*spec_.game, std::move(episodes_), std::move(nash_), replica_.table());
+    const TrainReport report = MakeTrainReport(spec_, std::move(outcome), wall_seconds, options_.track_nash);
+    const std::string extra = NetFiguresJson(spec_, figures_);
+    if (!options_.out.empty()) WriteTrainOutputs(options_.out, report, extra);
+    if (options_.json) std::cout << SummaryJson(report, extra) << std::endl;
+  }
+
+  const RefereeOptions& options_;
+  RunSpec spec_;
+  dds::Writer<wire::GameSpec> game_spec_;
+  dds::Writer<wire::Tick> ticks_;
+  dds::Writer<wire::Transition> transitions_;
+  dds::Writer<wire::EpisodeReport> reports_;
+  dds::Reader<wire::AgentAction> actions_;
+  dds::Reader<wire::AutomatonShard> shards_;
+  dds::Reader<wire::StoreStats> stats_;
+  dds::Reader<wire::WalkerAssignment> assignments_;
+  dds::WaitSetLoop loop_;
+  TableReplica replica_;
+  DummyLayout layout_;
+  WalkerPresence walkers_;
+  bool ever_walkers_ = false;
+  Clock::time_point last_walkers_ = Clock::now();
+  wire::Tick tick_;
+  std::vector<int> joint_;
+  std::uint64_t step_ = 0;
+  std::vector<EpisodeMetrics> episodes_;
+  std::vector<std::uint8_t> nash_;
+  NetFigures figures_;
+};
+
+}  // namespace
+
+void AddRefereeFlags(CLI::App& app, RefereeOptions& options) {
+  AddNodeFlags(app, options.node);
+  app.add_option("--run-id", options.run_id, "the run's identifier (0: a fresh one)");
+  app.add_option("--wait-walkers", options.wait_walkers, "walkers that must hold groups before step 0")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--walker-grace", options.walker_grace_s,
+                 "seconds without any walker before a step goes on entropy-only")
+      ->capture_default_str();
+  app.add_option("--retick-ms", options.retick_ms, "re-announce a stalled step this often")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  app.add_option("--startup-timeout", options.startup_timeout_s,
+                 "seconds to wait for the store, the agents and the walkers")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  app.add_option("--out", options.out, "write episodes.csv, summary.json, policy.txt/.tsv here");
+  app.add_flag("--json", options.json, "print the summary as one JSON object on stdout");
+  app.add_flag("!--no-track-nash", options.track_nash,
+               "skip judging the greedy policy after every episode (faster for big games)");
+}
+
+Referee::Referee(RefereeOptions options, StopSource& stop) : options_(std::move(options)), stop_(stop) {}
+
+RunEnd Referee::run() {
+  if (options_.run_id == 0) options_.run_id = FreshRunId();
+  RunSpec spec = MakeRunSpec(options_.game, options_.config, options_.seed, options_.mode, options_.run_id);
+  NetNode node(options_.node);
+  RefereeSession session(options_, node, std::move(spec));
+  return session.run(stop_);
+}
+
+}  // namespace lamas::net

@@ -1,0 +1,199 @@
+#include "common/net/run_spec.hpp"
+
+#include <google/protobuf/io/coded_stream.h>
+#include <google/protobuf/io/zero_copy_stream_impl_lite.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstring>
+
+#include "common/algorithms/dummy_agents.hpp"
+#include "common/algorithms/la_learner.hpp"
+#include "common/automata/probability_table.hpp"
+#include "common/core/counter_rng.hpp"
+#include "common/core/error.hpp"
+#include "common/core/sha256.hpp"
+#include "common/dds/shard_view.hpp"
+#include "common/games/game_file.hpp"
+#include "common/games/grid_game.hpp"
+#include "common/proto/markov_game.pb.h"
+
+namespace lamas::net {
+namespace {
+
+std::string ProtoBytes(const proto::MarkovGameDef& def) {
+  std::string bytes;
+  {
+    google::protobuf::io::StringOutputStream stream(&bytes);
+    google::protobuf::io::CodedOutputStream coded(&stream);
+    coded.SetSerializationDeterministic(true);
+    LAMAS_CHECK(def.SerializeToCodedStream(&coded), "game definition serialisation failed");
+  }
+  return bytes;
+}
+
+std::vector<std::uint8_t> Bytes(const std::string& text) { return {text.begin(), text.end()}; }
+
+void FillDerived(RunSpec& spec) {
+  const int groups = ResolveDummyStates(*spec.game, spec.config.dummy_states);
+  spec.dummy_groups = spec.variant.use_dummies ? groups : 0;
+  spec.total_automata = static_cast<std::uint32_t>(ProbabilityTable(*spec.game).num_automata());
+  spec.shard_size = dds::kDefaultShardSize;
+}
+
+LaVariant RequireLaVariant(const std::string& algorithm) {
+  const std::optional<LaVariant> variant = LaVariantByName(algorithm);
+  if (!variant) {
+    throw UsageError("--algorithm: the networked system runs the learning-automata algorithms "
+                     "(basic, stigmergy, entropy, proposed); got '" + algorithm + "'");
+  }
+  return *variant;
+}
+
+}  // namespace
+
+std::vector<std::uint8_t> EncodeGame(const MarkovGame& game) {
+  const auto* grid = dynamic_cast<const GridGame*>(&game);
+  if (grid != nullptr && CountStateActionTuples(game) > kMaxTabularTuples) {
+    return Bytes(kGridPayloadMagic + FormatGridLayout(grid->spec()));
+  }
+  return Bytes(ProtoBytes(ToDefinition(game)));
+}
+
+GamePtr DecodeGame(const std::vector<std::uint8_t>& bytes) {
+  const std::string text(bytes.begin(), bytes.end());
+  const std::string magic = kGridPayloadMagic;
+  if (text.rfind(magic, 0) == 0) {
+    return std::make_shared<const GridGame>(ParseGridLayout(text.substr(magic.size())));
+  }
+  proto::MarkovGameDef def;
+  if (!def.ParseFromString(text)) {
+    throw UsageError("GameSpec.game_definition is not a serialized MarkovGameDef");
+  }
+  return GameFromDefinition(def, "GameSpec.game_definition");
+}
+
+std::string PayloadHash(const std::vector<std::uint8_t>& bytes) {
+  return Sha256Hex(std::string(bytes.begin(), bytes.end()));
+}
+
+RunSpec MakeRunSpec(GamePtr game, const RunConfig& config, std::uint64_t seed, RunMode mode,
+                    std::uint64_t run_id) {
+  LAMAS_CHECK(game != nullptr, "a run needs a game");
+  RunSpec spec;
+  spec.variant = RequireLaVariant(config.algorithm);
+  if (config.normalization == Normalization::kCumulative) {
+    throw UsageError("--reward-normalization cumulative is not supported by the networked system "
+                     "(its reward history is shared by every actor); use 'immediate' or lamas train");
+  }
+  if (config.dummy_mode == DummyMode::kWalking && spec.variant.use_dummies) {
+    throw UsageError("--dummy-mode walking is not supported by the networked system "
+                     "(dummy positions do not travel on the wire); use 'anchored' or lamas train");
+  }
+  if (config.max_steps < 1) throw UsageError("--max-steps must be >= 1");
+  if (config.episodes < 1) throw UsageError("--episodes must be >= 1");
+  LaParamsFromConfig(config, spec.variant, *game);  // validates a, b and K
+  spec.game = std::move(game);
+  spec.config = config;
+  spec.seed = seed;
+  spec.run_id = run_id;
+  spec.mode = mode;
+  spec.game_bytes = EncodeGame(*spec.game);
+  spec.game_hash = PayloadHash(spec.game_bytes);
+  FillDerived(spec);
+  return spec;
+}
+
+wire::GameSpec ToGameSpec(const RunSpec& spec) {
+  const RunConfig& c = spec.config;
+  wire::GameSpec out;
+  out.protocol_version(wire::WIRE_PROTOCOL_VERSION);
+  out.run_id(spec.run_id);
+  out.game_hash(spec.game_hash);
+  out.game_name(spec.game->name().substr(0, 128));
+  out.num_agents(static_cast<std::uint32_t>(spec.game->num_agents()));
+  out.game_definition(spec.game_bytes);
+  out.algorithm(c.algorithm);
+  out.a(c.a);
+  out.b(c.b);
+  out.K(c.K);
+  out.K_growth(c.K_growth);
+  out.episodes(c.episodes);
+  out.max_steps(c.max_steps);
+  out.dummy_states(c.dummy_states);
+  out.dummy_mode(static_cast<std::uint8_t>(c.dummy_mode));
+  out.normalization(static_cast<std::uint8_t>(c.normalization));
+  out.start_mode(static_cast<std::uint8_t>(c.start));
+  out.seed(spec.seed);
+  out.runs(1);
+  out.mode(spec.mode == RunMode::kLockstep ? wire::RUN_MODE_LOCKSTEP : wire::RUN_MODE_ASYNC);
+  out.total_automata(spec.total_automata);
+  out.shard_size(spec.shard_size);
+  return out;
+}
+
+RunSpec FromGameSpec(const wire::GameSpec& in, const std::string& expect_game_hash) {
+  if (in.protocol_version() != wire::WIRE_PROTOCOL_VERSION) {
+    throw UsageError("GameSpec: protocol version " + std::to_string(in.protocol_version()) +
+                     " of run " + std::to_string(in.run_id()) + " does not match this build's " +
+                     std::to_string(wire::WIRE_PROTOCOL_VERSION));
+  }
+  const std::string hash = PayloadHash(in.game_definition());
+  if (hash != in.game_hash()) {
+    throw UsageError("GameSpec: game_hash " + in.game_hash().to_string() + " is not the SHA-256 of the game "
+                     "definition (" + hash + ")");
+  }
+  if (!expect_game_hash.empty() && expect_game_hash != hash) {
+    throw UsageError("GameSpec: run " + std::to_string(in.run_id()) + " plays game '" +
+                     in.game_name().to_string() + "' with hash " + hash + ", not the expected " +
+                     expect_game_hash);
+  }
+  RunConfig c;
+  c.algorithm = in.algorithm();
+  c.a = in.a();
+  c.b = in.b();
+  c.K = in.K();
+  c.K_growth = in.K_growth();
+  c.episodes = in.episodes();
+  c.max_steps = in.max_steps();
+  c.dummy_states = in.dummy_states();
+  if (in.dummy_mode() > 1 || in.normalization() > 1 || in.start_mode() > 1) {
+    throw UsageError("GameSpec: dummy_mode, normalization or start_mode out of range");
+  }
+  c.dummy_mode = static_cast<DummyMode>(in.dummy_mode());
+  c.normalization = static_cast<Normalization>(in.normalization());
+  c.start = static_cast<StartMode>(in.start_mode());
+  const RunMode mode = in.mode() == wire::RUN_MODE_LOCKSTEP ? RunMode::kLockstep : RunMode::kAsync;
+  RunSpec spec = MakeRunSpec(DecodeGame(in.game_definition()), c, in.seed(), mode, in.run_id());
+  if (spec.total_automata != in.total_automata() || spec.shard_size != in.shard_size() ||
+      static_cast<std::uint32_t>(spec.game->num_agents()) != in.num_agents()) {
+    throw UsageError("GameSpec: total_automata, shard_size or num_agents disagree with the game");
+  }
+  return spec;
+}
+
+std::uint64_t FreshRunId() {
+  const auto now = std::chrono::system_clock::now().time_since_epoch().count();
+  const std::uint64_t id = Mix64(static_cast<std::uint64_t>(now) ^
+                                 (static_cast<std::uint64_t>(::getpid()) << 40));
+  return id == 0 ? 1 : id;
+}
+
+const char* ModeName(RunMode mode) { return mode == RunMode::kLockstep ? "lockstep" : "async"; }
+
+RunMode ParseMode(const std::string& value, const std::string& flag) {
+  if (value == "lockstep") return RunMode::kLockstep;
+  if (value == "async") return RunMode::kAsync;
+  throw UsageError(flag + " must be lockstep or async; got '" + value + "'");
+}
+
+double KSchedule::at(std::uint64_t episode) {
+  if (episode < episode_) {
+    episode_ = 0;
+    value_ = K0_;
+  }
+  for (; episode_ < episode; ++episode_) value_ += growth_;
+  return value_;
+}
+
+}  // namespace lamas::net

@@ -1,0 +1,139 @@
+#include "common/net/step_rules.hpp"
+
+#include "common/core/error.hpp"
+
+namespace lamas::net {
+namespace {
+
+LaParams ParamsWithK(const RunSpec& spec, double K) {
+  LaParams params = spec.params();
+  params.K = K;
+  return params;
+}
+
+}  // namespace
+
+DummyLayout::DummyLayout(const RunSpec& spec)
+    : rng_(spec.rng()),
+      dummies_(*spec.game, spec.dummy_groups, spec.config.dummy_mode, rng_),
+      group_of_state_(spec.game->num_states(), -1) {
+  LAMAS_CHECK(spec.config.dummy_mode == DummyMode::kAnchored || spec.dummy_groups == 0,
+              "the networked system places anchored dummies only");
+  for (int g = 0; g < num_groups(); ++g) group_of_state_[position(g)] = g;
+}
+
+const std::vector<int>& DummyLayout::acting(StateId old_state, bool dummies_act) {
+  if (!dummies_act) {
+    acting_.clear();
+    return acting_;
+  }
+  dummies_.acting_groups(old_state, acting_);
+  return acting_;
+}
+
+StateId EpisodeStart(const RunSpec& spec, std::uint64_t step) {
+  const MarkovGame& game = *spec.game;
+  if (spec.config.start == StartMode::kFixed) return game.start_state();
+  const std::vector<StateId> starts = game.random_start_states();
+  LAMAS_CHECK(!starts.empty(), "the game has no random start states");
+  return starts[spec.rng().below(starts.size(), step, Stream::kStartState, 0, 0)];
+}
+
+int RealAction(const RunSpec& spec, const ProbabilityTable& table, std::uint64_t step,
+               StateId state, int agent) {
+  const AutomatonId id = table.automaton(state, agent);
+  LAMAS_CHECK(id != kNoAutomaton, "a real action in a non-terminal state");
+  return SelectAction(table.probabilities(id),
+                      spec.rng().uniform(step, Stream::kActionSelection, /*actor=*/0, agent));
+}
+
+ActorMove RealTransition(const RunSpec& spec, std::uint64_t step, StateId state,
+                         std::span<const int> joint) {
+  ActorMove move;
+  move.from = state;
+  std::copy(joint.begin(), joint.end(), move.joint.begin());
+  move.outcome = spec.game->sample(state, joint,
+                                   spec.rng().uniform(step, Stream::kTransition, /*actor=*/0, -1));
+  return move;
+}
+
+wire::Transition ToTransition(const RunSpec& spec, std::uint64_t episode, std::uint64_t step,
+                              const ActorMove& move) {
+  const int n = spec.game->num_agents();
+  wire::Transition out;
+  out.run_id(spec.run_id);
+  out.episode(static_cast<std::uint32_t>(episode));
+  out.step(step);
+  out.old_state(move.from);
+  for (int i = 0; i < n; ++i) {
+    out.joint_action().push_back(static_cast<std::uint8_t>(move.joint[i]));
+    out.rewards().push_back(move.outcome.reward[i]);
+  }
+  out.new_state(move.outcome.next);
+  out.goal_mask(move.outcome.goal_mask);
+  out.terminal(spec.game->is_terminal(move.outcome.next));
+  out.collision(move.outcome.collision);
+  return out;
+}
+
+ActorMove FromTransition(const RunSpec& spec, const wire::Transition& in) {
+  const MarkovGame& game = *spec.game;
+  const int n = game.num_agents();
+  if (static_cast<int>(in.joint_action().size()) != n || static_cast<int>(in.rewards().size()) != n ||
+      in.old_state() < 0 || in.old_state() >= game.num_states() || in.new_state() < 0 ||
+      in.new_state() >= game.num_states() || game.is_terminal(in.old_state())) {
+    throw UsageError("Transition of step " + std::to_string(in.step()) + " does not fit the game");
+  }
+  ActorMove move;
+  move.from = in.old_state();
+  for (int i = 0; i < n; ++i) {
+    move.joint[i] = in.joint_action()[i];
+    if (move.joint[i] >= game.num_actions(move.from, i)) {
+      throw UsageError("Transition of step " + std::to_string(in.step()) + ": action out of range");
+    }
+    move.outcome.reward[i] = in.rewards()[i];
+  }
+  move.outcome.next = in.new_state();
+  move.outcome.goal_mask = in.goal_mask();
+  move.outcome.collision = in.collision();
+  return move;
+}
+
+PendingUpdate RealUpdate(const RunSpec& spec, const ProbabilityTable& table, double K,
+                         const ActorMove& move, int agent) {
+  std::vector<PendingUpdate> updates;
+  AppendReinforcements(*spec.game, table, move, ParamsWithK(spec, K), nullptr, updates);
+  return updates.at(static_cast<std::size_t>(agent));
+}
+
+void DummyUpdates(const RunSpec& spec, const ProbabilityTable& table, const DummyLayout& layout,
+                  double K, std::uint64_t step, std::span<const int> groups,
+                  std::vector<PendingUpdate>& out) {
+  const LaParams params = ParamsWithK(spec, K);
+  const CounterRng rng = spec.rng();
+  for (int g : groups) {
+    const ActorMove move = PlayActor(*spec.game, table, rng, step, g + 1, layout.position(g));
+    AppendReinforcements(*spec.game, table, move, params, nullptr, out);
+  }
+}
+
+void ExpectedUpdates(const ProbabilityTable& table, StateId old_state,
+                     std::span<const int> acting, const DummyLayout& layout,
+                     std::vector<AutomatonId>& out) {
+  out.clear();
+  const int n = table.num_agents();
+  for (int i = 0; i < n; ++i) out.push_back(table.automaton(old_state, i));
+  for (int g : acting) {
+    for (int i = 0; i < n; ++i) out.push_back(table.automaton(layout.position(g), i));
+  }
+}
+
+wire::Reinforcement ToWire(const PendingUpdate& update) {
+  wire::Reinforcement out;
+  out.automaton(static_cast<std::uint32_t>(update.automaton));
+  out.action(static_cast<std::uint8_t>(update.action));
+  out.beta(update.beta);
+  return out;
+}
+
+}  // namespace lamas::net

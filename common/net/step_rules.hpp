@@ -1,0 +1,82 @@
+// File: step_rules.hpp
+// One lockstep step cut along process lines (design S5, S7), each piece a thin
+// wrapper over common/algorithms/la_step.hpp so that the referee, the real
+// agents, the walkers and the store compute exactly what LaLearner::step does:
+//   referee   EpisodeStart, RealTransition          (actor 0's transition draw)
+//   agent i   RealAction, RealUpdate                (actor 0, agent i)
+//   walker    DummyUpdates for its groups           (actor g + 1 = dummy group g)
+//   store     ExpectedUpdates: which automata step t updates, in LaLearner's order
+// The dummy groups' states come from the seed alone (DummyLayout: anchored
+// groups never move), so every process knows which groups act in a step.
+//
+//   DummyLayout layout(spec);
+//   const int action = RealAction(spec, replica.table(), tick.step(), tick.old_state(), agent);
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "common/algorithms/dummy_agents.hpp"
+#include "common/algorithms/la_step.hpp"
+#include "common/net/run_spec.hpp"
+#include "lamas_wire.h"
+
+namespace lamas::net {
+
+class DummyLayout {
+ public:
+  explicit DummyLayout(const RunSpec& spec);
+  DummyLayout(const DummyLayout&) = delete;
+  DummyLayout& operator=(const DummyLayout&) = delete;
+
+  int num_groups() const { return dummies_.num_groups(); }
+  StateId position(int group) const { return dummies_.positions()[group]; }
+  // The group standing on `state`, or -1.
+  int group_at(StateId state) const { return group_of_state_[state]; }
+  // The groups acting in a step whose real agents stand on `old_state`, in
+  // LaLearner's order; empty when the step's Tick says dummies do not act.
+  const std::vector<int>& acting(StateId old_state, bool dummies_act);
+
+ private:
+  CounterRng rng_;
+  DummyAgents dummies_;
+  std::vector<int> group_of_state_;
+  std::vector<int> acting_;
+};
+
+// The episode's first state (LaLearner::episode_start): `step` is the global
+// step counter when the episode begins.
+StateId EpisodeStart(const RunSpec& spec, std::uint64_t step);
+
+// Agent `agent`'s action in `state` at `step`, from `table` as it was at the
+// start of the step (PlayActor, actor 0).
+int RealAction(const RunSpec& spec, const ProbabilityTable& table, std::uint64_t step,
+               StateId state, int agent);
+
+// The real agents' transition (PlayActor's draw with u(step, kTransition, 0)).
+ActorMove RealTransition(const RunSpec& spec, std::uint64_t step, StateId state,
+                         std::span<const int> joint);
+
+wire::Transition ToTransition(const RunSpec& spec, std::uint64_t episode, std::uint64_t step,
+                              const ActorMove& move);
+// Throws UsageError when the sample does not fit the game.
+ActorMove FromTransition(const RunSpec& spec, const wire::Transition& transition);
+
+// Agent `agent`'s reinforcement of the real move (AppendReinforcements, entry `agent`).
+PendingUpdate RealUpdate(const RunSpec& spec, const ProbabilityTable& table, double K,
+                         const ActorMove& move, int agent);
+
+// Appends every update of `groups` (dummy group ids) for `step` to `out`.
+void DummyUpdates(const RunSpec& spec, const ProbabilityTable& table, const DummyLayout& layout,
+                  double K, std::uint64_t step, std::span<const int> groups,
+                  std::vector<PendingUpdate>& out);
+
+// The automata step t updates, in LaLearner::step's order: the real agents'
+// automata in `old_state`, then each acting group's, agent by agent.
+void ExpectedUpdates(const ProbabilityTable& table, StateId old_state,
+                     std::span<const int> acting, const DummyLayout& layout,
+                     std::vector<AutomatonId>& out);
+
+wire::Reinforcement ToWire(const PendingUpdate& update);
+
+}  // namespace lamas::net

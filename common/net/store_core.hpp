@@ -1,0 +1,103 @@
+// File: store_core.hpp
+// The automata store's logic without DDS (design S5 and section 4): the checks
+// every reinforcement must pass before it touches the table, the counters of
+// StoreStats, and the lockstep collector that holds step t's updates until all
+// of them are in and then applies them in LaLearner::step's order with the
+// same floating-point operations (ApplyUpdates), so a lockstep table is
+// bit-identical to the in-process one.
+//
+// A lockstep step t expects n updates from the real agents (their automata in
+// Tick.old_state) and n from every acting dummy group. Updates are
+// deduplicated by automaton: within a step each automaton is updated at most
+// once (S5), so "same automaton" means "same (step, actor, agent)", and a
+// replacement walker's recomputation (S7) is a harmless duplicate.
+//
+//   LockstepCollector collector(spec, layout);
+//   collector.on_tick(tick);
+//   collector.on_batch(batch, counters);
+//   if (collector.try_apply(table)) PublishShards(collector.step());
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "common/automata/probability_table.hpp"
+#include "common/net/run_spec.hpp"
+#include "common/net/step_rules.hpp"
+#include "lamas_wire.h"
+
+namespace lamas::net {
+
+struct StoreCounters {
+  std::uint64_t batches = 0;
+  std::uint64_t applied = 0;
+  std::uint64_t unknown_automaton = 0;
+  std::uint64_t action_out_of_range = 0;
+  std::uint64_t non_finite_beta = 0;
+  std::uint64_t beta_out_of_range = 0;
+  std::uint64_t wrong_run = 0;
+  std::uint64_t wrong_game = 0;
+  std::uint64_t malformed_batch = 0;
+  std::uint64_t duplicates = 0;  // lockstep: already held, or of a step already applied
+  std::uint64_t conflicts = 0;   // a duplicate with different values (a bug somewhere)
+
+  std::uint64_t rejected() const;
+};
+
+wire::StoreStats ToStoreStats(const RunSpec& spec, const StoreCounters& counters,
+                              std::uint64_t version, double updates_per_second);
+
+// False (and the matching counter incremented) when the batch is of another
+// run or game.
+bool AcceptBatchHeader(const RunSpec& spec, const wire::ReinforcementBatch& batch,
+                       StoreCounters& counters);
+// False (and the matching counter incremented) when the update must not be applied.
+bool AcceptReinforcement(const ProbabilityTable& table, const wire::Reinforcement& update,
+                         StoreCounters& counters);
+
+// Async: checks and applies a whole batch in arrival order; marks the shards
+// it changed in `changed` (one flag per shard). Returns the updates applied.
+std::uint64_t ApplyBatch(const RunSpec& spec, const wire::ReinforcementBatch& batch,
+                         ProbabilityTable& table, StoreCounters& counters,
+                         std::vector<std::uint8_t>& changed);
+
+class LockstepCollector {
+ public:
+  LockstepCollector(const RunSpec& spec, DummyLayout& layout, const ProbabilityTable& table);
+
+  // The step being collected (= the steps applied so far).
+  std::uint64_t step() const { return step_; }
+  bool has_tick() const { return tick_.has_value(); }
+  // The referee's Tick for the current step; a repeated Tick may switch
+  // dummies_act off (no walkers left), which shrinks the expected set.
+  void on_tick(const wire::Tick& tick);
+  void on_batch(const wire::ReinforcementBatch& batch, StoreCounters& counters);
+  std::size_t expected() const { return tick_ ? expected_.size() : 0; }
+  std::size_t held_expected() const { return held_expected_; }
+  // Applies and advances when every expected update is held.
+  bool try_apply(ProbabilityTable& table, StoreCounters& counters);
+
+ private:
+  struct Held {
+    AutomatonId automaton;
+    int action;
+    double beta;
+  };
+  void hold(const wire::Reinforcement& update, StoreCounters& counters);
+  void reset();
+
+  const RunSpec* spec_;
+  DummyLayout* layout_;
+  const ProbabilityTable* table_;
+  std::uint64_t step_ = 0;
+  std::optional<wire::Tick> tick_;
+  std::vector<AutomatonId> expected_;
+  std::vector<std::int32_t> slot_;      // per automaton: index into held_, or -1
+  std::vector<std::uint8_t> wanted_;    // per automaton: in expected_
+  std::size_t held_expected_ = 0;
+  std::vector<Held> held_;
+  std::vector<PendingUpdate> ordered_;
+};
+
+}  // namespace lamas::net

@@ -1,0 +1,103 @@
+#include "common/net/table_replica.hpp"
+
+#include <cmath>
+
+#include "common/core/error.hpp"
+#include "common/dds/shard_view.hpp"
+
+namespace lamas::net {
+
+std::uint32_t NumShards(const RunSpec& spec) {
+  return dds::ShardCount(spec.total_automata, spec.shard_size);
+}
+
+wire::AutomatonShard MakeShard(const RunSpec& spec, const ProbabilityTable& table,
+                               std::uint32_t shard, std::uint64_t version) {
+  const dds::ShardRange range = dds::RangeOfShard(shard, spec.total_automata, spec.shard_size);
+  wire::AutomatonShard out;
+  out.shard(shard);
+  out.run_id(spec.run_id);
+  out.game_hash(spec.game_hash);
+  out.version(version);
+  out.first_automaton(range.first);
+  out.count(range.count);
+  out.shard_count(NumShards(spec));
+  const auto first = static_cast<AutomatonId>(range.first);
+  const auto end = first + static_cast<AutomatonId>(range.count);
+  std::vector<std::uint8_t>& actions = out.num_actions();
+  actions.reserve(range.count);
+  for (AutomatonId id = first; id < end; ++id) {
+    actions.push_back(static_cast<std::uint8_t>(table.num_actions(id)));
+  }
+  const auto offsets = table.offsets();
+  const auto values = table.values();
+  out.probabilities().assign(values.begin() + offsets[first], values.begin() + offsets[end]);
+  return out;
+}
+
+TableReplica::TableReplica(const RunSpec& spec)
+    : spec_(&spec),
+      table_(*spec.game),
+      versions_(NumShards(spec), 0),
+      received_(NumShards(spec), 0),
+      missing_(NumShards(spec)) {}
+
+bool TableReplica::valid(const wire::AutomatonShard& shard) const {
+  if (shard.run_id() != spec_->run_id || shard.game_hash() != spec_->game_hash) return false;
+  if (shard.shard() >= versions_.size() || shard.shard_count() != versions_.size()) return false;
+  const dds::ShardRange range =
+      dds::RangeOfShard(shard.shard(), spec_->total_automata, spec_->shard_size);
+  if (shard.first_automaton() != range.first || shard.count() != range.count) return false;
+  try {
+    const dds::ShardView view(shard);
+    for (std::uint32_t a = range.first; a < range.first + range.count; ++a) {
+      const auto p = view.probabilities(a);
+      if (static_cast<int>(p.size()) != table_.num_actions(static_cast<AutomatonId>(a))) return false;
+      double sum = 0.0;
+      for (double v : p) {
+        if (!std::isfinite(v) || v < 0.0 || v > 1.0) return false;
+        sum += v;
+      }
+      if (std::abs(sum - 1.0) > 1e-9) return false;
+    }
+  } catch (const UsageError&) {
+    return false;
+  }
+  return true;
+}
+
+bool TableReplica::apply(const wire::AutomatonShard& shard) {
+  if (!valid(shard)) {
+    ++refused_;
+    return false;
+  }
+  const std::uint32_t s = shard.shard();
+  if (received_[s] && shard.version() < versions_[s]) return true;  // an older copy
+  const dds::ShardView view(shard);
+  for (std::uint32_t a = view.first(); a < view.first() + view.count(); ++a) {
+    table_.assign(static_cast<AutomatonId>(a), view.probabilities(a));
+  }
+  if (!received_[s]) {
+    received_[s] = 1;
+    --missing_;
+  }
+  versions_[s] = shard.version();
+  return true;
+}
+
+bool TableReplica::at_version(std::uint64_t version) const {
+  if (!complete()) return false;
+  for (std::uint64_t v : versions_) {
+    if (v != version) return false;
+  }
+  return true;
+}
+
+std::uint64_t TableReplica::min_version() const {
+  if (!complete()) return 0;
+  std::uint64_t low = kFinalVersion;
+  for (std::uint64_t v : versions_) low = std::min(low, v);
+  return low;
+}
+
+}  // namespace lamas::net

@@ -1,0 +1,61 @@
+// File: table_replica.hpp
+// The probability table on the wire (idl/lamas_wire.idl, AutomatonShard): the
+// store cuts its table into shards (MakeShard); every other process keeps a
+// TableReplica that the shards it receives overwrite. A replica is "at version
+// v" when every shard it holds carries version v: in lockstep the store
+// republishes every shard after each step with version = the number of steps
+// applied, so at_version(t) means "the table as it was at the start of step t"
+// (design S5). Shards of another run or game, or malformed ones, are refused
+// (counted), never applied: wire data never trips a contract check.
+//
+//   TableReplica replica(spec);
+//   for (const auto& shard : shards.take()) replica.apply(shard);
+//   if (replica.at_version(tick.step())) Answer(tick, replica.table());
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "common/automata/probability_table.hpp"
+#include "common/net/run_spec.hpp"
+#include "lamas_wire.h"
+
+namespace lamas::net {
+
+// The version of the table an async store publishes once the run is over.
+inline constexpr std::uint64_t kFinalVersion = std::numeric_limits<std::uint64_t>::max();
+
+std::uint32_t NumShards(const RunSpec& spec);
+
+// Shard `shard` of `table`, stamped with the run and `version`.
+wire::AutomatonShard MakeShard(const RunSpec& spec, const ProbabilityTable& table,
+                               std::uint32_t shard, std::uint64_t version);
+
+class TableReplica {
+ public:
+  explicit TableReplica(const RunSpec& spec);
+
+  // True when applied; false when refused (another run or game, a layout that
+  // disagrees with the game, or values that are not probability vectors).
+  bool apply(const wire::AutomatonShard& shard);
+
+  bool complete() const { return missing_ == 0; }
+  bool at_version(std::uint64_t version) const;
+  // The lowest version held (0 while incomplete).
+  std::uint64_t min_version() const;
+  std::uint64_t refused() const { return refused_; }
+  const ProbabilityTable& table() const { return table_; }
+
+ private:
+  bool valid(const wire::AutomatonShard& shard) const;
+
+  const RunSpec* spec_;
+  ProbabilityTable table_;
+  std::vector<std::uint64_t> versions_;
+  std::vector<std::uint8_t> received_;
+  std::uint32_t missing_;
+  std::uint64_t refused_ = 0;
+};
+
+}  // namespace lamas::net
