@@ -1,7 +1,7 @@
 # Generated protobuf code goes to the build tree only.
 set(LAMAS_PROTO_OUT ${CMAKE_CURRENT_BINARY_DIR}/generated)
 file(MAKE_DIRECTORY ${LAMAS_PROTO_OUT}/common/proto)
-set(LAMAS_PROTOS markov_game)
+set(LAMAS_PROTOS markov_game checkpoint)
 set(LAMAS_PROTO_SRCS "")
 foreach(name ${LAMAS_PROTOS})
   set(src ${LAMAS_PROTO_OUT}/common/proto/${name}.pb.cc)

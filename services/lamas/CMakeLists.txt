@@ -4,6 +4,13 @@ add_library(lamas_cli STATIC run_flags.cpp train_command.cpp evaluate_command.cp
 lamas_target_defaults(lamas_cli)
 target_link_libraries(lamas_cli PUBLIC lamas::experiments lamas::reproduce CLI11::CLI11)
 
+if(LAMAS_WITH_DDS)
+  # The networked system's commands (launch, monitor) over common/net.
+  target_sources(lamas_cli PRIVATE launch_command.cpp monitor_command.cpp)
+  target_link_libraries(lamas_cli PUBLIC lamas::net)
+  target_compile_definitions(lamas_cli PUBLIC LAMAS_WITH_DDS=1)
+endif()
+
 add_executable(lamas main.cpp)
 lamas_target_defaults(lamas)
 target_link_libraries(lamas PRIVATE lamas_cli)

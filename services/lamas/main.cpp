@@ -4,6 +4,9 @@
 
 #include "common/core/error.hpp"
 #include "services/lamas/commands.hpp"
+#ifdef LAMAS_WITH_DDS
+#include "services/lamas/launch_command.hpp"
+#endif
 #include "services/lamas/reproduce_command.hpp"
 
 int main(int argc, char** argv) {
@@ -12,6 +15,10 @@ int main(int argc, char** argv) {
   lamas::AddTrainCommand(app);
   lamas::AddEvaluateCommand(app);
   lamas::AddGamesCommands(app);
+#ifdef LAMAS_WITH_DDS
+  lamas::AddLaunchCommand(app);
+  lamas::AddMonitorCommand(app);
+#endif
   lamas::AddReproduceCommand(app);
   try {
     app.parse(argc, argv);

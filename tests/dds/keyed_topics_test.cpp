@@ -3,6 +3,7 @@
 // process.
 #include <gtest/gtest.h>
 
+#include <map>
 #include <set>
 
 #include "common/dds/reader.hpp"
@@ -68,23 +69,31 @@ TEST(KeyedTopics, AReaderWithDefaultResourceLimitsStopsAtTenInstances) {
   EXPECT_EQ(ShardIds(capped_got).size(), 10u);
 }
 
-TEST(KeyedTopics, ReinforcementBatchesFromSeveralSourcesArriveInOrderPerSource) {
+wire::ReinforcementBatch Batch(const std::string& source, std::uint64_t number) {
+  wire::ReinforcementBatch batch;
+  batch.source(source);
+  batch.batch(number);
+  batch.reinforcements().resize(3);
+  batch.reinforcements()[1].automaton(7);
+  batch.reinforcements()[1].action(2);
+  batch.reinforcements()[1].beta(0.25);
+  return batch;
+}
+
+// The store's view: twelve sources (one writer each, as every walker and agent
+// has), each source's batches complete and in order.
+TEST(KeyedTopics, BatchesFromTwelveSourcesArriveCompleteAndInOrderPerSource) {
+  constexpr int kSources = 12, kBatches = 5;
   Participant participant(testing::ProcessDomain());
   Topic<wire::ReinforcementBatch> topic(participant);
-  Writer<wire::ReinforcementBatch> writer(topic);
   Reader<wire::ReinforcementBatch> reader(topic);
-  ASSERT_TRUE(writer.wait_for_readers(1, testing::kDeadline));
+  std::vector<Writer<wire::ReinforcementBatch>> writers;
+  for (int s = 0; s < kSources; ++s) writers.emplace_back(topic);
+  for (auto& writer : writers) ASSERT_TRUE(writer.wait_for_readers(1, testing::kDeadline));
 
-  constexpr int kSources = 12, kBatches = 5;
   for (int b = 0; b < kBatches; ++b) {
     for (int s = 0; s < kSources; ++s) {
-      wire::ReinforcementBatch batch;
-      batch.source("walker-" + std::to_string(s));
-      batch.batch(static_cast<std::uint64_t>(b));
-      batch.reinforcements().push_back(wire::Reinforcement());
-      batch.reinforcements().back().automaton(static_cast<std::uint32_t>(s));
-      batch.reinforcements().back().beta(0.5);
-      ASSERT_TRUE(writer.write(batch));
+      ASSERT_TRUE(writers[s].write(Batch("walker-" + std::to_string(s), b)));
     }
   }
   const auto got = Collect(reader, [](const auto& g) { return g.size() >= kSources * kBatches; });
@@ -93,7 +102,20 @@ TEST(KeyedTopics, ReinforcementBatchesFromSeveralSourcesArriveInOrderPerSource) 
   std::map<std::string, std::uint64_t> next;
   for (const auto& batch : got) {
     EXPECT_EQ(batch.batch(), next[batch.source().to_string()]++) << batch.source().to_string();
+    EXPECT_EQ(batch.reinforcements(), Batch("", 0).reinforcements());
   }
+  EXPECT_EQ(next.size(), static_cast<std::size_t>(kSources));
+}
+
+// qos.hpp: a reinforcement writer's history holds one source, which is what
+// makes small batches fast; a second source on the same writer is refused.
+TEST(KeyedTopics, AReinforcementWriterRefusesASecondSource) {
+  Participant participant(testing::ProcessDomain());
+  Topic<wire::ReinforcementBatch> topic(participant);
+  Writer<wire::ReinforcementBatch> writer(topic);
+  EXPECT_TRUE(writer.write(Batch("walker-1", 0)));
+  EXPECT_FALSE(writer.write(Batch("walker-2", 0)));
+  EXPECT_TRUE(writer.write(Batch("walker-1", 1)));
 }
 
 }  // namespace

@@ -56,7 +56,7 @@ struct Options {
 };
 
 TopicPolicy BenchPolicy(bool reliable) {
-  TopicPolicy policy = PolicyFor(TopicKind::kBench);
+  TopicPolicy policy = PolicyFor(std::getenv("XTICK") ? TopicKind::kTick : TopicKind::kBench);
   policy.reliable = reliable;
   return policy;
 }
@@ -82,7 +82,10 @@ int RunPong(const Options& options, Participant& participant, WaitSetLoop& loop)
   Writer<lamas::bench::BenchSample> writer(pong, BenchPolicy(options.reliable));
   loop.attach(reader);
   while (!loop.wait(1s).stopped) {
-    for (const auto& sample : reader.take()) writer.write(sample);
+    for (const auto& sample : reader.take()) {
+      while (!writer.write(sample) && !loop.stopped()) {  // keep-all full: retry
+      }
+    }
   }
   return 0;
 }
@@ -157,7 +160,8 @@ Percentiles Summarize(std::vector<double> us) {
 struct LatencyResult {
   bool reliable = true;
   int samples = 0;
-  int lost = 0;
+  int lost = 0;            // no echo within 1 s
+  int write_timeouts = 0;  // ping writes refused (keep-all history full for kMaxBlocking)
   Percentiles rtt;
 };
 
@@ -173,13 +177,13 @@ LatencyResult MeasureLatency(const Options& options, bool reliable) {
   }
   WaitSetLoop loop;
   loop.attach(reader);
-  LatencyResult result{reliable, options.samples, 0, {}};
+  LatencyResult result{reliable, options.samples, 0, 0, {}};
   std::vector<double> rtt_us;
   lamas::bench::BenchSample sample;
   for (int i = 0; i < kWarmup + options.samples; ++i) {
     sample.seq(static_cast<std::uint64_t>(i));
     const auto start = Clock::now();
-    writer.write(sample);
+    if (!writer.write(sample)) ++result.write_timeouts;
     bool back = false;
     while (!back && Clock::now() - start < 1s) {
       if (!loop.wait(1s).contains(reader)) continue;
@@ -268,7 +272,7 @@ void PrintJson(const Options& options, const std::vector<LatencyResult>& latency
   for (std::size_t i = 0; i < latency.size(); ++i) {
     const auto& l = latency[i];
     std::cout << (i ? ",\n  " : "\n  ") << "{\"reliable\": " << (l.reliable ? "true" : "false")
-              << ", \"payload_bytes\": 64, \"samples\": " << l.samples << ", \"lost\": " << l.lost
+              << ", \"payload_bytes\": 64, \"samples\": " << l.samples << ", \"lost\": " << l.lost << ", \"write_timeouts\": " << l.write_timeouts
               << ", \"rtt_us\": {\"p50\": " << l.rtt.p50 << ", \"p90\": " << l.rtt.p90
               << ", \"p99\": " << l.rtt.p99 << ", \"max\": " << l.rtt.max << "}"
               << ", \"half_rtt_us\": {\"p50\": " << l.rtt.p50 / 2 << ", \"p99\": " << l.rtt.p99 / 2
@@ -293,7 +297,7 @@ void PrintTable(const std::vector<LatencyResult>& latency, const std::vector<Str
     std::cout << "latency " << (l.reliable ? "reliable   " : "best-effort") << " 64 B x "
               << l.samples << ": RTT p50 " << l.rtt.p50 << " us, p90 " << l.rtt.p90 << ", p99 "
               << l.rtt.p99 << ", max " << l.rtt.max << "; RTT/2 p50 " << l.rtt.p50 / 2 << " us, p99 "
-              << l.rtt.p99 / 2 << "; lost " << l.lost << "\n";
+              << l.rtt.p99 / 2 << "; lost " << l.lost << " (write timeouts " << l.write_timeouts << ")\n";
   }
   for (const auto& s : streams) {
     std::cout << s.what << " " << (s.reliable ? "reliable   " : "best-effort");

@@ -1,0 +1,115 @@
+#include "common/persistence/atomic_file.hpp"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <utility>
+
+#include "common/core/error.hpp"
+
+namespace lamas {
+namespace {
+
+[[noreturn]] void FailSystem(const std::string& path, const char* what) {
+  throw UsageError("file '" + path + "': " + what + " failed: " + std::strerror(errno));
+}
+
+// Closes the descriptor on every path out, including exceptions.
+class Fd {
+ public:
+  explicit Fd(int fd) : fd_(fd) {}
+  Fd(const Fd&) = delete;
+  Fd& operator=(const Fd&) = delete;
+  ~Fd() {
+    if (fd_ >= 0) ::close(fd_);
+  }
+  int get() const { return fd_; }
+  int release() { return std::exchange(fd_, -1); }
+
+ private:
+  int fd_;
+};
+
+void WriteAll(int fd, std::string_view bytes, const std::string& path) {
+  while (!bytes.empty()) {
+    const ssize_t n = ::write(fd, bytes.data(), bytes.size());
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      FailSystem(path, "write");
+    }
+    bytes.remove_prefix(static_cast<std::size_t>(n));
+  }
+}
+
+std::string DirectoryOf(const std::string& path) {
+  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+  return parent.empty() ? "." : parent.string();
+}
+
+// Makes the renames durable: a rename is a change to the directory.
+void SyncDirectory(const std::string& path) {
+  const std::string dir = DirectoryOf(path);
+  Fd fd(::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC));
+  if (fd.get() < 0) FailSystem(dir, "open");
+  if (::fsync(fd.get()) != 0) FailSystem(dir, "fsync");
+}
+
+}  // namespace
+
+std::string TemporaryPathFor(const std::string& path) {
+  return path + ".tmp." + std::to_string(::getpid());
+}
+
+void ReplaceFileAtomically(const std::string& path, std::string_view bytes,
+                           const std::string& backup) {
+  const std::string tmp = TemporaryPathFor(path);
+  try {
+    Fd fd(::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644));
+    if (fd.get() < 0) FailSystem(tmp, "open");
+    WriteAll(fd.get(), bytes, tmp);
+    if (::fsync(fd.get()) != 0) FailSystem(tmp, "fsync");
+    if (::close(fd.release()) != 0) FailSystem(tmp, "close");
+    if (!backup.empty() && ::rename(path.c_str(), backup.c_str()) != 0 && errno != ENOENT) {
+      FailSystem(path, "rename to backup");
+    }
+    if (::rename(tmp.c_str(), path.c_str()) != 0) FailSystem(path, "rename");
+  } catch (...) {
+    ::unlink(tmp.c_str());
+    throw;
+  }
+  SyncDirectory(path);
+}
+
+int RemoveStaleTemporaries(const std::string& path) {
+  const std::filesystem::path target(path);
+  const std::string prefix = target.filename().string() + ".tmp.";
+  const std::string own = std::filesystem::path(TemporaryPathFor(path)).filename().string();
+  std::error_code ec;
+  std::filesystem::directory_iterator it(DirectoryOf(path), ec);
+  int removed = 0;
+  for (; !ec && it != std::filesystem::directory_iterator(); it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (name.rfind(prefix, 0) == 0 && name != own && std::filesystem::remove(it->path(), ec)) {
+      ++removed;
+    }
+  }
+  return removed;
+}
+
+std::optional<std::string> ReadWholeFile(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) return std::nullopt;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw UsageError("file '" + path + "': cannot be opened");
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  if (in.bad()) throw UsageError("file '" + path + "': cannot be read");
+  return std::move(bytes).str();
+}
+
+}  // namespace lamas

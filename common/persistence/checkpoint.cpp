@@ -1,0 +1,146 @@
+#include "common/persistence/checkpoint.hpp"
+
+#include <array>
+#include <cstring>
+#include <span>
+#include <utility>
+
+#include "common/core/error.hpp"
+#include "common/core/sha256.hpp"
+#include "common/persistence/atomic_file.hpp"
+
+namespace lamas {
+namespace {
+
+constexpr char kMagic[8] = {'L', 'A', 'M', 'A', 'S', 'C', 'K', 'P'};
+constexpr std::size_t kVersionAt = 8;
+constexpr std::size_t kLengthAt = 12;
+constexpr std::size_t kChecksumAt = 20;
+
+void PutLittleEndian(std::string& out, std::uint64_t value, int bytes) {
+  for (int i = 0; i < bytes; ++i) out.push_back(static_cast<char>((value >> (8 * i)) & 0xff));
+}
+
+std::uint64_t GetLittleEndian(std::string_view in, std::size_t at, int bytes) {
+  std::uint64_t value = 0;
+  for (int i = 0; i < bytes; ++i) {
+    value |= std::uint64_t{static_cast<unsigned char>(in[at + i])} << (8 * i);
+  }
+  return value;
+}
+
+std::array<std::uint8_t, 32> PayloadDigest(std::string_view payload) {
+  Sha256 sha;
+  sha.update(std::span(reinterpret_cast<const std::uint8_t*>(payload.data()), payload.size()));
+  return sha.digest();
+}
+
+// "" when the file at `path` decodes and passes `validate`, else why not.
+std::string TryLoad(const std::string& path, const CheckpointValidator& validate,
+                    std::optional<proto::StoreCheckpoint>& out) {
+  try {
+    const std::optional<std::string> bytes = ReadWholeFile(path);
+    if (!bytes) return "missing";
+    proto::StoreCheckpoint checkpoint = DecodeCheckpoint(*bytes);
+    if (validate) {
+      std::string problem = validate(checkpoint);
+      if (!problem.empty()) return problem;
+    }
+    out = std::move(checkpoint);
+    return "";
+  } catch (const UsageError& e) {
+    return e.what();
+  }
+}
+
+}  // namespace
+
+std::string EncodeCheckpoint(const proto::StoreCheckpoint& checkpoint) {
+  std::string payload;
+  LAMAS_CHECK(checkpoint.SerializeToString(&payload), "checkpoint too large to encode");
+  std::string out(kMagic, sizeof kMagic);
+  out.reserve(kCheckpointHeaderSize + payload.size());
+  PutLittleEndian(out, kCheckpointFormatVersion, 4);
+  PutLittleEndian(out, payload.size(), 8);
+  const auto digest = PayloadDigest(payload);
+  out.append(reinterpret_cast<const char*>(digest.data()), digest.size());
+  out += payload;
+  return out;
+}
+
+proto::StoreCheckpoint DecodeCheckpoint(std::string_view bytes) {
+  if (bytes.size() < kCheckpointHeaderSize) {
+    throw UsageError("truncated header (" + std::to_string(bytes.size()) + " of " +
+                     std::to_string(kCheckpointHeaderSize) + " bytes)");
+  }
+  if (std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0) {
+    throw UsageError("not a lamas checkpoint (bad magic)");
+  }
+  const std::uint64_t version = GetLittleEndian(bytes, kVersionAt, 4);
+  if (version != kCheckpointFormatVersion) {
+    throw UsageError("unsupported format version " + std::to_string(version) +
+                     " (this build reads " + std::to_string(kCheckpointFormatVersion) + ")");
+  }
+  const std::uint64_t length = GetLittleEndian(bytes, kLengthAt, 8);
+  const std::string_view payload = bytes.substr(kCheckpointHeaderSize);
+  if (length > kMaxCheckpointPayload || length != payload.size()) {
+    throw UsageError("payload length " + std::to_string(length) + " but " +
+                     std::to_string(payload.size()) +
+                     " bytes follow the header (file truncated or corrupted)");
+  }
+  const auto digest = PayloadDigest(payload);
+  if (std::memcmp(digest.data(), bytes.data() + kChecksumAt, digest.size()) != 0) {
+    throw UsageError("checksum mismatch (file truncated or corrupted)");
+  }
+  proto::StoreCheckpoint checkpoint;
+  if (!checkpoint.ParseFromArray(payload.data(), static_cast<int>(payload.size()))) {
+    throw UsageError("payload does not parse as a StoreCheckpoint");
+  }
+  if (checkpoint.format_version() != kCheckpointFormatVersion) {
+    throw UsageError("payload format_version " + std::to_string(checkpoint.format_version()) +
+                     ", expected " + std::to_string(kCheckpointFormatVersion));
+  }
+  return checkpoint;
+}
+
+std::string BackupPathFor(const std::string& path) { return path + ".prev"; }
+
+CheckpointWriter::CheckpointWriter(std::string path, CheckpointValidator validate)
+    : path_(std::move(path)), validate_(std::move(validate)) {}
+
+void CheckpointWriter::write(const proto::StoreCheckpoint& checkpoint) {
+  bool keep_current = current_is_ours_;
+  if (!current_is_ours_) {
+    RemoveStaleTemporaries(path_);
+    std::optional<proto::StoreCheckpoint> current;
+    keep_current = TryLoad(path_, validate_, current).empty();
+  }
+  ReplaceFileAtomically(path_, EncodeCheckpoint(checkpoint),
+                        keep_current ? BackupPathFor(path_) : std::string());
+  current_is_ours_ = true;
+}
+
+void WriteCheckpointAtomically(const std::string& path, const proto::StoreCheckpoint& checkpoint) {
+  CheckpointWriter(path).write(checkpoint);
+}
+
+std::optional<proto::StoreCheckpoint> LoadLatestCheckpoint(const std::string& path,
+                                                           std::string* why_rejected,
+                                                           const CheckpointValidator& validate) {
+  std::optional<proto::StoreCheckpoint> loaded;
+  const std::string backup = BackupPathFor(path);
+  std::string why;
+  const std::string first = TryLoad(path, validate, loaded);
+  if (!first.empty()) {
+    const std::string second = TryLoad(backup, validate, loaded);
+    if (loaded) {
+      why = "checkpoint " + path + ": " + first + "; using " + backup;
+    } else if (first != "missing" || second != "missing") {
+      why = "checkpoint " + path + ": " + first + "; checkpoint " + backup + ": " + second;
+    }
+  }
+  if (why_rejected) *why_rejected = why;
+  return loaded;
+}
+
+}  // namespace lamas

@@ -1,0 +1,237 @@
+// `lamas launch`: the whole networked topology as separate processes on this
+// machine, supervised until the run ends or Ctrl-C.
+#include "services/lamas/launch_command.hpp"
+
+#include <charconv>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <thread>
+
+#include "common/core/error.hpp"
+#include "common/dds/reader.hpp"
+#include "common/dds/signal_stop.hpp"
+#include "common/dds/waitset_loop.hpp"
+#include "common/experiments/json_writer.hpp"
+#include "common/experiments/progress.hpp"
+#include "common/net/net_node.hpp"
+#include "common/net/process_group.hpp"
+#include "common/net/run_spec.hpp"
+
+namespace lamas {
+namespace {
+
+namespace fs = std::filesystem;
+using std::chrono::milliseconds;
+
+std::string Number(double value) {
+  char buffer[32];
+  const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);
+  return std::string(buffer, result.ptr);
+}
+
+// The run flags that shape a learning-automata run, as the referee takes them.
+std::vector<std::string> RunFlagArgs(const RunFlags& f) {
+  std::vector<std::string> args = {
+      "--game", f.game, "--algorithm", f.algorithm, "--episodes", std::to_string(f.episodes),
+      "--seed", std::to_string(f.seed), "--a", Number(f.a), "--b", Number(f.b),
+      "--K", Number(f.K), "--K-growth", Number(f.K_growth), "--dummies", f.dummies,
+      "--dummy-mode", f.dummy_mode, "--reward-normalization", f.normalization,
+      "--start", f.start, "--max-steps", std::to_string(f.max_steps)};
+  if (!f.scheme.empty()) {
+    for (const std::string& a : {std::string("--scheme"), f.scheme, std::string("--epsilon"), Number(f.epsilon)}) {
+      args.push_back(a);
+    }
+  }
+  return args;
+}
+
+}  // namespace
+
+std::string ChildCommand::line() const {
+  std::string text = program;
+  for (const std::string& a : args) text += " " + a;
+  return text;
+}
+
+std::vector<ChildCommand> LaunchPlan(const LaunchOptions& o, int num_agents) {
+  std::vector<std::string> node = {"--domain", std::to_string(o.domain)};
+  if (!o.profile.empty()) node.insert(node.end(), {"--dds-profile", o.profile});
+  const auto with_node = [&](std::vector<std::string> extra) {
+    std::vector<std::string> args = node;
+    args.insert(args.end(), extra.begin(), extra.end());
+    return args;
+  };
+  std::vector<ChildCommand> plan;
+  plan.push_back({"store", "lamas-store", node});
+  std::vector<std::string> referee = {"--mode", o.mode, "--wait-walkers", std::to_string(o.walkers)};
+  const std::vector<std::string> run = RunFlagArgs(o.run);
+  referee.insert(referee.end(), run.begin(), run.end());
+  if (!o.out.empty()) referee.insert(referee.end(), {"--out", o.out});
+  referee.push_back("--quiet");
+  plan.push_back({"referee", "lamas-referee", with_node(referee)});
+  for (int i = 0; i < num_agents; ++i) {
+    plan.push_back({"agent-" + std::to_string(i), "lamas-agent", with_node({"--agent", std::to_string(i)})});
+  }
+  for (int w = 0; w < o.walkers; ++w) plan.push_back({"walker-" + std::to_string(w), "lamas-walker", node});
+  return plan;
+}
+
+namespace {
+
+// Draws a progress bar from the referee's EpisodeReport samples.
+class LaunchProgress {
+ public:
+  LaunchProgress(const LaunchOptions& o, int episodes)
+      : node_(net::NodeOptions{o.domain, o.profile}), reports_(node_.episode_report),
+        bar_("episodes", episodes, true) {
+    loop_.attach(reports_);
+  }
+  void poll() {
+    if (loop_.wait(milliseconds(0)).empty()) return;
+    for (const wire::EpisodeReport& r : reports_.take()) {
+      const long episode = static_cast<long>(r.episode()) + 1;
+      if (episode > shown_) bar_.advance(episode - shown_);
+      shown_ = std::max(shown_, episode);
+    }
+  }
+
+ private:
+  net::NetNode node_;
+  dds::Reader<wire::EpisodeReport> reports_;
+  dds::WaitSetLoop loop_;
+  ProgressBar bar_;
+  long shown_ = 0;
+};
+
+std::string LastLine(const std::string& path) {
+  std::ifstream in(path);
+  std::string line, last;
+  while (std::getline(in, line)) {
+    if (!line.empty()) last = line;
+  }
+  return last;
+}
+
+std::string ProcessesJson(const net::ProcessGroup& group) {
+  JsonWriter json;
+  json.begin_object();
+  for (const auto& [name, exit] : group.exits()) {
+    json.begin_object(name).field("exit_code", exit.code).field("peak_rss_bytes", exit.peak_rss_bytes).end_object();
+  }
+  json.end_object();
+  return json.str();
+}
+
+// Appends "processes" to the referee's summary.json and returns the object.
+std::string AmendSummary(const std::string& out, const net::ProcessGroup& group) {
+  const fs::path path = fs::path(out) / "summary.json";
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string summary = text.str();
+  const auto close = summary.find_last_of('}');
+  if (close == std::string::npos) throw UsageError("the referee wrote no summary in " + path.string());
+  summary = summary.substr(0, close) + ",\"processes\":" + ProcessesJson(group) + "}";
+  std::ofstream(path, std::ios::trunc) << summary << "\n";
+  return summary;
+}
+
+struct TempDir {
+  std::string path;
+  ~TempDir() {
+    std::error_code error;
+    if (!path.empty()) fs::remove_all(path, error);
+  }
+};
+
+// Runs the plan until the referee ends; returns its exit code (128 + signal
+// when interrupted). Throws UsageError when another child fails first.
+int Supervise(const LaunchOptions& o, const std::vector<ChildCommand>& plan, const std::string& logs,
+              net::ProcessGroup& group, dds::SignalStop& signals, int episodes) {
+  const std::string bin = net::ExecutableDir();
+  for (const ChildCommand& c : plan) {
+    group.start(c.name, bin + "/" + c.program, c.args, logs + "/" + c.name + ".log");
+  }
+  std::unique_ptr<LaunchProgress> progress;
+  if (!o.quiet && ProgressBar::StderrIsTerminal()) progress = std::make_unique<LaunchProgress>(o, episodes);
+  for (;;) {
+    if (signals.received() != 0) return 128 + signals.received();
+    for (const net::ChildExit& e : group.reap()) {
+      if (e.name == "referee") return e.code;
+      if (e.code != 0) {
+        const std::string why = LastLine(logs + "/" + e.name + ".log");
+        throw UsageError(e.name + " exited with code " + std::to_string(e.code) +
+                         (why.empty() ? "" : ": " + why));
+      }
+    }
+    if (progress) progress->poll();
+    std::this_thread::sleep_for(milliseconds(progress ? 20 : 50));
+  }
+}
+
+void RunLaunch(LaunchOptions o) {
+  const TrainRequest request = ToTrainRequest(o.run);
+  if (o.walkers < 0) throw UsageError("--walkers must be >= 0");
+  net::MakeRunSpec(request.game, request.config, request.seed, net::ParseMode(o.mode, "--mode"), 1);
+  TempDir temp;
+  if (o.out.empty() && !o.dry_run) {
+    char pattern[] = "/tmp/lamas-launch-XXXXXX";
+    if (::mkdtemp(pattern) == nullptr) throw UsageError("cannot create a temporary directory");
+    temp.path = o.out = pattern;
+  }
+  const std::vector<ChildCommand> plan = LaunchPlan(o, request.game->num_agents());
+  if (o.dry_run) {
+    for (const ChildCommand& c : plan) std::cout << c.line() << "\n";
+    return;
+  }
+  const std::string logs = o.out + "/logs";
+  fs::create_directories(logs);
+  dds::SignalStop signals([] {});
+  net::ProcessGroup group;
+  int code = 1;
+  try {
+    code = Supervise(o, plan, logs, group, signals, request.config.episodes);
+  } catch (...) {
+    group.stop_all(milliseconds(3000));
+    net::CleanZombieShm();
+    throw;
+  }
+  // After the final EpisodeReport every child ends by itself.
+  const bool clean = code == 0 && [&] {
+    for (const std::string& name : group.running_names()) {
+      if (!group.wait_for(name, milliseconds(5000))) return false;
+    }
+    return true;
+  }();
+  if (!group.stop_all(milliseconds(5000)) || !clean) net::CleanZombieShm();
+  if (code != 0) {
+    if (code > 128) throw UsageError("interrupted; stopped every process");
+    throw UsageError("lamas-referee exited with code " + std::to_string(code) + ": " +
+                     LastLine(logs + "/referee.log"));
+  }
+  const std::string summary = AmendSummary(o.out, group);
+  if (o.json) std::cout << summary << std::endl;
+  if (!o.quiet && !o.json) std::cerr << "done; outputs in " << (temp.path.empty() ? o.out : "(none: no --out)") << "\n";
+}
+
+}  // namespace
+
+void AddLaunchCommand(CLI::App& app) {
+  auto o = std::make_shared<LaunchOptions>();
+  CLI::App* launch = app.add_subcommand("launch", "run the networked system (store, referee, agents, walkers) here");
+  AddRunFlags(*launch, o->run, /*with_runs=*/false);
+  launch->add_option("--mode", o->mode, "lockstep (bit-identical to lamas train) | async")->capture_default_str();
+  launch->add_option("--walkers", o->walkers, "dummy-walker processes")->capture_default_str()->check(CLI::NonNegativeNumber);
+  launch->add_option("--domain", o->domain, "DDS domain id")->capture_default_str()->check(CLI::Range(0, 232));
+  launch->add_option("--profile", o->profile, "Fast DDS XML profile for every process (default: loopback)");
+  launch->add_option("--out", o->out, "write episodes.csv, summary.json, policy.txt/.tsv and logs/ here");
+  launch->add_flag("--json", o->json, "print the summary as one JSON object on stdout");
+  launch->add_flag("--quiet", o->quiet, "no progress bar or messages");
+  launch->add_flag("--dry-run", o->dry_run, "print each process's command line and exit");
+  launch->callback([o] { RunLaunch(*o); });
+}
+
+}  // namespace lamas

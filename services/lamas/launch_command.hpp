@@ -1,0 +1,49 @@
+// File: launch_command.hpp
+// `lamas launch` and `lamas monitor`: the networked system on this machine
+// (design.md section 2). LaunchPlan is the one place that says which
+// processes a run consists of and the exact command line of each, so that
+// deploy/docker-compose.yml can be checked against it:
+//   lamas-store    --domain D
+//   lamas-referee  --domain D --mode M --wait-walkers W <run flags> --out DIR --quiet
+//   lamas-agent    --domain D --agent i             (one per real agent)
+//   lamas-walker   --domain D                       (W of them)
+// plus `--dds-profile FILE` on each when a profile is given.
+//
+//   LaunchOptions options;  // --game gg1 --walkers 4 ...
+//   for (const ChildCommand& c : LaunchPlan(options, /*num_agents=*/2)) std::cout << c.line() << "\n";
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <string>
+#include <vector>
+
+#include "services/lamas/run_flags.hpp"
+
+namespace lamas {
+
+struct LaunchOptions {
+  RunFlags run;
+  std::string mode = "lockstep";
+  int walkers = 2;
+  int domain = 0;
+  std::string profile;  // "" = the services' default (loopback)
+  std::string out;      // the referee's --out; launch logs go to OUT/logs
+  bool json = false;
+  bool quiet = false;
+  bool dry_run = false;
+};
+
+struct ChildCommand {
+  std::string name;     // store, referee, agent-0, walker-0, ...
+  std::string program;  // an executable name, found next to `lamas`
+  std::vector<std::string> args;
+
+  std::string line() const;  // program and args, space-separated
+};
+
+std::vector<ChildCommand> LaunchPlan(const LaunchOptions& options, int num_agents);
+
+void AddLaunchCommand(CLI::App& app);
+void AddMonitorCommand(CLI::App& app);
+
+}  // namespace lamas
