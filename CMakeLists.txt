@@ -15,6 +15,11 @@ if(LAMAS_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
+option(LAMAS_FUZZ "Build the libFuzzer targets in tests/fuzz (clang only; see scripts/fuzz.sh)" OFF)
+if(LAMAS_FUZZ)
+  # libFuzzer's coverage instrumentation in every library the targets link.
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 find_package(Threads REQUIRED)
 find_package(Protobuf REQUIRED)

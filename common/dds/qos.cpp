@@ -37,9 +37,7 @@ constexpr std::array<TopicPolicy, static_cast<std::size_t>(TopicKind::kBench) + 
     /*kBench=*/{.keep_all = true, .max_samples_per_instance = 256},
 }};
 
-
-// The policies both endpoint kinds share; the field names match on
-// DataWriterQos and DataReaderQos.
+// Finite, consistent limits: max_samples = instances x per-instance.
 template <class Qos>
 void ApplyLimits(int instances, int per_instance, Qos& qos) {
   auto& limits = qos.resource_limits();
@@ -49,6 +47,8 @@ void ApplyLimits(int instances, int per_instance, Qos& qos) {
   limits.allocated_samples = std::min(limits.max_samples, 100);
 }
 
+// The policies both endpoint kinds share; the field names match on
+// DataWriterQos and DataReaderQos.
 template <class Qos>
 void ApplyCommon(const TopicPolicy& p, Qos& qos) {
   LAMAS_CHECK(p.max_instances >= 1 && p.max_samples_per_instance >= 1, "positive limits");

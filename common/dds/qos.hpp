@@ -22,7 +22,7 @@
 // blocks up to kMaxBlocking) instead of silent loss; a reinforcement writer
 // publishes ONE source (its history holds one instance: when it is full each
 // write carries a heartbeat and the store acks at once; measured with
-// lamas-dds-bench, 1-reinforcement batches went from ~640/s to ~20k/s). State
+// lamas-dds-bench, 1-reinforcement batches went from ~640/s to ~25-35k/s). State
 // topics are keep-last 1 because only the newest value matters. Reliable
 // writers heartbeat every 20 ms while samples are unacknowledged (nothing when
 // idle) and readers answer at once, so repairs and keep-all back-pressure

@@ -40,7 +40,7 @@ class WalkerSession {
     StopScope scope(stop, loop_);
     const bool lockstep = spec_.mode == RunMode::kLockstep;
     for (;;) {
-      const bool idle = lockstep || groups_.empty() || !replica_.complete();
+      const bool idle = lockstep || !may_play();
       if (loop_.wait(idle ? milliseconds(options_.heartbeat_ms / 2) : milliseconds(0)).stopped) {
         return RunEnd::kStopped;
       }
@@ -67,6 +67,7 @@ class WalkerSession {
       if (a.walker() != options_.id || a.run_id() != spec_.run_id || a.epoch() <= epoch_) continue;
       epoch_ = a.epoch();
       groups_.clear();
+      cursor_ = 0;
       for (std::int32_t state : a.dummy_states()) {
         if (state >= 0 && state < spec_.game->num_states() && layout_.group_at(state) >= 0) {
           groups_.push_back(layout_.group_at(state));
@@ -107,7 +108,8 @@ class WalkerSession {
   }
 
   // Async: the next `batch` reinforcements, round robin over the groups; a
-  // group on the real agents' latest state skips its turn (S6).
+  // group on the real agents' latest state skips its turn (S6). A batch also
+  // ends where the pace cap stops the walker, so nothing waits in it.
   void play_async() {
     const StateId real_state = tick_ ? tick_->old_state() : kNoState;
     const double K = K_.at(tick_ ? tick_->episode() : 0);
@@ -117,16 +119,25 @@ class WalkerSession {
     for (std::size_t turn = 0; turn < 2 * groups_.size() + static_cast<std::size_t>(options_.batch) &&
                                updates_.size() + per_group <= static_cast<std::size_t>(options_.batch);
          ++turn) {
-      if (cursor_ >= groups_.size()) {
+      if (!may_play()) break;
+      const int g = groups_[cursor_];
+      if (++cursor_ == groups_.size()) {
         cursor_ = 0;
         ++sweep_;
       }
-      const int g = groups_[cursor_++];
       if (layout_.position(g) == real_state) continue;
       DummyUpdates(spec_, replica_.table(), layout_, K, async_base_ + sweep_, std::span<const int>(&g, 1),
                    updates_);
     }
     if (!updates_.empty()) send(replica_.min_version());
+  }
+
+  // A new sweep starts only within the pace cap.
+  bool may_play() const {
+    if (groups_.empty() || !replica_.complete()) return false;
+    if (cursor_ != 0 || options_.sweeps_per_step <= 0) return true;
+    const double steps = tick_ ? static_cast<double>(tick_->step() + 1) : 0.0;
+    return static_cast<double>(sweep_) < options_.sweeps_per_step * steps;
   }
 
   void send(std::uint64_t step) {
@@ -192,6 +203,10 @@ void AddWalkerFlags(CLI::App& app, WalkerOptions& options) {
   app.add_option("--batch", options.batch, "async: reinforcements per batch sample")
       ->capture_default_str()
       ->check(CLI::Range(8, 4000));
+  app.add_option("--sweeps-per-step", options.sweeps_per_step,
+                 "async: at most this many sweeps over the groups per real step (0: no cap)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   app.add_flag("--verbose", options.verbose, "log assignments");
 }
 

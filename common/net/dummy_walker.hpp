@@ -11,7 +11,10 @@
 //             store drops duplicates, S7 makes them identical)
 //   async     it loops over its groups at its own pace on the latest table,
 //             `batch` reinforcements per sample; the keep-all reliable topic
-//             turns a saturated store into back-pressure
+//             turns a saturated store into back-pressure. `sweeps_per_step`
+//             caps the pace at that many sweeps over its groups per real step
+//             (1: as many dummy updates as in process, which keeps learning
+//             quality; 0: no cap, for ingest throughput)
 // It heartbeats every `heartbeat_ms`, so the assigner sees it join and leave.
 //
 //   DummyWalker walker(options, stop);
@@ -33,6 +36,7 @@ struct WalkerOptions {
   std::string expect_game_hash;
   int heartbeat_ms = 200;
   int batch = 2048;               // async: reinforcements per sample (~32 KB)
+  double sweeps_per_step = 1.0;   // async: 0 = no cap
   bool verbose = false;
 };
 

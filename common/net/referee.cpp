@@ -78,6 +78,7 @@ class RefereeSession {
       return RunEnd::kStopped;
     }
     figures_.loop_seconds = std::chrono::duration<double>(Clock::now() - loop_start).count();
+    await_final_stats(spec_.mode == RunMode::kLockstep ? step_ : kFinalVersion);
     figures_.steps = step_;
     figures_.wait_walkers = options_.wait_walkers;
     finish(std::chrono::duration<double>(Clock::now() - wall_start).count());
@@ -119,6 +120,16 @@ class RefereeSession {
                          std::to_string(options_.node.domain));
       }
       if (loop_.wait(milliseconds(50)).stopped) return false;
+    }
+  }
+
+  // The store's counters as of the final table (best effort: at most 2 s).
+  void await_final_stats(std::uint64_t version) {
+    const Clock::time_point deadline = Clock::now() + milliseconds(2000);
+    while (figures_.store.version() != version && Clock::now() < deadline) {
+      if (loop_.wait(milliseconds(50)).stopped) return;
+      take_common();
+      actions_.take();
     }
   }
 

@@ -16,9 +16,17 @@ std::string Number(double value) {
   return out.str();
 }
 
+// A field from a file, safe to quote in a one-line message.
+std::string Quoted(const std::string& text) {
+  std::string out;
+  for (const char ch : text.substr(0, 64)) out += (ch >= 0x20 && ch < 0x7f) ? ch : '?';
+  return "'" + out + (text.size() > 64 ? "...'" : "'");
+}
+
 std::string ProbabilityHash(const proto::StoreCheckpoint& checkpoint) {
   Sha256 sha;
-  sha.update_doubles(checkpoint.probabilities());
+  sha.update_doubles({checkpoint.probabilities().data(),
+                      static_cast<std::size_t>(checkpoint.probabilities_size())});
   return sha.hex_digest();
 }
 
@@ -44,6 +52,9 @@ std::string CheckState(std::int64_t state, const MarkovGame& game, const std::st
   if (state < 0 || state >= game.num_states()) {
     return field + " " + std::to_string(state) + " is not a state of the game (0.." +
            std::to_string(game.num_states() - 1) + ")";
+  }
+  if (game.is_terminal(static_cast<StateId>(state))) {
+    return field + " " + std::to_string(state) + " is a terminal state";
   }
   return "";
 }
@@ -83,7 +94,7 @@ std::string ValidateAgainst(const proto::StoreCheckpoint& checkpoint, const Prob
            std::to_string(kCheckpointFormatVersion);
   }
   if (checkpoint.game_hash() != game_hash) {
-    return "game hash " + checkpoint.game_hash().substr(0, 64) + " is not this run's game (" +
+    return "game hash " + Quoted(checkpoint.game_hash()) + " is not this run's game (" +
            game_hash + ")";
   }
   if (checkpoint.num_automata() != static_cast<std::uint32_t>(table.num_automata()) ||

@@ -38,7 +38,8 @@ std::string ValidateAgainst(const proto::StoreCheckpoint& checkpoint, const Prob
                             const std::string& game_hash);
 
 // "" when the run position's states (old_state, dummy group positions) are
-// states of `game` (old_state may be -1, unknown); otherwise what is wrong.
+// non-terminal states of `game` (old_state may be -1, unknown); otherwise what
+// is wrong.
 std::string ValidatePositions(const proto::StoreCheckpoint& checkpoint, const MarkovGame& game);
 
 // Overwrites every automaton of `table`. `checkpoint` must have passed

@@ -75,7 +75,9 @@ std::vector<ChildCommand> LaunchPlan(const LaunchOptions& o, int num_agents) {
   for (int i = 0; i < num_agents; ++i) {
     plan.push_back({"agent-" + std::to_string(i), "lamas-agent", with_node({"--agent", std::to_string(i)})});
   }
-  for (int w = 0; w < o.walkers; ++w) plan.push_back({"walker-" + std::to_string(w), "lamas-walker", node});
+  std::vector<std::string> walker = node;
+  if (o.walker_pace != 1.0) walker.insert(walker.end(), {"--sweeps-per-step", Number(o.walker_pace)});
+  for (int w = 0; w < o.walkers; ++w) plan.push_back({"walker-" + std::to_string(w), "lamas-walker", walker});
   return plan;
 }
 
@@ -225,6 +227,10 @@ void AddLaunchCommand(CLI::App& app) {
   AddRunFlags(*launch, o->run, /*with_runs=*/false);
   launch->add_option("--mode", o->mode, "lockstep (bit-identical to lamas train) | async")->capture_default_str();
   launch->add_option("--walkers", o->walkers, "dummy-walker processes")->capture_default_str()->check(CLI::NonNegativeNumber);
+  launch->add_option("--walker-pace", o->walker_pace,
+                     "async: sweeps over its groups each walker may make per real step (0: no cap)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   launch->add_option("--domain", o->domain, "DDS domain id")->capture_default_str()->check(CLI::Range(0, 232));
   launch->add_option("--profile", o->profile, "Fast DDS XML profile for every process (default: loopback)");
   launch->add_option("--out", o->out, "write episodes.csv, summary.json, policy.txt/.tsv and logs/ here");

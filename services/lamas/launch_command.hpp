@@ -6,7 +6,7 @@
 //   lamas-store    --domain D
 //   lamas-referee  --domain D --mode M --wait-walkers W <run flags> --out DIR --quiet
 //   lamas-agent    --domain D --agent i             (one per real agent)
-//   lamas-walker   --domain D                       (W of them)
+//   lamas-walker   --domain D [--sweeps-per-step R] (W of them; R only when not 1)
 // plus `--dds-profile FILE` on each when a profile is given.
 //
 //   LaunchOptions options;  // --game gg1 --walkers 4 ...
@@ -25,6 +25,7 @@ struct LaunchOptions {
   RunFlags run;
   std::string mode = "lockstep";
   int walkers = 2;
+  double walker_pace = 1.0;  // async: walkers' --sweeps-per-step (0: no cap)
   int domain = 0;
   std::string profile;  // "" = the services' default (loopback)
   std::string out;      // the referee's --out; launch logs go to OUT/logs

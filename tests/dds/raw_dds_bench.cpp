@@ -56,7 +56,7 @@ struct Options {
 };
 
 TopicPolicy BenchPolicy(bool reliable) {
-  TopicPolicy policy = PolicyFor(std::getenv("XTICK") ? TopicKind::kTick : TopicKind::kBench);
+  TopicPolicy policy = PolicyFor(TopicKind::kBench);
   policy.reliable = reliable;
   return policy;
 }

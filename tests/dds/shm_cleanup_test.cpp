@@ -2,6 +2,7 @@
 // ports, lock files and port semaphores this process's participants used are removed.
 #include <gtest/gtest.h>
 
+#include "common/dds/dds_error.hpp"
 #include "common/dds/reader.hpp"
 #include "common/dds/writer.hpp"
 #include "tests/dds/collect.hpp"
@@ -23,6 +24,29 @@ TEST(ShmCleanup, DestroyedParticipantsLeaveNoFastDdsFilesInDevShm) {
     ASSERT_TRUE(writer.wait_for_readers(1, testing::kDeadline));
     for (std::uint32_t s = 0; s < 12; ++s) ASSERT_TRUE(writer.write(testing::MakeShard(s, 1)));
     ASSERT_EQ(testing::Collect(reader, [](const auto& g) { return g.size() >= 12; }).size(), 12u);
+    used = testing::WithCompanionFiles(testing::MappedShmFiles());
+    ASSERT_FALSE(testing::ExistingFiles(used).empty()) << "SHM unused: this test checks nothing";
+  }
+  const auto left = testing::ExistingFiles(used);
+  EXPECT_TRUE(left.empty()) << "left behind: " << *left.begin();
+}
+
+// Constructors that throw part-way (a duplicate topic after its type was
+// registered; a writer Fast DDS refuses for inconsistent QoS) leave an entity
+// tree that still tears down completely.
+TEST(ShmCleanup, FailedConstructionsLeaveNothingBehind) {
+  std::set<std::string> used;
+  {
+    Participant participant(testing::ProcessDomain());
+    Topic<wire::Tick> topic(participant);
+    EXPECT_THROW(Topic<wire::Tick>{participant}, DdsError);
+    auto inconsistent = WriterQos(TopicKind::kTick);
+    inconsistent.liveliness().lease_duration = ToDuration(std::chrono::seconds(1));
+    inconsistent.liveliness().announcement_period = ToDuration(std::chrono::seconds(2));
+    EXPECT_THROW(detail::MakeWriter(topic.core(), inconsistent), DdsError);
+    Writer<wire::Tick> writer(topic);  // the tree is still usable
+    Reader<wire::Tick> reader(topic);
+    ASSERT_TRUE(writer.wait_for_readers(1, testing::kDeadline));
     used = testing::WithCompanionFiles(testing::MappedShmFiles());
     ASSERT_FALSE(testing::ExistingFiles(used).empty()) << "SHM unused: this test checks nothing";
   }

@@ -10,6 +10,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -23,6 +24,9 @@ namespace lamas::dds::testing {
 namespace {
 
 namespace fs = std::filesystem;
+
+constexpr int kFirstTestDomain = 10;
+constexpr int kDomainSpan = 200;  // test domains 10..209, within Fast DDS's 0..232
 
 void Require(bool ok, const std::string& what) {
   if (!ok) throw std::runtime_error(what + " failed");
@@ -80,11 +84,36 @@ int FreeUdpPort() {
   return ntohs(address.sin_port);
 }
 
+namespace {
+
+// True when nobody holds the metatraffic port of participant 0 in `domain`.
+bool DomainLooksFree(int domain) {
+  const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
+  if (fd < 0) return true;
+  sockaddr_in address{};
+  address.sin_family = AF_INET;
+  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  address.sin_port = htons(static_cast<std::uint16_t>(7410 + 250 * domain));
+  const bool free = ::bind(fd, reinterpret_cast<sockaddr*>(&address), sizeof(address)) == 0;
+  ::close(fd);
+  return free;
+}
+
+}  // namespace
+
 int ProcessDomain() {
-  if (const char* env = std::getenv("LAMAS_TEST_DOMAIN"); env != nullptr && *env != '\0') {
-    return std::atoi(env);
-  }
-  return 10 + static_cast<int>(::getpid() % 200);
+  static const int domain = [] {
+    if (const char* env = std::getenv("LAMAS_TEST_DOMAIN"); env != nullptr && *env != '\0') {
+      return std::atoi(env);
+    }
+    const int first = static_cast<int>(::getpid() % kDomainSpan);
+    for (int i = 0; i < kDomainSpan; ++i) {
+      const int candidate = kFirstTestDomain + (first + i) % kDomainSpan;
+      if (DomainLooksFree(candidate)) return candidate;
+    }
+    return kFirstTestDomain + first;
+  }();
+  return domain;
 }
 
 ChildProcess::ChildProcess(const std::string& path, const std::vector<std::string>& args,

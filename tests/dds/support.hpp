@@ -18,7 +18,9 @@
 
 namespace lamas::dds::testing {
 
-// LAMAS_TEST_DOMAIN if set, else 10 + pid % 200 (within Fast DDS's 0..232).
+// LAMAS_TEST_DOMAIN if set, else the first domain from 10 + pid % 200 on
+// (wrapping within 10..209) whose participant-0 port is free on 127.0.0.1;
+// fixed for the life of the process.
 int ProcessDomain();
 
 // A UDP port on 127.0.0.1 that was free a moment ago (the kernel's choice).

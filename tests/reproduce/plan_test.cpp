@@ -44,8 +44,8 @@ TEST(ReproducePlan, DummyCountsAreTheMaximumAQuarterAnEighthAndZero) {
   std::vector<int> gg1, gg2;
   for (const Series& s : ExperimentSeries(FindExperiment(2), *MakeGG1(), quick)) gg1.push_back(s.spec.config.dummy_states);
   for (const Series& s : ExperimentSeries(FindExperiment(2), *MakeGG2(), quick)) gg2.push_back(s.spec.config.dummy_states);
-  EXPECT_EQ(gg1, (std::vector<int>{56, 14, 7, 0}));  // m = 57 states
-  EXPECT_EQ(gg2, (std::vector<int>{55, 13, 6, 0}));  // m = 56
+  EXPECT_EQ(gg1, (std::vector<int>{-1, 14, 7, 0}));  // m = 57 states; -1 is the maximum, 56
+  EXPECT_EQ(gg2, (std::vector<int>{-1, 13, 6, 0}));  // m = 56; -1 is 55
 }
 
 TEST(ReproducePlan, ExperimentTenIsFigureSeventeenOnGG1AndEighteenOnGG2) {

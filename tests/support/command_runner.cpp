@@ -35,7 +35,7 @@ void WriteText(const std::string& path, const std::string& text) {
   out << text;
 }
 
-CommandResult Run(const std::string& command) {
+CommandResult RunCommand(const std::string& command) {
   TempDir dir;
   const std::string out = dir.path() + "/out";
   const std::string err = dir.path() + "/err";

@@ -28,7 +28,7 @@ class TempDir {
 };
 
 // Runs `command` through /bin/sh; stdin is /dev/null.
-CommandResult Run(const std::string& command);
+CommandResult RunCommand(const std::string& command);
 
 std::string ReadText(const std::string& path);
 void WriteText(const std::string& path, const std::string& text);

@@ -59,30 +59,35 @@ const RunMetric kCollisions{"collisions per episode (all episodes)",
 const RunMetric kLateCollisions{"collisions per episode (last 20%)",
                                 [](const CurveResult& c) { return c.late_collisions(); }, false};
 
-// "the claimed curve is the best": on each metric it has the best mean or is not
-// significantly behind the best one.
+// "the claimed curve is the best", per metric: it has the best mean (full credit),
+// is behind the best by less than the noise (half: not confirmed, not refuted),
+// or is significantly behind (none).
 ClaimCheck BestCheck(const std::vector<CurveRef>& curves, std::size_t claimed,
                      const std::vector<RunMetric>& metrics) {
   ClaimCheck check{curves[claimed].first + " is the best", "", Verdict::kDoesNotHold};
-  int good = 0;
+  double credit = 0.0;
   for (const RunMetric& m : metrics) {
-    std::size_t best = 0;
+    std::size_t best = claimed;
     std::vector<double> means;
     for (std::size_t i = 0; i < curves.size(); ++i) {
       means.push_back(MeanWithCi(m.values(*curves[i].second)).mean);
-      const bool better = m.larger_is_better ? means[i] > means[best] : means[i] < means[best];
+    }
+    for (std::size_t i = 0; i < curves.size(); ++i) {
+      const bool better = m.larger_is_better ? means[i] > means[best] + 1e-12 : means[i] < means[best] - 1e-12;
       if (better) best = i;
     }
     const Comparison c = CompareMeans(m.values(*curves[claimed].second), m.values(*curves[best].second));
-    const bool tied = best == claimed || c.sign == 0;
-    good += tied ? 1 : 0;
+    credit += best == claimed ? 1.0 : c.sign == 0 ? 0.5 : 0.0;
     check.measured += (check.measured.empty() ? "" : "; ") + m.name + ":";
     for (std::size_t i = 0; i < curves.size(); ++i) {
       check.measured += " " + curves[i].first + " " + Fixed(means[i], 2) + (i == best ? " (best)" : "");
     }
-    if (best != claimed) check.measured += tied ? ", tie within noise" : ", claimed one significantly behind";
+    if (best != claimed) {
+      check.measured += c.sign == 0 ? ", the claimed one behind within noise" : ", the claimed one significantly behind";
+    }
   }
-  check.verdict = FromCount(good, static_cast<int>(metrics.size()));
+  const double full = static_cast<double>(metrics.size());
+  check.verdict = credit >= full ? Verdict::kHolds : credit > 0.0 ? Verdict::kPartly : Verdict::kDoesNotHold;
   return check;
 }
 
@@ -92,22 +97,37 @@ double WindowMean(const std::vector<double>& v, std::size_t from, std::size_t to
   return sum / static_cast<double>(to - from);
 }
 
+// Block means of `size` episodes over [0, end).
+std::vector<double> Blocks(const std::vector<double>& v, std::size_t end, std::size_t size) {
+  std::vector<double> out;
+  for (std::size_t from = 0; from + size <= end; from += size) out.push_back(WindowMean(v, from, from + size));
+  return out;
+}
+
+// Judged over the learning phase: the episodes until the mean entropy has made 90%
+// of its total fall, doubled (the flat converged tail would only add noise).
 std::vector<ClaimCheck> EntropyAndReward(const CurveResult& c) {
   const std::vector<double>& h = c.of(Metric::kStartEntropy).mean;
   const std::vector<double>& r = c.of(Metric::kReward1).mean;
   const std::size_t n = h.size();
-  const std::size_t tenth = std::max<std::size_t>(1, n / 10);
+  const std::size_t early = std::max<std::size_t>(5, n / 50);
   const std::size_t late = n - std::max<std::size_t>(1, static_cast<std::size_t>(n * kLateFraction));
-  const double h0 = WindowMean(h, 0, tenth), h1 = WindowMean(h, late, n);
-  const double r0 = WindowMean(r, 0, tenth), r1 = WindowMean(r, late, n);
-  const double corr = Correlation(h, r);
+  const double h0 = WindowMean(h, 0, early), h1 = WindowMean(h, late, n);
+  const double r0 = WindowMean(r, 0, early), r1 = WindowMean(r, late, n);
+  std::size_t phase = 0;
+  while (phase < n && h[phase] > h1 + 0.1 * (h0 - h1)) ++phase;
+  const std::size_t end = std::min(n, std::max<std::size_t>(50, 2 * phase));
+  const std::size_t block = std::max<std::size_t>(1, end / 25);
+  const double corr = Correlation(Blocks(h, end, block), Blocks(r, end, block));
   const bool directions = h1 < h0 && r1 > r0;
   const Verdict v = directions && corr <= -0.5 ? Verdict::kHolds
                     : directions || corr <= -0.5 ? Verdict::kPartly
                                                   : Verdict::kDoesNotHold;
   return {{"entropy at (0 2) falls while the reward rises",
-           "entropy " + Fixed(h0, 3) + " -> " + Fixed(h1, 3) + " bits (first 10% -> last 20% of episodes), "
-           "reward " + Fixed(r0) + " -> " + Fixed(r1) + ", correlation of the mean curves " + Fixed(corr, 2),
+           "entropy " + Fixed(h0, 3) + " -> " + Fixed(h1, 3) + " bits and reward " + Fixed(r0) + " -> " +
+               Fixed(r1) + " (first " + std::to_string(early) + " episodes -> last 20%); over the learning "
+               "phase (episodes 1-" + std::to_string(end) + ", blocks of " + std::to_string(block) +
+               ") the mean curves correlate at " + Fixed(corr, 2),
            v}};
 }
 
@@ -130,10 +150,14 @@ std::vector<ClaimCheck> Checks(const FigureData& figure, const Results& results)
   const std::vector<CurveRef> c = Curves(figure, results);
   switch (figure.experiment->number) {
     case 1: {
-      const Verdict best = Combine({Beats(*c[3].second, *c[0].second).verdict, Beats(*c[3].second, *c[1].second).verdict,
-                                    Beats(*c[3].second, *c[2].second).verdict});
-      ClaimCheck proposed{"proposed beats the three others", "", best};
-      for (int i = 0; i < 3; ++i) proposed.measured += (i ? " | " : "") + c[i].first + ": " + BeatText(Beats(*c[3].second, *c[i].second));
+      ClaimCheck proposed{c[3].first + " beats the three others", "", Verdict::kDoesNotHold};
+      std::vector<Verdict> verdicts;
+      for (int i = 0; i < 3; ++i) {
+        const BeatResult r = Beats(*c[3].second, *c[i].second);
+        verdicts.push_back(r.verdict);
+        proposed.measured += (i ? " | vs " : "vs ") + c[i].first + ": " + BeatText(r);
+      }
+      proposed.verdict = Combine(verdicts);
       return {BeatCheck(c[1], c[0]), BeatCheck(c[2], c[0]), BeatCheck(c[2], c[1]), proposed};
     }
     case 2: return {BeatCheck(c[0], c[1]), BeatCheck(c[1], c[2]), BeatCheck(c[2], c[3])};

@@ -41,7 +41,9 @@ std::vector<Series> DummyCounts(const MarkovGame& game, const Scale& scale) {
   for (int states : {m - 1, (m - 1) / 4, (m - 1) / 8, 0}) {
     RunConfig config = OnlineConfig(scale);
     config.a = 0.01;
-    config.dummy_states = states;
+    // The maximum is spelled -1 (`--dummies max`) so this curve is the same run as
+    // Experiment 3's a = 0.01 curve and is computed once.
+    config.dummy_states = states == m - 1 ? -1 : states;
     out.push_back(Make(std::to_string(states * n) + " dummies (" + std::to_string(states) + " states)",
                        "proposed", config));
   }

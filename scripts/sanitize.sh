@@ -1,0 +1,20 @@
+#!/usr/bin/env bash
+# Builds lamas with AddressSanitizer and UndefinedBehaviorSanitizer (gcc,
+# -DLAMAS_SANITIZE=ON) into build-asan and runs the test suite there. Every
+# sanitizer report is fatal (the process aborts, so its test fails), leaks
+# included. Extra arguments go to ctest:
+#   scripts/sanitize.sh -L unit          # one label (unit, cli, dds, ...)
+#   scripts/sanitize.sh -R persistence   # tests matching a pattern
+# LAMAS_ASAN_BUILD_DIR (default build-asan), LAMAS_JOBS, LAMAS_TEST_JOBS.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+build_dir=${LAMAS_ASAN_BUILD_DIR:-build-asan}
+# The options are exported before the build too: gtest discovery runs the test
+# binaries at build time.
+export ASAN_OPTIONS="abort_on_error=1:halt_on_error=1:detect_leaks=1:strict_init_order=1:check_initialization_order=1:detect_stack_use_after_return=1:print_summary=1"
+export UBSAN_OPTIONS="halt_on_error=1:abort_on_error=1:print_stacktrace=1:print_summary=1"
+
+cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DLAMAS_SANITIZE=ON >/dev/null
+cmake --build "$build_dir" -j"${LAMAS_JOBS:-2}"
+ctest --test-dir "$build_dir" --output-on-failure -j"${LAMAS_TEST_JOBS:-2}" --timeout 1800 "$@"
