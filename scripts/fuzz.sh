@@ -14,6 +14,20 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
+# libFuzzer needs clang and its runtime (-fsanitize=fuzzer links
+# libclang_rt.fuzzer from libclang-rt-14-dev); only this script needs them.
+missing=()
+for p in clang libclang-rt-14-dev; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  echo "fuzz: installing ${missing[*]}" >&2
+  sudo_cmd=()
+  [[ $(id -u) -eq 0 ]] || sudo_cmd=(sudo)
+  "${sudo_cmd[@]}" apt-get update -q
+  DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}"
+fi
+
 build_dir=${LAMAS_FUZZ_BUILD_DIR:-build-fuzz}
 seconds=${FUZZ_SECONDS:-60}
 entries=("$@")
@@ -40,7 +54,10 @@ for entry in "${entries[@]}"; do
   execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
   rate=$(sed -n 's/^stat::average_exec_per_sec: *//p' "$log" | tail -1)
   corpus=$(find "$work" -type f | wc -l)
-  echo "fuzz $entry: ${seconds}s, ${execs:-?} runs, ${rate:-?} exec/s, corpus $corpus, exit $status (log $log)"
+  # libFuzzer's last status line: "#N DONE cov: C ft: F corp: ..." (edges, features).
+  cov=$(grep -o 'cov: [0-9]*' "$log" | tail -1 | cut -d' ' -f2)
+  ft=$(grep -o 'ft: [0-9]*' "$log" | tail -1 | cut -d' ' -f2)
+  echo "fuzz $entry: ${seconds}s, ${execs:-?} runs, ${rate:-?} exec/s, coverage ${cov:-?} edges / ${ft:-?} features, corpus $corpus, exit $status (log $log)"
   for found in "$artifacts"/crash-* "$artifacts"/leak-* "$artifacts"/timeout-* "$artifacts"/oom-*; do
     [[ -e "$found" ]] || continue
     cp "$found" "tests/fuzz/regressions/$entry/"

@@ -72,6 +72,26 @@ Participant::Participant(int domain, const ProfileSelection& profile) : domain_(
   core_ = Complete(std::move(core));
 }
 
+Participant::Participant(int domain, const ProfileSelection& profile, const SecurityFiles& security)
+    : domain_(domain) {
+  if (security.dir.empty()) {
+    *this = Participant(domain, profile);
+    return;
+  }
+  CheckDomain(domain);
+  LoadProfile(profile);
+  fdds::DomainParticipantQos qos;
+  CheckReturn(fdds::DomainParticipantFactory::get_instance()->get_participant_qos_from_profile(profile.name, qos),
+              "DDS participant profile '" + profile.name + "'");
+  AddSecurityProperties(security, qos);
+  auto core = std::make_shared<detail::ParticipantCore>();
+  core->participant = RequireEntity(
+      fdds::DomainParticipantFactory::get_instance()->create_participant(static_cast<fdds::DomainId_t>(domain), qos),
+      "secure DDS participant (role '" + security.role + "', " + security.dir +
+          "): its certificate, permissions or governance were refused");
+  core_ = Complete(std::move(core));
+}
+
 Participant::Participant(int domain) : Participant(domain, ResolveProfile()) {}
 
 Participant::Participant(int domain, const fdds::DomainParticipantQos& qos) : domain_(domain) {

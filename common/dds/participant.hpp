@@ -63,6 +63,10 @@ class Participant {
  public:
   // From the XML participant profile `profile` (throws DdsError).
   Participant(int domain, const ProfileSelection& profile);
+  // The same with DDS Security for one role (nothing more when security.dir
+  // is empty); throws DdsError, e.g. when the certificate or permissions are
+  // refused by the plugins.
+  Participant(int domain, const ProfileSelection& profile, const SecurityFiles& security);
   // From the default profile: ResolveProfile() (profile.hpp).
   explicit Participant(int domain);
   // From explicit QoS (tools and tests that build QoS in code).

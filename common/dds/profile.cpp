@@ -78,7 +78,8 @@ ProfileSelection ResolveProfile(std::string_view spec) {
     if (fs::is_regular_file(candidate, error)) {
       return Absolute(ProfileSelection{.file = candidate.string()}, "the default location");
     }
-    tried += " " + candidate.lexically_normal().string();
+    tried += ' ';  // not " " + path: GCC 12 warns falsely (-Wrestrict) on that temporary
+    tried += candidate.lexically_normal().string();
   }
   throw DdsError("no DDS profile found: set --dds-profile or " + env_var + "; tried" + tried);
 }
@@ -108,6 +109,46 @@ void LoadProfile(const ProfileSelection& selection) {
                      *required + " (e.g. " + *required + "=127.0.0.1:11811)");
     }
   }
+}
+
+std::string MakeCertsScript() {
+  std::vector<fs::path> candidates;
+  if (const fs::path exe_dir = ExecutableDir(); !exe_dir.empty()) {
+    candidates.push_back(exe_dir / "../share/lamas/make_certs.sh");
+  }
+  candidates.push_back(fs::path(LAMAS_PROFILES_DIR) / "../../scripts/make_certs.sh");
+  for (const fs::path& candidate : candidates) {
+    std::error_code error;
+    if (fs::is_regular_file(candidate, error)) return candidate.lexically_normal().string();
+  }
+  throw DdsError("scripts/make_certs.sh not found; make the keys yourself and pass --secure DIR");
+}
+
+void AddSecurityProperties(const SecurityFiles& security, fdds::DomainParticipantQos& qos) {
+  if (security.dir.empty()) return;
+  const fs::path dir = fs::absolute(security.dir);
+  const auto file = [&](const fs::path& relative) {
+    const fs::path path = (dir / relative).lexically_normal();
+    std::error_code error;
+    if (!fs::is_regular_file(path, error)) {
+      throw DdsError("DDS security: " + path.string() + " does not exist (make it with scripts/make_certs.sh " +
+                     dir.string() + "; role '" + security.role + "')");
+    }
+    return "file://" + path.string();  // the only URI form the built-in plugins read
+  };
+  const fs::path role = security.role;
+  const std::pair<const char*, std::string> properties[] = {
+      {"dds.sec.auth.plugin", "builtin.PKI-DH"},
+      {"dds.sec.auth.builtin.PKI-DH.identity_ca", file("identity_ca.pem")},
+      {"dds.sec.auth.builtin.PKI-DH.identity_certificate", file(role / "cert.pem")},
+      {"dds.sec.auth.builtin.PKI-DH.private_key", file(role / "key.pem")},
+      {"dds.sec.access.plugin", "builtin.Access-Permissions"},
+      {"dds.sec.access.builtin.Access-Permissions.permissions_ca", file("permissions_ca.pem")},
+      {"dds.sec.access.builtin.Access-Permissions.governance", file("governance.p7s")},
+      {"dds.sec.access.builtin.Access-Permissions.permissions", file(role / "permissions.p7s")},
+      {"dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC"},
+  };
+  for (const auto& [name, value] : properties) qos.properties().properties().emplace_back(name, value);
 }
 
 }  // namespace lamas::dds

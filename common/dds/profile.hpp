@@ -26,6 +26,8 @@
 #include <string>
 #include <string_view>
 
+#include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
+
 namespace lamas::dds {
 
 inline constexpr std::string_view kProfileName = "lamas_participant";
@@ -49,5 +51,27 @@ ProfileSelection ResolveProfile(std::string_view spec = {});
 // per process), checks that it defines `selection.name` and that the
 // variable named by its lamas.require_env property is set. Throws DdsError.
 void LoadProfile(const ProfileSelection& selection);
+
+// DDS Security with Fast DDS's built-in plugins (deploy/security/README.md):
+// DDS:Auth:PKI-DH, DDS:Access:Permissions, DDS:Crypto:AES-GCM-GMAC. `dir` is
+// what scripts/make_certs.sh wrote: identity_ca.pem, permissions_ca.pem,
+// governance.p7s and <role>/{cert.pem,key.pem,permissions.p7s}. An empty dir
+// means no security.
+struct SecurityFiles {
+  std::string dir;
+  std::string role;  // referee, store, agent, walker or monitor
+};
+
+// The secure profile's roles, as scripts/make_certs.sh names them.
+inline constexpr std::string_view kSecurityRoles[] = {"referee", "store", "agent", "walker", "monitor"};
+
+// scripts/make_certs.sh: <exe dir>/../share/lamas/make_certs.sh, else the
+// source tree's. Throws DdsError when neither exists.
+std::string MakeCertsScript();
+
+// Adds the plugins' properties for `security` to `qos` (nothing when its dir
+// is empty). Throws DdsError naming the first file that does not exist.
+void AddSecurityProperties(const SecurityFiles& security,
+                           eprosima::fastdds::dds::DomainParticipantQos& qos);
 
 }  // namespace lamas::dds

@@ -4,5 +4,5 @@
 lamas_add_library(NAME net
   SRCS run_spec.cpp table_replica.cpp step_rules.cpp store_core.cpp assignment.cpp
        service.cpp net_node.cpp automata_store.cpp referee.cpp referee_report.cpp
-       real_agent.cpp dummy_walker.cpp process_group.cpp monitor_view.cpp
-  DEPS lamas::dds lamas::experiments lamas::games lamas::algorithms CLI11::CLI11)
+       real_agent.cpp dummy_walker.cpp process_group.cpp monitor_view.cpp run_position.cpp
+  DEPS lamas::dds lamas::experiments lamas::games lamas::algorithms lamas::persistence CLI11::CLI11)

@@ -3,11 +3,16 @@
 #include <iostream>
 #include <map>
 
+#include "common/core/error.hpp"
 #include "common/dds/waitset_loop.hpp"
 #include "common/net/assignment.hpp"
 #include "common/net/net_node.hpp"
+#include "common/net/run_position.hpp"
 #include "common/net/store_core.hpp"
 #include "common/net/table_replica.hpp"
+#include "common/persistence/checkpoint.hpp"
+#include "common/persistence/checkpoint_schedule.hpp"
+#include "common/persistence/checkpoint_table.hpp"
 
 namespace lamas::net {
 namespace {
@@ -16,6 +21,47 @@ using Clock = std::chrono::steady_clock;
 using std::chrono::milliseconds;
 
 double Seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
+
+proto::StoreCounters ToProto(const StoreCounters& c) {
+  proto::StoreCounters out;
+  out.set_batches(c.batches);
+  out.set_applied(c.applied);
+  out.set_unknown_automaton(c.unknown_automaton);
+  out.set_action_out_of_range(c.action_out_of_range);
+  out.set_non_finite_beta(c.non_finite_beta);
+  out.set_beta_out_of_range(c.beta_out_of_range);
+  out.set_wrong_run(c.wrong_run);
+  out.set_wrong_game(c.wrong_game);
+  out.set_malformed_batch(c.malformed_batch);
+  out.set_duplicates(c.duplicates);
+  out.set_conflicts(c.conflicts);
+  return out;
+}
+
+StoreCounters FromProto(const proto::StoreCounters& c) {
+  StoreCounters out;
+  out.batches = c.batches();
+  out.applied = c.applied();
+  out.unknown_automaton = c.unknown_automaton();
+  out.action_out_of_range = c.action_out_of_range();
+  out.non_finite_beta = c.non_finite_beta();
+  out.beta_out_of_range = c.beta_out_of_range();
+  out.wrong_run = c.wrong_run();
+  out.wrong_game = c.wrong_game();
+  out.malformed_batch = c.malformed_batch();
+  out.duplicates = c.duplicates();
+  out.conflicts = c.conflicts();
+  return out;
+}
+
+// The checkpoint's reason to be refused for this run, or "".
+std::string RefuseForRun(const proto::StoreCheckpoint& c, const RunSpec& spec, const ProbabilityTable& table) {
+  if (c.run_id() != spec.run_id) {
+    return "belongs to run " + std::to_string(c.run_id()) + ", not run " + std::to_string(spec.run_id);
+  }
+  if (std::string why = ValidateAgainst(c, table, spec.game_hash); !why.empty()) return why;
+  return ValidatePositions(c, *spec.game);
+}
 
 class StoreSession {
  public:
@@ -29,20 +75,57 @@ class StoreSession {
         ticks_(node.tick),
         heartbeats_(node.heartbeat),
         reports_(node.episode_report),
+        transitions_(node.transition),
         table_(*spec_.game),
         layout_(spec_),
         collector_(spec_, layout_, table_),
+        position_(spec_),
         changed_(NumShards(spec_), 0),
-        roster_(milliseconds(options.walker_timeout_ms)) {}
+        roster_(milliseconds(options.walker_timeout_ms)) {
+    if (options.checkpoint.empty()) return;
+    const bool lockstep = spec_.mode == RunMode::kLockstep;
+    const std::int64_t steps = options.checkpoint_every_steps >= 0 ? options.checkpoint_every_steps : (lockstep ? 1 : 0);
+    const double seconds = options.checkpoint_every_seconds >= 0 ? options.checkpoint_every_seconds : (lockstep ? 0.0 : 1.0);
+    schedule_.emplace(static_cast<std::uint64_t>(steps), seconds, Clock::now());
+    writer_.emplace(options.checkpoint, [this](const proto::StoreCheckpoint& c) {
+      return RefuseForRun(c, spec_, table_);
+    });
+  }
+
+  // Throws UsageError (the file is left as it is) when `checkpoint` is not of this run.
+  void resume_checked(const proto::StoreCheckpoint& checkpoint) {
+    if (std::string why = RefuseForRun(checkpoint, spec_, table_); !why.empty()) {
+      throw UsageError("checkpoint " + options_.checkpoint + ": " + why + "; refusing to start over it");
+    }
+    resume(checkpoint);
+  }
+
+  // Continues the run of `checkpoint` (already validated for this run).
+  void resume(const proto::StoreCheckpoint& checkpoint) {
+    RestoreTable(checkpoint, table_);
+    counters_ = FromProto(checkpoint.counters());
+    epoch_ = checkpoint.assignment_epoch();
+    position_.restore(checkpoint);
+    version_ = checkpoint.version();
+    if (spec_.mode == RunMode::kLockstep) collector_.resume_at(checkpoint.version());
+    if (schedule_) schedule_->mark(position_.step(), Clock::now());
+    resumed_ = true;
+    std::cerr << "lamas-store: resumed run " << spec_.run_id << " from " << options_.checkpoint
+              << " at version " << version_ << " (step " << position_.step() << ", episode "
+              << position_.episode() << ", table " << table_.sha256().substr(0, 12) << ")" << std::endl;
+  }
 
   RunEnd run(StopSource& stop) {
     dds::WaitSetLoop loop;
     StopScope scope(stop, loop);
     for (const dds::ReaderBase* r : std::initializer_list<const dds::ReaderBase*>{
-             &batches_, &ticks_, &heartbeats_, &reports_}) {
+             &batches_, &ticks_, &heartbeats_, &reports_, &transitions_}) {
       loop.attach(*r);
     }
-    publish_all(0);
+    // A fresh run's first checkpoint: a referee restarted before step 0 is
+    // applied finds the run to continue.
+    if (writer_ && !resumed_) checkpoint(Clock::now());
+    publish_all(version_);
     reassign();
     started_ = Clock::now();
     for (;;) {
@@ -50,20 +133,19 @@ class StoreSession {
       const Clock::time_point now = Clock::now();
       take_heartbeats(now);
       if (roster_.expire(now)) reassign();
-      if (spec_.mode == RunMode::kLockstep) {
-        for (const wire::Tick& tick : ticks_.take()) collector_.on_tick(tick);
-      } else {
-        ticks_.take();
-      }
+      take_ticks_and_transitions();
       take_batches();
-      if (spec_.mode == RunMode::kLockstep && collector_.try_apply(table_, counters_)) {
-        publish_all(collector_.step());
+      if (spec_.mode == RunMode::kLockstep) apply_lockstep(now);
+      if (spec_.mode == RunMode::kAsync) {
+        follow_async();
+        if (schedule_ && schedule_->due(position_.step(), now)) checkpoint(now);
+        if (now >= next_publish_) publish_changed(now);
       }
-      if (spec_.mode == RunMode::kAsync && now >= next_publish_) publish_changed(now);
       if (now - last_stats_ >= milliseconds(options_.stats_ms)) publish_stats(now);
       if (final_report_seen()) break;
     }
     if (spec_.mode == RunMode::kAsync) drain(loop);
+    if (writer_) checkpoint(Clock::now());
     publish_stats(Clock::now());
     Flush(shards_, milliseconds(3000));
     Flush(stats_, milliseconds(1000));
@@ -72,6 +154,69 @@ class StoreSession {
   }
 
  private:
+  void take_ticks_and_transitions() {
+    for (const wire::Tick& tick : ticks_.take()) {
+      if (tick.run_id() != spec_.run_id) continue;
+      if (spec_.mode == RunMode::kLockstep) collector_.on_tick(tick);
+      if (writer_ && tick.step() >= position_.step()) ticks_of_[tick.step()] = tick;
+    }
+    for (const wire::Transition& t : transitions_.take()) {
+      if (writer_ && t.run_id() == spec_.run_id && t.step() >= position_.step()) transitions_of_[t.step()] = t;
+    }
+  }
+
+  // Step t is applied once all its updates are in and, when checkpointing,
+  // its transition too (the position after it depends on it); the checkpoint
+  // of version t + 1 is on disk before anyone sees that version.
+  void apply_lockstep(Clock::time_point now) {
+    if (!collector_.complete()) return;
+    const std::uint64_t step = collector_.step();
+    const auto transition = transitions_of_.find(step);
+    if (writer_ && transition == transitions_of_.end()) return;
+    const wire::Tick tick = *collector_.tick();
+    if (!collector_.try_apply(table_, counters_)) return;
+    if (writer_) {
+      position_.on_applied(tick, transition->second, layout_, table_);
+      forget_before(collector_.step());
+      version_ = collector_.step();
+      if (schedule_->due(collector_.step(), now)) checkpoint(now);
+    }
+    publish_all(collector_.step());
+  }
+
+  // Async: the position follows the referee's steps as their transitions arrive.
+  void follow_async() {
+    for (auto t = transitions_of_.begin(); t != transitions_of_.end();) {
+      const auto tick = ticks_of_.find(t->first);
+      if (tick == ticks_of_.end() || t->first != position_.step()) break;
+      position_.on_applied(tick->second, t->second, layout_, table_);
+      t = transitions_of_.erase(t);
+    }
+    forget_before(position_.step());
+  }
+
+  void forget_before(std::uint64_t step) {
+    ticks_of_.erase(ticks_of_.begin(), ticks_of_.lower_bound(step));
+    transitions_of_.erase(transitions_of_.begin(), transitions_of_.lower_bound(step));
+  }
+
+  void checkpoint(Clock::time_point now) {
+    const Clock::time_point start = Clock::now();
+    proto::StoreCheckpoint c = CheckpointFromTable(table_, spec_.game_hash);
+    c.set_run_id(spec_.run_id);
+    c.set_algorithm(spec_.config.algorithm);
+    c.set_seed(spec_.seed);
+    c.set_version(spec_.mode == RunMode::kLockstep ? collector_.step() : counters_.applied);
+    position_.fill(c);
+    for (int g = 0; g < layout_.num_groups(); ++g) c.add_dummy_positions(layout_.position(g));
+    *c.mutable_counters() = ToProto(counters_);
+    c.set_assignment_epoch(epoch_);
+    writer_->write(c);
+    schedule_->mark(position_.step(), now);
+    ++checkpoints_;
+    checkpoint_seconds_ += Seconds(Clock::now() - start);
+  }
+
   void publish_all(std::uint64_t version) {
     version_ = version;
     for (std::uint32_t s = 0; s < changed_.size(); ++s) {
@@ -109,6 +254,12 @@ class StoreSession {
         if (sample.data.run_id() != spec_.run_id) continue;
         walker_of_[sample.instance] = sample.data.walker().to_string();
         changed |= roster_.seen(sample.data.walker().to_string(), now);
+        // A restarted store continues the epochs above what walkers hold, or
+        // they would ignore its assignments.
+        if (sample.data.assignment_epoch() > epoch_) {
+          epoch_ = sample.data.assignment_epoch();
+          changed = true;
+        }
       } else if (!sample.alive) {
         const auto it = walker_of_.find(sample.instance);
         if (it != walker_of_.end()) changed |= roster_.lost(it->second);
@@ -178,7 +329,8 @@ class StoreSession {
               << " updates in " << counters_.batches << " batches (" << seconds << " s, peak "
               << static_cast<std::int64_t>(peak_rate_) << "/s), rejected " << counters_.rejected()
               << ", duplicates " << counters_.duplicates << ", conflicts " << counters_.conflicts
-              << "\n";
+              << ", checkpoints " << checkpoints_ << " (" << checkpoint_seconds_ * 1e3 << " ms)"
+              << (resumed_ ? ", resumed" : "") << "\n";
   }
 
   const StoreOptions& options_;
@@ -190,9 +342,18 @@ class StoreSession {
   dds::Reader<wire::Tick> ticks_;
   dds::Reader<wire::WalkerHeartbeat> heartbeats_;
   dds::Reader<wire::EpisodeReport> reports_;
+  dds::Reader<wire::Transition> transitions_;
   ProbabilityTable table_;
   DummyLayout layout_;
   LockstepCollector collector_;
+  RunPosition position_;
+  std::optional<CheckpointSchedule> schedule_;
+  std::optional<CheckpointWriter> writer_;
+  std::map<std::uint64_t, wire::Tick> ticks_of_;
+  std::map<std::uint64_t, wire::Transition> transitions_of_;
+  std::uint64_t checkpoints_ = 0;
+  double checkpoint_seconds_ = 0.0;
+  bool resumed_ = false;
   StoreCounters counters_;
   std::vector<std::uint8_t> changed_;
   WalkerRoster roster_;
@@ -227,16 +388,35 @@ void AddStoreFlags(CLI::App& app, StoreOptions& options) {
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   app.add_flag("--verbose", options.verbose, "log walker reassignments");
+  app.add_option("--checkpoint", options.checkpoint,
+                 "checkpoint file: written on the schedule below, resumed from when it exists");
+  app.add_option("--checkpoint-every-steps", options.checkpoint_every_steps,
+                 "checkpoint after this many steps (0: off; default: lockstep 1, async 0)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--checkpoint-every-seconds", options.checkpoint_every_seconds,
+                 "checkpoint after this many seconds (0: off; default: lockstep 0, async 1)")
+      ->check(CLI::NonNegativeNumber);
 }
 
 AutomataStore::AutomataStore(StoreOptions options, StopSource& stop)
     : options_(std::move(options)), stop_(stop) {}
 
 RunEnd AutomataStore::run() {
+  // The frame and checksum are checked before joining the domain, so a file
+  // that cannot be read is refused at once; a good .prev is used instead.
+  std::optional<proto::StoreCheckpoint> found;
+  if (!options_.checkpoint.empty()) {
+    std::string why;
+    found = LoadLatestCheckpoint(options_.checkpoint, &why);
+    if (!found && !why.empty()) throw UsageError(why + "; refusing to start over it");
+    if (!why.empty()) std::cerr << "lamas-store: " << why << std::endl;
+  }
+  const std::uint64_t run_id = options_.run_id != 0 ? options_.run_id : found ? found->run_id() : 0;
   NetNode node(options_.node);
-  std::optional<RunSpec> spec = AwaitRunSpec(node, stop_, options_.expect_game_hash, options_.run_id);
+  std::optional<RunSpec> spec = AwaitRunSpec(node, stop_, options_.expect_game_hash, run_id);
   if (!spec) return RunEnd::kStopped;
   StoreSession session(options_, node, std::move(*spec));
+  if (found) session.resume_checked(*found);
   return session.run(stop_);
 }
 

@@ -9,6 +9,10 @@
 //   async     applies batches as they arrive, republishes changed shards
 //             every `publish_ms`; after the final EpisodeReport it drains and
 //             publishes the whole table at kFinalVersion
+// With --checkpoint FILE it writes table, version, counters and the run
+// position (run_position.hpp) on its schedule and, started again after a
+// crash, resumes the run of its last checkpoint (refusing a checkpoint of
+// another game, or one it cannot read, with exit code 2).
 //
 //   AutomataStore store(options, stop);
 //   RunEnd end = store.run();
@@ -28,8 +32,15 @@ struct StoreOptions {
   std::string expect_game_hash;    // "" = any
   int publish_ms = 20;             // async: shard publication period
   int stats_ms = 500;              // StoreStats period
-  int walker_timeout_ms = 1500;    // a walker silent this long is dropped
+  int walker_timeout_ms = 1000;    // a walker silent this long is dropped (issue 5: ~1 s)
   bool verbose = false;
+  // Checkpoints (issue 5): "" = none. Written before the version they hold is
+  // published, so a restarted store is never behind what anyone has seen when
+  // it checkpoints every step (the lockstep default). -1 = the mode's default:
+  // lockstep every step, async every second.
+  std::string checkpoint;
+  std::int64_t checkpoint_every_steps = -1;
+  double checkpoint_every_seconds = -1;
 };
 
 void AddStoreFlags(CLI::App& app, StoreOptions& options);

@@ -60,6 +60,9 @@ class WalkerSession {
     for (const wire::AutomatonShard& shard : shards_.take()) replica_.apply(shard);
     for (wire::Tick& tick : ticks_.take()) {
       if (tick.run_id() != spec_.run_id) continue;
+      // A walker that joins mid-run paces itself from the step it joins at,
+      // not from step 0 (a burst of catch-up sweeps would over-train its groups).
+      if (!tick_) sweep_ = std::max<std::uint64_t>(sweep_, tick.step());
       tick_ = std::move(tick);
       pending_ = true;
     }

@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <sstream>
 
+#include "common/net/store_core.hpp"
+
 namespace lamas::net {
 namespace {
 
@@ -98,12 +100,14 @@ std::string MonitorView::render(double now_s) const {
   if (!rewards_.empty()) out << "  last " << Fixed(rewards_.back(), 1);
   out << "\n";
   if (stats_) {
-    const std::uint64_t rejected =
-        stats_->rejected_unknown_automaton() + stats_->rejected_action_out_of_range() +
-        stats_->rejected_non_finite_beta() + stats_->rejected_beta_out_of_range() +
-        stats_->rejected_wrong_run() + stats_->rejected_wrong_game() + stats_->rejected_malformed_batch();
     out << "store        " << Fixed(stats_->updates_per_second(), 0) << " updates/s, " << stats_->applied()
-        << " applied, " << rejected << " rejected\n";
+        << " applied, " << RejectedTotal(*stats_) << " rejected\n";
+    // Each kind of bad input the store refused (design section 4), when any.
+    std::string kinds;
+    for (const auto& [kind, count] : RejectedByKind(*stats_)) {
+      if (count > 0) kinds += (kinds.empty() ? "" : ", ") + std::string(kind) + " " + std::to_string(count);
+    }
+    if (!kinds.empty()) out << "  rejected   " << kinds << "\n";
   } else {
     out << "store        -\n";
   }

@@ -8,7 +8,7 @@
 namespace lamas::net {
 
 NetNode::NetNode(const NodeOptions& options)
-    : participant(options.domain, dds::ResolveProfile(options.profile)),
+    : participant(options.domain, dds::ResolveProfile(options.profile), SecurityFor(options)),
       game_spec(participant),
       tick(participant),
       action(participant),

@@ -31,10 +31,11 @@ ChildExit Decode(const std::string& name, pid_t pid, int status, const rusage& u
 ProcessGroup::~ProcessGroup() { stop_all(std::chrono::seconds(5)); }
 
 pid_t ProcessGroup::start(const std::string& name, const std::string& path,
-                          const std::vector<std::string>& args, const std::string& log_path) {
+                          const std::vector<std::string>& args, const std::string& log_path,
+                          bool append_log) {
   LAMAS_CHECK(!running(name), "child names are unique");
   if (::access(path.c_str(), X_OK) != 0) throw UsageError("cannot run " + path + " (not found or not executable)");
-  const int log = ::open(log_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  const int log = ::open(log_path.c_str(), O_WRONLY | O_CREAT | O_CLOEXEC | (append_log ? O_APPEND : O_TRUNC), 0644);
   if (log < 0) throw UsageError("cannot open log file " + log_path);
   const int null = ::open("/dev/null", O_RDONLY | O_CLOEXEC);
   std::vector<char*> argv;

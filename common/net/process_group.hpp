@@ -38,8 +38,9 @@ class ProcessGroup {
   ProcessGroup& operator=(const ProcessGroup&) = delete;
 
   // Throws UsageError when the executable cannot be started or the log opened.
+  // `append_log`: a restarted child continues its log instead of truncating it.
   pid_t start(const std::string& name, const std::string& path, const std::vector<std::string>& args,
-              const std::string& log_path);
+              const std::string& log_path, bool append_log = false);
 
   // Children that ended since the last call (non-blocking).
   std::vector<ChildExit> reap();

@@ -1,5 +1,7 @@
 #include "common/net/referee.hpp"
 
+#include <unistd.h>
+
 #include <iostream>
 #include <map>
 
@@ -12,6 +14,7 @@
 #include "common/net/referee_report.hpp"
 #include "common/net/step_rules.hpp"
 #include "common/net/table_replica.hpp"
+#include "common/persistence/checkpoint.hpp"
 
 namespace lamas::net {
 namespace {
@@ -55,7 +58,8 @@ class RefereeSession {
         assignments_(node.assignment),
         replica_(spec_),
         layout_(spec_),
-        joint_(spec_.game->num_agents(), -1) {
+        joint_(spec_.game->num_agents(), -1),
+        heard_(spec_.game->num_agents()) {
     for (const dds::ReaderBase* r : std::initializer_list<const dds::ReaderBase*>{
              &actions_, &shards_, &stats_, &assignments_}) {
       loop_.attach(*r);
@@ -69,7 +73,7 @@ class RefereeSession {
     if (!await_start()) return RunEnd::kStopped;
     ProgressBar progress("episodes", spec_.config.episodes, options_.progress);
     const Clock::time_point loop_start = Clock::now();
-    for (int e = 0; e < spec_.config.episodes; ++e) {
+    for (int e = first_episode_; e < spec_.config.episodes; ++e) {
       if (!play_episode(e)) return RunEnd::kStopped;
       progress.advance();
     }
@@ -86,10 +90,54 @@ class RefereeSession {
     return RunEnd::kFinished;
   }
 
+  // Continues the run of the store's checkpoint `c` (of this run, lockstep).
+  void resume(const proto::StoreCheckpoint& c) {
+    step_ = c.step();
+    first_episode_ = static_cast<int>(c.episode());
+    for (const proto::EpisodeRecord& r : c.episodes()) {
+      episodes_.push_back(FromRecord(r));
+      nash_.push_back(0);  // not recorded: judged only from the resumed episodes on
+    }
+    resumed_metrics_ = FromRecord(c.current_episode());
+    resumed_metrics_->steps = static_cast<int>(c.episode_step());
+    resumed_state_ = c.old_state();
+    figures_.resumed_at_step = static_cast<std::int64_t>(step_);
+    std::cerr << "lamas-referee: resuming run " << spec_.run_id << " at step " << step_ << " (episode "
+              << first_episode_ << ", step " << c.episode_step() << " of it) from "
+              << options_.resume_from << std::endl;
+  }
+
  private:
+  EpisodeMetrics FromRecord(const proto::EpisodeRecord& r) const {
+    EpisodeMetrics m;
+    m.steps = static_cast<int>(r.steps());
+    for (int i = 0; i < r.reward_size() && i < spec_.game->num_agents(); ++i) m.reward[i] = r.reward(i);
+    m.collisions = static_cast<int>(r.collisions());
+    m.start_entropy = r.start_entropy();
+    m.general_entropy = r.general_entropy();
+    m.la_updates = r.la_updates();
+    return m;
+  }
+
+  // Lockstep versions only grow within one store; a store that comes back
+  // behind the run lost steps the agents and walkers already built on.
+  void check_not_behind(const wire::AutomatonShard& shard) const {
+    if (spec_.mode != RunMode::kLockstep || shard.run_id() != spec_.run_id || !replica_.complete() ||
+        shard.version() >= replica_.min_version()) {
+      return;
+    }
+    throw UsageError("the store came back at step " + std::to_string(shard.version()) +
+                     ", behind the run's step " + std::to_string(replica_.min_version()) +
+                     " (its checkpoint is older than what it had published): lockstep recovery needs "
+                     "the store to checkpoint every step (--checkpoint-every-steps 1)");
+  }
+
   // Takes everything the referee reads except actions of a step it is not collecting.
   void take_common() {
-    for (const wire::AutomatonShard& shard : shards_.take()) replica_.apply(shard);
+    for (const wire::AutomatonShard& shard : shards_.take()) {
+      check_not_behind(shard);
+      replica_.apply(shard);
+    }
     for (const wire::StoreStats& stats : stats_.take()) {
       if (stats.run_id() != spec_.run_id) continue;
       figures_.store = stats;
@@ -136,7 +184,8 @@ class RefereeSession {
   bool await_start() {
     const int n = spec_.game->num_agents();
     const int walkers = spec_.dummy_groups > 0 ? std::min(options_.wait_walkers, spec_.dummy_groups) : 0;
-    return await([&] { return replica_.at_version(0); }, "the automata store") &&
+    return await([&] { return replica_.at_version(step_); },
+                 "the automata store at version " + std::to_string(step_)) &&
            await([&] { return actions_.wait_for_writers(n, milliseconds(0)); },
                  std::to_string(n) + " agent(s)") &&
            await([&] { return walkers_.count() >= walkers; }, std::to_string(walkers) + " walker(s)");
@@ -152,6 +201,11 @@ class RefereeSession {
   bool play_episode(int episode) {
     EpisodeMetrics metrics;
     StateId state = EpisodeStart(spec_, step_);
+    if (resumed_metrics_) {  // the first episode of a resumed run goes on where it was
+      metrics = *resumed_metrics_;
+      state = resumed_state_;
+      resumed_metrics_.reset();
+    }
     while (metrics.steps < spec_.config.max_steps && !spec_.game->is_terminal(state)) {
       wire::Tick tick;
       tick.run_id(spec_.run_id);
@@ -183,6 +237,7 @@ class RefereeSession {
     ticks_.write(tick_);
     Clock::time_point sent = start;
     int missing = spec_.game->num_agents();
+    bool reported = false;
     while (missing > 0) {
       if (loop_.wait(milliseconds(options_.retick_ms)).stopped) return std::nullopt;
       take_common();
@@ -191,6 +246,13 @@ class RefereeSession {
         ticks_.write(tick_);
         sent = Clock::now();
       }
+      if (missing > 0) {
+        reported |= report_missing_agents(start, reported, [&](int i) { return joint_[i] < 0; }, "no action");
+      }
+    }
+    if (reported) {
+      std::cerr << "lamas-referee: step " << tick_.step() << ": every agent answered after "
+                << std::chrono::duration<double>(Clock::now() - start).count() << " s; going on" << std::endl;
     }
     figures_.round_trip_us.push_back(Micros(Clock::now() - start));
     const ActorMove move = RealTransition(spec_, tick_.step(), tick_.old_state(), joint_);
@@ -203,12 +265,45 @@ class RefereeSession {
     return move;
   }
 
+  // After agent_timeout_s names the agents `missing` selects (once per step);
+  // after agent_give_up_s stops the run. True when it reported.
+  template <class Missing>
+  bool report_missing_agents(Clock::time_point start, bool reported, Missing missing, const char* what) {
+    const double waited = std::chrono::duration<double>(Clock::now() - start).count();
+    if (waited < options_.agent_timeout_s) return false;
+    std::string names;
+    for (int i = 0; i < static_cast<int>(joint_.size()); ++i) {
+      if (missing(i)) names += (names.empty() ? "agent " : ", agent ") + std::to_string(i);
+    }
+    if (names.empty()) return false;
+    if (waited >= options_.agent_give_up_s) {
+      throw UsageError("step " + std::to_string(tick_.step()) + ": no action from " + names + " for " +
+                       std::to_string(static_cast<int>(waited)) + " s; giving up");
+    }
+    if (reported) return false;
+    ++figures_.agent_waits;
+    std::cerr << "lamas-referee: step " << tick_.step() << ": waiting for " << names << " (" << what
+              << " for " << options_.agent_timeout_s << " s; giving up after " << options_.agent_give_up_s
+              << " s)" << std::endl;
+    return true;
+  }
+
+  // Live agents answer every re-announcement of the step, so one that stays
+  // silent through them is the one missing.
+  void note_actions() {
+    const Clock::time_point now = Clock::now();
+    for (const wire::AgentAction& a : actions_.take()) {
+      if (a.run_id() == spec_.run_id && a.step() == tick_.step() && a.agent() < heard_.size()) heard_[a.agent()] = now;
+    }
+  }
+
   // Returns how many agents' actions for the current step were new.
   int take_actions() {
     int fresh = 0;
     for (const wire::AgentAction& a : actions_.take()) {
       if (a.run_id() != spec_.run_id || a.step() != tick_.step()) continue;
       const auto agent = static_cast<int>(a.agent());
+      if (agent < static_cast<int>(heard_.size())) heard_[agent] = Clock::now();
       if (agent >= static_cast<int>(joint_.size()) || joint_[agent] >= 0) continue;
       if (a.action() >= spec_.game->num_actions(tick_.old_state(), agent)) continue;
       joint_[agent] = a.action();
@@ -221,12 +316,20 @@ class RefereeSession {
   // when it stalls; with no walker for walker_grace_s the step goes on without
   // its dummies (the store then expects only the agents' updates).
   bool await_applied(const wire::Transition& transition) {
-    Clock::time_point sent = Clock::now();
+    const Clock::time_point start = Clock::now();
+    Clock::time_point sent = start;
+    std::optional<Clock::time_point> first_retick;
+    bool reported = false;
     while (!replica_.at_version(tick_.step() + 1)) {
       if (loop_.wait(milliseconds(options_.retick_ms)).stopped) return false;
       take_common();
-      actions_.take();
+      note_actions();
+      if (first_retick) {
+        reported |= report_missing_agents(
+            start, reported, [&](int i) { return heard_[i] < *first_retick; }, "no answer to the re-announced step");
+      }
       if (Clock::now() - sent < milliseconds(options_.retick_ms)) continue;
+      if (!first_retick) first_retick = Clock::now();
       if (tick_.dummies_act() && !dummies_may_act()) {
         std::cerr << "lamas-referee: no walker for " << options_.walker_grace_s << " s; step "
                   << tick_.step() << " goes on without dummies (entropy only)\n";
@@ -235,6 +338,10 @@ class RefereeSession {
       ticks_.write(tick_);
       transitions_.write(transition);
       sent = Clock::now();
+    }
+    if (reported) {
+      std::cerr << "lamas-referee: step " << tick_.step() << " applied after "
+                << std::chrono::duration<double>(Clock::now() - start).count() << " s; going on" << std::endl;
     }
     return true;
   }
@@ -284,7 +391,11 @@ class RefereeSession {
   Clock::time_point last_walkers_ = Clock::now();
   wire::Tick tick_;
   std::vector<int> joint_;
+  std::vector<Clock::time_point> heard_;  // per agent: its last action for the current step
   std::uint64_t step_ = 0;
+  int first_episode_ = 0;
+  std::optional<EpisodeMetrics> resumed_metrics_;
+  StateId resumed_state_ = kNoState;
   std::vector<EpisodeMetrics> episodes_;
   std::vector<std::uint8_t> nash_;
   NetFigures figures_;
@@ -312,15 +423,58 @@ void AddRefereeFlags(CLI::App& app, RefereeOptions& options) {
   app.add_flag("--json", options.json, "print the summary as one JSON object on stdout");
   app.add_flag("!--no-track-nash", options.track_nash,
                "skip judging the greedy policy after every episode (faster for big games)");
+  app.add_option("--resume-from", options.resume_from,
+                 "the store's checkpoint: when it exists, continue the run it holds (lockstep)");
+  app.add_option("--agent-timeout", options.agent_timeout_s,
+                 "seconds without an agent's action before it is reported missing")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  app.add_option("--agent-give-up", options.agent_give_up_s,
+                 "seconds without an agent's action before the run stops")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
 }
 
 Referee::Referee(RefereeOptions options, StopSource& stop) : options_(std::move(options)), stop_(stop) {}
 
+namespace {
+
+// The store's checkpoint of this run's game, seed and algorithm, or nullopt
+// when there is none (a fresh run). Throws UsageError when there is one this
+// referee cannot continue; the file is never touched.
+std::optional<proto::StoreCheckpoint> FindResumable(const RefereeOptions& o, const RunSpec& spec) {
+  if (o.resume_from.empty()) return std::nullopt;
+  const auto exists = [](const std::string& p) { return ::access(p.c_str(), F_OK) == 0; };
+  if (!exists(o.resume_from) && !exists(BackupPathFor(o.resume_from))) return std::nullopt;
+  const std::string leave = "; the checkpoint is left as it is";
+  if (spec.mode != RunMode::kLockstep) {
+    throw UsageError("cannot resume the async run of " + o.resume_from +
+                     ": only lockstep runs resume at the store's position" + leave);
+  }
+  std::string why;
+  std::optional<proto::StoreCheckpoint> found =
+      LoadLatestCheckpoint(o.resume_from, &why, [&](const proto::StoreCheckpoint& c) -> std::string {
+        if (c.game_hash() != spec.game_hash) return "it holds another game (" + c.game_hash().substr(0, 12) + ")";
+        if (c.seed() != spec.seed) return "it holds seed " + std::to_string(c.seed());
+        if (c.algorithm() != spec.config.algorithm) return "it holds algorithm " + c.algorithm();
+        return "";
+      });
+  if (!found) throw UsageError("cannot resume: " + why + leave);
+  if (!why.empty()) std::cerr << "lamas-referee: " << why << std::endl;
+  return found;
+}
+
+}  // namespace
+
 RunEnd Referee::run() {
+  RunSpec probe = MakeRunSpec(options_.game, options_.config, options_.seed, options_.mode, 1);
+  const std::optional<proto::StoreCheckpoint> resumable = FindResumable(options_, probe);
+  if (resumable) options_.run_id = resumable->run_id();
   if (options_.run_id == 0) options_.run_id = FreshRunId();
   RunSpec spec = MakeRunSpec(options_.game, options_.config, options_.seed, options_.mode, options_.run_id);
   NetNode node(options_.node);
   RefereeSession session(options_, node, std::move(spec));
+  if (resumable) session.resume(*resumable);
   return session.run(stop_);
 }
 

@@ -9,6 +9,13 @@
 //   lockstep  step t + 1 is ticked only once the store has published the whole
 //             table at version t + 1, i.e. after every update of step t
 //   async     steps follow one another as soon as the actions are in
+// Restarted with --resume-from (the store's checkpoint), a lockstep referee
+// continues that run at the checkpoint's position: same run id, same episode
+// and state, the finished episodes' metrics from the checkpoint; anything it
+// cannot resume (an async run, another game or seed, an unreadable file)
+// stops it with one line and exit code 2, the checkpoint left as it is.
+// A real agent that stops answering is reported by name after
+// agent_timeout_s and waited for; the step goes on when it is back.
 // At the end it builds the same TrainReport as `lamas train --runs 1` from the
 // store's final table and writes the same outputs, plus DDS figures under "dds".
 //
@@ -42,6 +49,11 @@ struct RefereeOptions {
   bool json = false;
   bool track_nash = true;
   bool progress = false;
+  // The store's checkpoint: when it exists, the run it holds is continued at
+  // its position instead of a new run being started (issue 5).
+  std::string resume_from;
+  double agent_timeout_s = 2.0;   // an agent silent this long is reported missing
+  double agent_give_up_s = 120.0; // ... and after this long the run stops (exit code 2)
 };
 
 // Flags other than the run flags (services/lamas/run_flags.hpp) and --mode.

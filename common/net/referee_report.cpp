@@ -5,6 +5,7 @@
 #include "common/algorithms/la_learner.hpp"
 #include "common/experiments/json_writer.hpp"
 #include "common/experiments/resource_usage.hpp"
+#include "common/net/store_core.hpp"
 
 namespace lamas::net {
 
@@ -67,10 +68,7 @@ std::string Stigmergy(const RunSpec& spec, const NetFigures& f) {
 
 std::string NetFiguresJson(const RunSpec& spec, const NetFigures& f) {
   const wire::StoreStats& s = f.store;
-  const std::uint64_t rejected = s.rejected_unknown_automaton() + s.rejected_action_out_of_range() +
-                                 s.rejected_non_finite_beta() + s.rejected_beta_out_of_range() +
-                                 s.rejected_wrong_run() + s.rejected_wrong_game() +
-                                 s.rejected_malformed_batch();
+  const std::uint64_t rejected = RejectedTotal(s);
   const auto count = [](std::uint64_t v) { return static_cast<std::int64_t>(v); };
   JsonWriter json;
   json.begin_object()
@@ -95,6 +93,8 @@ std::string NetFiguresJson(const RunSpec& spec, const NetFigures& f) {
       .field("store_updates_per_second_mean",
              f.loop_seconds > 0 ? static_cast<double>(s.applied()) / f.loop_seconds : 0.0)
       .field("store_updates_per_second_peak", f.store_peak_updates_per_second)
+      .field("resumed_at_step", f.resumed_at_step)
+      .field("agent_waits", f.agent_waits)
       .end_object();
   return "\"dds\":" + json.str();
 }

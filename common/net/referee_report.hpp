@@ -29,6 +29,8 @@ struct NetFigures {
   std::vector<double> step_us;           // lockstep: Tick written -> table at t + 1
   wire::StoreStats store;                // the store's last StoreStats
   double store_peak_updates_per_second = 0.0;
+  std::int64_t resumed_at_step = -1;     // a restarted referee: the step it resumed at
+  std::int64_t agent_waits = 0;          // times an agent was reported missing
 };
 
 // The engine's episodes_to_nash (train_runner.cpp): episodes after which the

@@ -1,6 +1,8 @@
 #include "common/net/service.hpp"
 
 #include <algorithm>
+#include <cstdlib>
+#include <filesystem>
 #include <iostream>
 
 #include "common/core/error.hpp"
@@ -56,6 +58,37 @@ void AddNodeFlags(CLI::App& app, NodeOptions& options) {
       ->check(CLI::Range(0, dds::kMaxDomainId));
   app.add_option("--dds-profile", options.profile,
                  "Fast DDS XML profile, FILE or NAME@FILE (default: $LAMAS_DDS_PROFILE, then loopback.xml)");
+  app.add_option("--security", options.security,
+                 "DDS Security (PKI-DH, access control, AES-GCM) with the keys in DIR (scripts/make_certs.sh DIR)")
+      ->type_name("DIR")
+      ->check(CLI::ExistingDirectory);
+  std::vector<std::string> roles(std::begin(dds::kSecurityRoles), std::end(dds::kSecurityRoles));
+  app.add_option("--security-role", options.security_role,
+                 "whose certificate and permissions to use (default: " + DefaultSecurityRole() + ")")
+      ->check(CLI::IsMember(roles));
+}
+
+std::string DefaultSecurityRole() {
+  std::error_code error;
+  const std::string exe = std::filesystem::read_symlink("/proc/self/exe", error).filename().string();
+  const std::string prefix = "lamas-";
+  if (exe.rfind(prefix, 0) == 0) {
+    const std::string role = exe.substr(prefix.size());
+    for (std::string_view known : dds::kSecurityRoles) {
+      if (role == known) return role;
+    }
+  }
+  return "monitor";
+}
+
+void MakeSecurityDir(const std::string& dir) {
+  const std::string command = "'" + dds::MakeCertsScript() + "' '" + dir + "' >/dev/null";
+  if (std::system(command.c_str()) != 0) throw UsageError("could not create DDS security keys in " + dir);
+}
+
+dds::SecurityFiles SecurityFor(const NodeOptions& options) {
+  if (options.security.empty()) return {};
+  return {options.security, options.security_role.empty() ? DefaultSecurityRole() : options.security_role};
 }
 
 }  // namespace lamas::net

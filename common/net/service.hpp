@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "common/dds/profile.hpp"
 #include "common/dds/waitset_loop.hpp"
 
 namespace lamas::net {
@@ -58,11 +59,26 @@ enum class RunEnd { kFinished, kStopped };
 int ServiceMain(const std::string& name, CLI::App& app, int argc, char** argv,
                 const std::function<RunEnd(StopSource&)>& body);
 
-// The flags every service takes: --domain and --dds-profile.
+// The flags every service takes: --domain, --dds-profile, and for the secure
+// profile (deploy/security/) --security DIR [--security-role ROLE].
 struct NodeOptions {
   int domain = 0;
-  std::string profile;  // "" = the default (common/dds/profile.hpp)
+  std::string profile;        // "" = the default (common/dds/profile.hpp)
+  std::string security;       // "" = no DDS Security; else a scripts/make_certs.sh directory
+  std::string security_role;  // "" = DefaultSecurityRole()
 };
 void AddNodeFlags(CLI::App& app, NodeOptions& options);
+
+// The role this executable plays in the secure profile: lamas-<role> gives
+// <role> (referee, store, agent, walker); anything else (the `lamas` CLI, tools)
+// is a monitor.
+std::string DefaultSecurityRole();
+
+// Creates fresh keys for every role in `dir` (must be empty or absent) with
+// scripts/make_certs.sh; throws UsageError when the script fails.
+void MakeSecurityDir(const std::string& dir);
+
+// The security files `options` select (empty dir: none).
+dds::SecurityFiles SecurityFor(const NodeOptions& options);
 
 }  // namespace lamas::net

@@ -1,5 +1,6 @@
 #include "common/net/store_core.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "common/net/table_replica.hpp"
@@ -8,7 +9,25 @@ namespace lamas::net {
 
 std::uint64_t StoreCounters::rejected() const {
   return unknown_automaton + action_out_of_range + non_finite_beta + beta_out_of_range +
-         wrong_run + wrong_game + malformed_batch;
+         wrong_run + wrong_game + malformed_batch + empty_batch + oversized_batch;
+}
+
+std::vector<std::pair<const char*, std::uint64_t>> RejectedByKind(const wire::StoreStats& s) {
+  return {{"unknown_automaton", s.rejected_unknown_automaton()},
+          {"action_out_of_range", s.rejected_action_out_of_range()},
+          {"non_finite_beta", s.rejected_non_finite_beta()},
+          {"beta_out_of_range", s.rejected_beta_out_of_range()},
+          {"wrong_run", s.rejected_wrong_run()},
+          {"wrong_game", s.rejected_wrong_game()},
+          {"malformed_batch", s.rejected_malformed_batch()},
+          {"empty_batch", s.rejected_empty_batch()},
+          {"oversized_batch", s.rejected_oversized_batch()}};
+}
+
+std::uint64_t RejectedTotal(const wire::StoreStats& stats) {
+  std::uint64_t total = 0;
+  for (const auto& [kind, count] : RejectedByKind(stats)) total += count;
+  return total;
 }
 
 wire::StoreStats ToStoreStats(const RunSpec& spec, const StoreCounters& c, std::uint64_t version,
@@ -25,8 +44,14 @@ wire::StoreStats ToStoreStats(const RunSpec& spec, const StoreCounters& c, std::
   out.rejected_wrong_run(c.wrong_run);
   out.rejected_wrong_game(c.wrong_game);
   out.rejected_malformed_batch(c.malformed_batch);
+  out.rejected_empty_batch(c.empty_batch);
+  out.rejected_oversized_batch(c.oversized_batch);
   out.updates_per_second(updates_per_second);
   return out;
+}
+
+std::size_t BatchLimit(const RunSpec& spec) {
+  return std::max<std::size_t>(4096, 4 * static_cast<std::size_t>(spec.total_automata));
 }
 
 bool AcceptBatchHeader(const RunSpec& spec, const wire::ReinforcementBatch& batch,
@@ -38,6 +63,14 @@ bool AcceptBatchHeader(const RunSpec& spec, const wire::ReinforcementBatch& batc
   }
   if (batch.game_hash() != spec.game_hash) {
     ++counters.wrong_game;
+    return false;
+  }
+  if (batch.reinforcements().empty()) {
+    ++counters.empty_batch;
+    return false;
+  }
+  if (batch.reinforcements().size() > BatchLimit(spec)) {
+    ++counters.oversized_batch;
     return false;
   }
   return true;
@@ -122,17 +155,26 @@ void LockstepCollector::hold(const wire::Reinforcement& update, StoreCounters& c
 
 void LockstepCollector::on_batch(const wire::ReinforcementBatch& batch, StoreCounters& counters) {
   if (!AcceptBatchHeader(*spec_, batch, counters)) return;
-  if (batch.step() < step_) {
-    counters.duplicates += batch.reinforcements().size();
-    return;
-  }
   if (batch.step() > step_) {  // nobody can compute a step the store has not opened
     ++counters.malformed_batch;
     return;
   }
+  // Every update is checked, also in a stale batch, so bad input is counted by
+  // its kind whatever step it names.
+  const bool stale = batch.step() < step_;
   for (const wire::Reinforcement& update : batch.reinforcements()) {
-    if (AcceptReinforcement(*table_, update, counters)) hold(update, counters);
+    if (!AcceptReinforcement(*table_, update, counters)) continue;
+    if (stale) {
+      ++counters.duplicates;
+    } else {
+      hold(update, counters);
+    }
   }
+}
+
+void LockstepCollector::resume_at(std::uint64_t step) {
+  reset();
+  step_ = step;
 }
 
 bool LockstepCollector::try_apply(ProbabilityTable& table, StoreCounters& counters) {

@@ -20,6 +20,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "common/automata/probability_table.hpp"
@@ -38,18 +39,30 @@ struct StoreCounters {
   std::uint64_t beta_out_of_range = 0;
   std::uint64_t wrong_run = 0;
   std::uint64_t wrong_game = 0;
-  std::uint64_t malformed_batch = 0;
+  std::uint64_t malformed_batch = 0;   // lockstep: of a step not yet opened
+  std::uint64_t empty_batch = 0;
+  std::uint64_t oversized_batch = 0;   // more than BatchLimit(spec) reinforcements
   std::uint64_t duplicates = 0;  // lockstep: already held, or of a step already applied
   std::uint64_t conflicts = 0;   // a duplicate with different values (a bug somewhere)
 
   std::uint64_t rejected() const;
 };
 
+// Rejections by kind, as (name, count) in StoreStats' field order; and their sum.
+std::vector<std::pair<const char*, std::uint64_t>> RejectedByKind(const wire::StoreStats& stats);
+std::uint64_t RejectedTotal(const wire::StoreStats& stats);
+
 wire::StoreStats ToStoreStats(const RunSpec& spec, const StoreCounters& counters,
                               std::uint64_t version, double updates_per_second);
 
+// The most reinforcements one batch may carry: a lockstep batch holds at most
+// one per automaton, an async walker sends --batch (default 2048) at a time, so
+// anything past max(4096, 4 * automata) is hostile or broken. It keeps one
+// sample from monopolising the store.
+std::size_t BatchLimit(const RunSpec& spec);
+
 // False (and the matching counter incremented) when the batch is of another
-// run or game.
+// run or game, empty, or larger than BatchLimit.
 bool AcceptBatchHeader(const RunSpec& spec, const wire::ReinforcementBatch& batch,
                        StoreCounters& counters);
 // False (and the matching counter incremented) when the update must not be applied.
@@ -69,6 +82,11 @@ class LockstepCollector {
   // The step being collected (= the steps applied so far).
   std::uint64_t step() const { return step_; }
   bool has_tick() const { return tick_.has_value(); }
+  const wire::Tick* tick() const { return tick_ ? &*tick_ : nullptr; }
+  // Every expected update of the current step is held (try_apply would apply).
+  bool complete() const { return tick_ && held_expected_ >= expected_.size(); }
+  // A store restarted from its checkpoint collects step `step` next, nothing held.
+  void resume_at(std::uint64_t step);
   // The referee's Tick for the current step; a repeated Tick may switch
   // dummies_act off (no walkers left), which shrinks the expected set.
   void on_tick(const wire::Tick& tick);

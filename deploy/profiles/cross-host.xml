@@ -15,7 +15,7 @@
       LAMAS_DDS_PROFILE=/path/to/cross-host.xml lamas-dummy-walker ...
 
   Transports: SHM between processes on one host (same IPC namespace), UDPv4
-  between hosts. Leases as in loopback.xml (2 s, announced every 0.5 s).
+  between hosts. Leases as in loopback.xml (1 s, announced every 0.25 s).
   Profile name: lamas_participant.
 -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
@@ -43,11 +43,11 @@
         <builtin>
           <discovery_config>
             <leaseDuration>
-              <sec>2</sec>
+              <sec>1</sec>
             </leaseDuration>
             <leaseAnnouncement>
               <sec>0</sec>
-              <nanosec>500000000</nanosec>
+              <nanosec>250000000</nanosec>
             </leaseAnnouncement>
           </discovery_config>
           <metatrafficUnicastLocatorList>

@@ -24,7 +24,7 @@
   Both use the builtin transports (SHM + UDPv4 on every interface) because
   peers may be on other hosts; multicast is off (empty metatraffic unicast
   locator = every interface, default port, no multicast locator). Leases as
-  in loopback.xml: a dead participant is dropped after 2 s.
+  in loopback.xml: a dead participant is dropped after 1 s.
 -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
@@ -43,11 +43,11 @@
           <discovery_config>
             <discoveryProtocol>SIMPLE</discoveryProtocol>
             <leaseDuration>
-              <sec>2</sec>
+              <sec>1</sec>
             </leaseDuration>
             <leaseAnnouncement>
               <sec>0</sec>
-              <nanosec>500000000</nanosec>
+              <nanosec>250000000</nanosec>
             </leaseAnnouncement>
           </discovery_config>
           <metatrafficUnicastLocatorList>
@@ -77,11 +77,11 @@
               </RemoteServer>
             </discoveryServersList>
             <leaseDuration>
-              <sec>2</sec>
+              <sec>1</sec>
             </leaseDuration>
             <leaseAnnouncement>
               <sec>0</sec>
-              <nanosec>500000000</nanosec>
+              <nanosec>250000000</nanosec>
             </leaseAnnouncement>
           </discovery_config>
         </builtin>

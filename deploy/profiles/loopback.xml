@@ -9,8 +9,9 @@
     the multicast one; the initial peer 127.0.0.1 without a port expands to
     participant ids 0..maxInitialPeersRange-1 on this domain, so up to 32
     processes per host find each other (the Fast DDS default is 4).
-  * Liveliness: a participant that dies is dropped after its 2 s lease
-    (announced every 0.5 s); the default 20 s is too slow for walkers.
+  * Liveliness: a participant that dies is dropped after its 1 s lease
+    (announced every 0.25 s, four chances); the default 20 s is too slow for
+    recovery (issue 5: a dead process is noticed in about a second).
   Profile name: lamas_participant (common/dds/profile.hpp). Use it with
   LAMAS_DDS_PROFILE=/path/to/loopback.xml or the services' dds-profile flag;
   it is also the default when neither is given.
@@ -43,11 +44,11 @@
         <builtin>
           <discovery_config>
             <leaseDuration>
-              <sec>2</sec>
+              <sec>1</sec>
             </leaseDuration>
             <leaseAnnouncement>
               <sec>0</sec>
-              <nanosec>500000000</nanosec>
+              <nanosec>250000000</nanosec>
             </leaseAnnouncement>
           </discovery_config>
           <metatrafficUnicastLocatorList>

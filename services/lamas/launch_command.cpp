@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <sstream>
 #include <thread>
@@ -56,21 +57,33 @@ std::string ChildCommand::line() const {
   return text;
 }
 
+std::string LaunchCheckpointPath(const std::string& out) { return (fs::path(out) / "store.ckpt").string(); }
+
 std::vector<ChildCommand> LaunchPlan(const LaunchOptions& o, int num_agents) {
   std::vector<std::string> node = {"--domain", std::to_string(o.domain)};
   if (!o.profile.empty()) node.insert(node.end(), {"--dds-profile", o.profile});
+  if (!o.security.empty()) node.insert(node.end(), {"--security", o.security});
   const auto with_node = [&](std::vector<std::string> extra) {
     std::vector<std::string> args = node;
     args.insert(args.end(), extra.begin(), extra.end());
     return args;
   };
   std::vector<ChildCommand> plan;
-  plan.push_back({"store", "lamas-store", node});
+  std::vector<std::string> store = node;
+  const std::string checkpoint = LaunchCheckpointPath(o.out);
+  store.insert(store.end(), {"--checkpoint", checkpoint});
+  if (o.checkpoint_every_steps >= 0) {
+    store.insert(store.end(), {"--checkpoint-every-steps", std::to_string(o.checkpoint_every_steps)});
+  }
+  if (o.checkpoint_every_seconds >= 0) {
+    store.insert(store.end(), {"--checkpoint-every-seconds", Number(o.checkpoint_every_seconds)});
+  }
+  plan.push_back({"store", "lamas-store", store});
   std::vector<std::string> referee = {"--mode", o.mode, "--wait-walkers", std::to_string(o.walkers)};
   const std::vector<std::string> run = RunFlagArgs(o.run);
   referee.insert(referee.end(), run.begin(), run.end());
   if (!o.out.empty()) referee.insert(referee.end(), {"--out", o.out});
-  referee.push_back("--quiet");
+  referee.insert(referee.end(), {"--resume-from", checkpoint, "--quiet"});
   plan.push_back({"referee", "lamas-referee", with_node(referee)});
   for (int i = 0; i < num_agents; ++i) {
     plan.push_back({"agent-" + std::to_string(i), "lamas-agent", with_node({"--agent", std::to_string(i)})});
@@ -87,7 +100,7 @@ namespace {
 class LaunchProgress {
  public:
   LaunchProgress(const LaunchOptions& o, int episodes)
-      : node_(net::NodeOptions{o.domain, o.profile}), reports_(node_.episode_report),
+      : node_(net::NodeOptions{o.domain, o.profile, o.security}), reports_(node_.episode_report),
         bar_("episodes", episodes, true) {
     loop_.attach(reports_);
   }
@@ -117,18 +130,25 @@ std::string LastLine(const std::string& path) {
   return last;
 }
 
-std::string ProcessesJson(const net::ProcessGroup& group) {
+using RestartCounts = std::map<std::string, int>;
+
+std::string ProcessesJson(const net::ProcessGroup& group, const RestartCounts& restarts) {
   JsonWriter json;
   json.begin_object();
   for (const auto& [name, exit] : group.exits()) {
-    json.begin_object(name).field("exit_code", exit.code).field("peak_rss_bytes", exit.peak_rss_bytes).end_object();
+    const auto it = restarts.find(name);
+    json.begin_object(name)
+        .field("exit_code", exit.code)
+        .field("peak_rss_bytes", exit.peak_rss_bytes)
+        .field("restarts", it == restarts.end() ? 0 : it->second)
+        .end_object();
   }
   json.end_object();
   return json.str();
 }
 
 // Appends "processes" to the referee's summary.json and returns the object.
-std::string AmendSummary(const std::string& out, const net::ProcessGroup& group) {
+std::string AmendSummary(const std::string& out, const net::ProcessGroup& group, const RestartCounts& restarts) {
   const fs::path path = fs::path(out) / "summary.json";
   std::ifstream in(path);
   std::stringstream text;
@@ -136,7 +156,7 @@ std::string AmendSummary(const std::string& out, const net::ProcessGroup& group)
   std::string summary = text.str();
   const auto close = summary.find_last_of('}');
   if (close == std::string::npos) throw UsageError("the referee wrote no summary in " + path.string());
-  summary = summary.substr(0, close) + ",\"processes\":" + ProcessesJson(group) + "}";
+  summary = summary.substr(0, close) + ",\"processes\":" + ProcessesJson(group, restarts) + "}";
   std::ofstream(path, std::ios::trunc) << summary << "\n";
   return summary;
 }
@@ -149,24 +169,73 @@ struct TempDir {
   }
 };
 
-// Runs the plan until the referee ends; returns its exit code (128 + signal
-// when interrupted). Throws UsageError when another child fails first.
+std::string HowItEnded(const net::ChildExit& e) {
+  return e.signaled ? "killed by signal " + std::to_string(e.code - 128) : "exited with code " + std::to_string(e.code);
+}
+
+// A child to start again once its predecessor has left the domain: the peers
+// drop a dead participant only when its lease expires, and a successor that
+// appears before that (same host, same participant id and ports) is not
+// reliably matched by Fast DDS 2.9.
+struct PendingRestart {
+  net::ChildExit exit;
+  const ChildCommand* command;
+  std::chrono::steady_clock::time_point due;
+};
+
+bool Restartable(const LaunchOptions& o, const net::ChildExit& e, const RestartCounts& restarts) {
+  const auto it = restarts.find(e.name);
+  return e.code != 0 && (e.signaled || e.code != 2) && (it == restarts.end() ? 0 : it->second) < o.max_restarts;
+}
+
+// restart: on-failure, for every pending restart that is due.
+void RestartDue(const LaunchOptions& o, std::vector<PendingRestart>& pending, const std::string& logs,
+                net::ProcessGroup& group, RestartCounts& restarts) {
+  const auto now = std::chrono::steady_clock::now();
+  for (auto it = pending.begin(); it != pending.end();) {
+    if (it->due > now) {
+      ++it;
+      continue;
+    }
+    const ChildCommand& c = *it->command;
+    const int n = ++restarts[c.name];
+    const pid_t pid = group.start(c.name, net::ExecutableDir() + "/" + c.program, c.args,
+                                  logs + "/" + c.name + ".log", /*append_log=*/true);
+    std::cerr << "lamas launch: " << c.name << " (pid " << it->exit.pid << ") " << HowItEnded(it->exit)
+              << "; restarted as pid " << pid << " after " << o.restart_delay_s << " s (restart " << n << " of "
+              << o.max_restarts << ")" << std::endl;
+    it = pending.erase(it);
+  }
+}
+
+// Runs the plan until the referee ends for good; returns its exit code (128 +
+// signal when interrupted). Throws UsageError when another child fails and
+// cannot be restarted.
 int Supervise(const LaunchOptions& o, const std::vector<ChildCommand>& plan, const std::string& logs,
-              net::ProcessGroup& group, dds::SignalStop& signals, int episodes) {
+              net::ProcessGroup& group, dds::SignalStop& signals, int episodes, RestartCounts& restarts) {
   const std::string bin = net::ExecutableDir();
+  std::map<std::string, const ChildCommand*> by_name;
   for (const ChildCommand& c : plan) {
     group.start(c.name, bin + "/" + c.program, c.args, logs + "/" + c.name + ".log");
+    by_name[c.name] = &c;
   }
   std::unique_ptr<LaunchProgress> progress;
   if (!o.quiet && ProgressBar::StderrIsTerminal()) progress = std::make_unique<LaunchProgress>(o, episodes);
+  std::vector<PendingRestart> pending;
   for (;;) {
     if (signals.received() != 0) return 128 + signals.received();
+    RestartDue(o, pending, logs, group, restarts);
     for (const net::ChildExit& e : group.reap()) {
+      if (Restartable(o, e, restarts)) {
+        const auto delay = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+            std::chrono::duration<double>(o.restart_delay_s));
+        pending.push_back({e, by_name.at(e.name), std::chrono::steady_clock::now() + delay});
+        continue;
+      }
       if (e.name == "referee") return e.code;
       if (e.code != 0) {
         const std::string why = LastLine(logs + "/" + e.name + ".log");
-        throw UsageError(e.name + " exited with code " + std::to_string(e.code) +
-                         (why.empty() ? "" : ": " + why));
+        throw UsageError(e.name + " " + HowItEnded(e) + (why.empty() ? "" : ": " + why));
       }
     }
     if (progress) progress->poll();
@@ -184,6 +253,10 @@ void RunLaunch(LaunchOptions o) {
     if (::mkdtemp(pattern) == nullptr) throw UsageError("cannot create a temporary directory");
     temp.path = o.out = pattern;
   }
+  if (o.secure && o.security.empty()) {  // fresh keys for this run only
+    o.security = o.out + "/security";
+    if (!o.dry_run) net::MakeSecurityDir(o.security);
+  }
   const std::vector<ChildCommand> plan = LaunchPlan(o, request.game->num_agents());
   if (o.dry_run) {
     for (const ChildCommand& c : plan) std::cout << c.line() << "\n";
@@ -191,11 +264,18 @@ void RunLaunch(LaunchOptions o) {
   }
   const std::string logs = o.out + "/logs";
   fs::create_directories(logs);
+  // A new run: a checkpoint left by an earlier launch into this directory
+  // must not be resumed by this one's store or referee.
+  for (const std::string& stale : {LaunchCheckpointPath(o.out), LaunchCheckpointPath(o.out) + ".prev"}) {
+    std::error_code ignored;
+    fs::remove(stale, ignored);
+  }
   dds::SignalStop signals([] {});
   net::ProcessGroup group;
   int code = 1;
+  RestartCounts restarts;
   try {
-    code = Supervise(o, plan, logs, group, signals, request.config.episodes);
+    code = Supervise(o, plan, logs, group, signals, request.config.episodes, restarts);
   } catch (...) {
     group.stop_all(milliseconds(3000));
     net::CleanZombieShm();
@@ -214,7 +294,7 @@ void RunLaunch(LaunchOptions o) {
     throw UsageError("lamas-referee exited with code " + std::to_string(code) + ": " +
                      LastLine(logs + "/referee.log"));
   }
-  const std::string summary = AmendSummary(o.out, group);
+  const std::string summary = AmendSummary(o.out, group, restarts);
   if (o.json) std::cout << summary << std::endl;
   if (!o.quiet && !o.json) std::cerr << "done; outputs in " << (temp.path.empty() ? o.out : "(none: no --out)") << "\n";
 }
@@ -233,11 +313,34 @@ void AddLaunchCommand(CLI::App& app) {
       ->check(CLI::NonNegativeNumber);
   launch->add_option("--domain", o->domain, "DDS domain id")->capture_default_str()->check(CLI::Range(0, 232));
   launch->add_option("--profile", o->profile, "Fast DDS XML profile for every process (default: loopback)");
+  CLI::Option* secure = launch->add_option(
+      "--secure", o->security,
+      "DDS Security for every process with the keys in DIR (scripts/make_certs.sh DIR); without DIR, "
+      "fresh keys in OUT/security");
+  secure->expected(0, 1)->type_name("[DIR]");
   launch->add_option("--out", o->out, "write episodes.csv, summary.json, policy.txt/.tsv and logs/ here");
   launch->add_flag("--json", o->json, "print the summary as one JSON object on stdout");
   launch->add_flag("--quiet", o->quiet, "no progress bar or messages");
   launch->add_flag("--dry-run", o->dry_run, "print each process's command line and exit");
-  launch->callback([o] { RunLaunch(*o); });
+  launch->add_option("--max-restarts", o->max_restarts,
+                     "restart a child that dies (signal or non-zero exit other than 2) at most this often")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  launch->add_option("--restart-delay", o->restart_delay_s,
+                     "seconds before a dead child is restarted (a little over the DDS lease, so its peers "
+                     "have dropped the dead participant)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  launch->add_option("--checkpoint-every-steps", o->checkpoint_every_steps,
+                     "the store's checkpoint interval in steps (default: lockstep 1, async 0)")
+      ->check(CLI::NonNegativeNumber);
+  launch->add_option("--checkpoint-every-seconds", o->checkpoint_every_seconds,
+                     "the store's checkpoint interval in seconds (default: lockstep 0, async 1)")
+      ->check(CLI::NonNegativeNumber);
+  launch->callback([o, secure] {
+    o->secure = secure->count() > 0;
+    RunLaunch(*o);
+  });
 }
 
 }  // namespace lamas

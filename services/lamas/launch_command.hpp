@@ -3,17 +3,26 @@
 // (design.md section 2). LaunchPlan is the one place that says which
 // processes a run consists of and the exact command line of each, so that
 // deploy/docker-compose.yml can be checked against it:
-//   lamas-store    --domain D
+//   lamas-store    --domain D --checkpoint DIR/store.ckpt [--checkpoint-every-steps N]
+//                  [--checkpoint-every-seconds S]
 //   lamas-referee  --domain D --mode M --wait-walkers W <run flags> --out DIR --quiet
+//                  --resume-from DIR/store.ckpt
 //   lamas-agent    --domain D --agent i             (one per real agent)
 //   lamas-walker   --domain D [--sweeps-per-step R] (W of them; R only when not 1)
-// plus `--dds-profile FILE` on each when a profile is given.
+// plus `--dds-profile FILE` on each when a profile is given, and `--security DIR`
+// with --secure (deploy/security/).
+// Supervision is compose's `restart: on-failure` (issue 5): a child that dies
+// from a signal or exits non-zero is started again with the same command line
+// (at most --max-restarts times each) after --restart-delay seconds, the
+// restart logged with its role and pids; exit code 2 (a refusal, e.g. a checkpoint of another game) is not
+// retried, since the same arguments would be refused again.
 //
 //   LaunchOptions options;  // --game gg1 --walkers 4 ...
 //   for (const ChildCommand& c : LaunchPlan(options, /*num_agents=*/2)) std::cout << c.line() << "\n";
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -28,10 +37,16 @@ struct LaunchOptions {
   double walker_pace = 1.0;  // async: walkers' --sweeps-per-step (0: no cap)
   int domain = 0;
   std::string profile;  // "" = the services' default (loopback)
+  bool secure = false;   // --secure [DIR]: every child gets --security DIR
+  std::string security;  // "" with secure: fresh keys in OUT/security
   std::string out;      // the referee's --out; launch logs go to OUT/logs
   bool json = false;
   bool quiet = false;
   bool dry_run = false;
+  int max_restarts = 3;                   // per child
+  double restart_delay_s = 1.5;           // > the 1 s DDS participant lease (deploy/profiles)
+  std::int64_t checkpoint_every_steps = -1;   // -1: the store's default
+  double checkpoint_every_seconds = -1;
 };
 
 struct ChildCommand {
@@ -43,6 +58,9 @@ struct ChildCommand {
 };
 
 std::vector<ChildCommand> LaunchPlan(const LaunchOptions& options, int num_agents);
+
+// The store's checkpoint in a launch's output directory.
+std::string LaunchCheckpointPath(const std::string& out);
 
 void AddLaunchCommand(CLI::App& app);
 void AddMonitorCommand(CLI::App& app);

@@ -174,38 +174,75 @@ std::vector<double> CurveResult::late_collisions() const {
   return Collect(runs, [](const RunRecord& r) { return r.late_collisions; });
 }
 
-CurveResult RunCurve(const CurveJob& job, int threads, ProgressBar* progress) {
-  LAMAS_CHECK(job.game != nullptr && job.runs >= 1 && threads >= 1, "a curve needs a game, runs and threads");
-  MakeSpecLearner(job.game, job.spec, job.seed, 0);  // fail on a bad name before starting threads
-  Stopwatch clock;
-  std::vector<RunTrace> traces(job.runs);
-  std::atomic<int> next{0};
-  std::exception_ptr failure;
-  std::mutex failure_mutex;
-  auto worker = [&] {
-    for (int run = next++; run < job.runs; run = next++) {
-      try {
-        traces[run] = TraceOne(job, run);
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(failure_mutex);
-        if (!failure) failure = std::current_exception();
-        next = job.runs;
-      }
-      if (progress != nullptr) progress->advance();
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < std::min(threads, job.runs); ++t) pool.emplace_back(worker);
-  worker();
-  for (std::thread& t : pool) t.join();
-  if (failure) std::rethrow_exception(failure);
+namespace {
+
+CurveResult ReduceCurve(std::vector<RunTrace>& traces, double run_seconds) {
   CurveResult result;
   for (int m = 0; m < kNumMetrics; ++m) {
     if (!traces.front().values[m].empty()) result.series[m] = Reduce(traces, m);
   }
   for (RunTrace& t : traces) result.runs.push_back(std::move(t.record));
-  result.wall_seconds = clock.seconds();
+  result.run_seconds = run_seconds;
   return result;
+}
+
+// The in-flight state of one job: its traces until the last run is in, then
+// reduced and freed, so memory holds only the few curves being worked on.
+struct PendingCurve {
+  std::vector<RunTrace> traces;
+  std::atomic<int> left{0};
+  std::atomic<long> micros{0};
+};
+
+}  // namespace
+
+std::vector<CurveResult> RunCurves(const std::vector<CurveJob>& jobs, int threads, ProgressBar* progress) {
+  LAMAS_CHECK(threads >= 1, "curves need at least one thread");
+  std::vector<std::pair<int, int>> tasks;  // (job, run), in job order
+  std::vector<PendingCurve> pending(jobs.size());
+  for (std::size_t j = 0; j < jobs.size(); ++j) {
+    const CurveJob& job = jobs[j];
+    LAMAS_CHECK(job.game != nullptr && job.runs >= 1, "a curve needs a game and runs");
+    MakeSpecLearner(job.game, job.spec, job.seed, 0);  // fail on a bad name before starting threads
+    pending[j].traces.resize(job.runs);
+    pending[j].left = job.runs;
+    for (int run = 0; run < job.runs; ++run) tasks.emplace_back(static_cast<int>(j), run);
+  }
+  std::vector<CurveResult> results(jobs.size());
+  std::atomic<std::size_t> next{0};
+  std::exception_ptr failure;
+  std::mutex failure_mutex;
+  auto worker = [&] {
+    for (std::size_t t = next++; t < tasks.size(); t = next++) {
+      const auto [j, run] = tasks[t];
+      PendingCurve& curve = pending[j];
+      try {
+        Stopwatch clock;
+        curve.traces[run] = TraceOne(jobs[j], run);
+        curve.micros += static_cast<long>(clock.seconds() * 1e6);
+        if (--curve.left == 0) {
+          results[j] = ReduceCurve(curve.traces, static_cast<double>(curve.micros) / 1e6);
+          std::vector<RunTrace>().swap(curve.traces);
+        }
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(failure_mutex);
+        if (!failure) failure = std::current_exception();
+        next = tasks.size();
+      }
+      if (progress != nullptr) progress->advance();
+    }
+  };
+  // Runs of all curves share one pool, so no core idles at the tail of a curve.
+  std::vector<std::thread> pool;
+  for (std::size_t t = 1; t < std::min<std::size_t>(threads, tasks.size()); ++t) pool.emplace_back(worker);
+  worker();
+  for (std::thread& t : pool) t.join();
+  if (failure) std::rethrow_exception(failure);
+  return results;
+}
+
+CurveResult RunCurve(const CurveJob& job, int threads, ProgressBar* progress) {
+  return std::move(RunCurves({job}, threads, progress).front());
 }
 
 }  // namespace lamas

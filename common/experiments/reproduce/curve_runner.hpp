@@ -80,7 +80,7 @@ struct CurveJob {
 struct CurveResult {
   std::array<SeriesStats, kNumMetrics> series;
   std::vector<RunRecord> runs;
-  double wall_seconds = 0.0;
+  double run_seconds = 0.0;  // the runs' time summed over threads: the curve's cost
 
   const SeriesStats& of(Metric metric) const { return series[static_cast<int>(metric)]; }
   int nash_paths() const;  // runs whose final policy follows a Nash path
@@ -93,5 +93,8 @@ struct CurveResult {
 
 // `progress` (may be nullptr) advances once per finished run.
 CurveResult RunCurve(const CurveJob& job, int threads, ProgressBar* progress = nullptr);
+// All runs of all jobs on one pool of `threads`; results in job order.
+std::vector<CurveResult> RunCurves(const std::vector<CurveJob>& jobs, int threads,
+                                   ProgressBar* progress = nullptr);
 
 }  // namespace lamas

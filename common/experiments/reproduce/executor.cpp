@@ -132,9 +132,8 @@ Results RunSelection(const Selection& selection, const Scale& scale, std::uint64
   Stopwatch clock;
   const double cpu_before = CpuSeconds();
   ProgressBar bar("runs", jobs.total_runs(), progress);
-  for (std::size_t j = 0; j < jobs.jobs().size(); ++j) {
-    results.curves.emplace(jobs.keys()[j], RunCurve(jobs.jobs()[j], threads, &bar));
-  }
+  std::vector<CurveResult> curves = RunCurves(jobs.jobs(), threads, &bar);
+  for (std::size_t j = 0; j < curves.size(); ++j) results.curves.emplace(jobs.keys()[j], std::move(curves[j]));
   results.wall_seconds = clock.seconds();
   results.cpu_seconds = CpuSeconds() - cpu_before;
   results.load_after = LoadAverage();

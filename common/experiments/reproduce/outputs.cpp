@@ -40,7 +40,7 @@ void CurveJson(JsonWriter& json, const std::string& key, const CurveResult& c) {
         .field("p10_episodes_to_nash", speed.p10)
         .field("p90_episodes_to_nash", speed.p90);
   }
-  json.field("wall_seconds", c.wall_seconds).end_object();
+  json.field("run_seconds", c.run_seconds).end_object();
 }
 
 void FigureJson(JsonWriter& json, const FigureData& figure, const Results& results, bool lrep) {

@@ -98,8 +98,11 @@ const std::string kBest = "a = 0.05, K = 1, maximum dummies (the paper's best se
 
 Scale ScaleByName(const std::string& name) {
   // quick keeps the online episode count so that verdicts are taken at the same
-  // point of learning as at paper scale; only the number of runs shrinks.
-  if (name == "quick") return Scale{"quick", 20, 1000, 20, 2000};
+  // point of learning as at paper scale; only the number of runs shrinks. Ten runs
+  // keep the whole `--experiment all` near 90 CPU seconds (its cost is mostly
+  // Experiment 4's K > 1 runs, which lock in and play every episode to the step
+  // cap), so it fits in the test suite; offline, 20 trials resolve the lock-in rate.
+  if (name == "quick") return Scale{"quick", 10, 1000, 20, 2000};
   if (name == "paper") return Scale{"paper", 200, 1000, 100, 5000};
   throw UsageError("unknown --scale '" + name + "': expected quick or paper");
 }

@@ -116,6 +116,47 @@ void LrepTable(std::ostringstream& md, const FigureData& lri, const FigureData& 
     }
   }
   md << "\n";
+  const std::size_t proposed = lri.series.size() - 1;  // the ablation ends with the proposed algorithm
+  const CurveResult& a = results.curve(lri.series[proposed].key);
+  const CurveResult& b = results.curve(lrep.series[proposed].key);
+  const Speed sa = SpeedOf(a), sb = SpeedOf(b);
+  md << "**What the penalty buys and costs (proposed, " << Upper(lri.game->name()) << "):** Nash path "
+     << Pct(a.nash_paths(), a.runs.size()) << " -> " << Pct(b.nash_paths(), b.runs.size()) << ", locked runs "
+     << a.locked_runs() << " -> " << b.locked_runs();
+  if (sa.reached > 0 && sb.reached > 0) {
+    md << "; median episodes to Nash " << Fixed(sa.median, 0) << " -> " << Fixed(sb.median, 0) << " ("
+       << (sb.median >= sa.median ? "+" : "") << Fixed(100.0 * (sb.median - sa.median) / sa.median, 0)
+       << "%, p90 " << Fixed(sa.p90, 0) << " -> " << Fixed(sb.p90, 0) << ")";
+  }
+  md << ".\n\n";
+}
+
+// "agent 1: Up Up Right Right Right ..." -> "agent 1: Up Up Right (x98)": a locked
+// rollout repeats its loop until the step cap, which would fill a screen.
+std::string CollapseRepeats(const std::string& board) {
+  std::istringstream lines(board);
+  std::string out, line;
+  while (std::getline(lines, line)) {
+    const std::size_t colon = line.find(": ");
+    if (line.rfind("agent ", 0) != 0 || colon == std::string::npos) {
+      out += line + "\n";
+      continue;
+    }
+    std::istringstream words(line.substr(colon + 2));
+    std::vector<std::string> moves;
+    for (std::string w; words >> w;) moves.push_back(w);
+    out += line.substr(0, colon + 1);
+    for (std::size_t i = 0; i < moves.size();) {
+      std::size_t j = i;
+      while (j < moves.size() && moves[j] == moves[i]) ++j;
+      out += " " + moves[i];
+      if (j - i > 3) out += " (x" + std::to_string(j - i) + ")";
+      else for (std::size_t k = i + 1; k < j; ++k) out += " " + moves[k];
+      i = j;
+    }
+    out += "\n";
+  }
+  return out;
 }
 
 void LockedExample(std::ostringstream& md, const MarkovGame& game, const CurveResult& c) {
@@ -124,7 +165,7 @@ void LockedExample(std::ostringstream& md, const MarkovGame& game, const CurveRe
     md << "One locked run of the proposed algorithm on " << Upper(game.name()) << " (L_R-I); the loop:";
     for (StateId s : r.cycle) md << " " << game.state_name(s);
     md << " (every automaton on it plays its greedy action with probability > 0.99):\n\n```\n"
-       << RenderPolicy(game, r.final_policy) << "```\n\n";
+       << CollapseRepeats(RenderPolicy(game, r.final_policy)) << "```\n\n";
     return;
   }
 }

@@ -1,0 +1,70 @@
+# The networked lamas topology of `lamas launch` (issue 4, design.md section 2)
+# as containers on one bridge network, discovering each other through a
+# Fast DDS Discovery Server (deploy/profiles/discovery-server.xml).
+#
+#   docker compose -f deploy/docker-compose.yml up --build --scale walker=8
+#
+# Every lamas service's command is exactly the command line `lamas launch`
+# gives that role (tests/net/compose_test.cpp checks it against
+#   lamas launch --dry-run --domain 0 --walkers 8 --episodes 1000 --out /data/out
+#                --profile /usr/local/share/lamas/profiles/discovery-server.xml).
+# The referee waits for 8 walkers before step 0: scale the walkers to at
+# least 8 (more are welcome, and walkers may join or leave at any time; the
+# store reassigns their dummy states). The outputs land in deploy/out/.
+version: "2.4"
+
+x-lamas: &lamas
+  image: lamas:latest
+  build:
+    context: ..
+    dockerfile: deploy/Dockerfile
+  environment:
+    ROS_DISCOVERY_SERVER: "discovery:11811"
+  networks: [lamas]
+  restart: on-failure
+  depends_on: [discovery]
+
+services:
+  discovery:
+    <<: *lamas
+    depends_on: []
+    command: ["fastdds", "discovery", "-i", "0", "-l", "0.0.0.0", "-p", "11811"]
+
+  store:
+    <<: *lamas
+    volumes: ["./out:/data/out"]
+    command: ["lamas-store", "--domain", "0",
+              "--dds-profile", "/usr/local/share/lamas/profiles/discovery-server.xml",
+              "--checkpoint", "/data/out/store.ckpt"]
+
+  referee:
+    <<: *lamas
+    volumes: ["./out:/data/out"]
+    command: ["lamas-referee", "--domain", "0",
+              "--dds-profile", "/usr/local/share/lamas/profiles/discovery-server.xml",
+              "--mode", "lockstep", "--wait-walkers", "8",
+              "--game", "gg1", "--algorithm", "proposed", "--episodes", "1000", "--seed", "1",
+              "--a", "0.05", "--b", "0", "--K", "1", "--K-growth", "0", "--dummies", "max",
+              "--dummy-mode", "anchored", "--reward-normalization", "immediate",
+              "--start", "fixed", "--max-steps", "100",
+              "--out", "/data/out", "--resume-from", "/data/out/store.ckpt", "--quiet"]
+
+  agent-0:
+    <<: *lamas
+    command: ["lamas-agent", "--domain", "0",
+              "--dds-profile", "/usr/local/share/lamas/profiles/discovery-server.xml",
+              "--agent", "0"]
+
+  agent-1:
+    <<: *lamas
+    command: ["lamas-agent", "--domain", "0",
+              "--dds-profile", "/usr/local/share/lamas/profiles/discovery-server.xml",
+              "--agent", "1"]
+
+  walker:
+    <<: *lamas
+    command: ["lamas-walker", "--domain", "0",
+              "--dds-profile", "/usr/local/share/lamas/profiles/discovery-server.xml"]
+
+networks:
+  lamas: {}

@@ -1,0 +1,131 @@
+// deploy/docker-compose.yml is valid for Debian's docker-compose (no engine
+// runs here, so `docker-compose config` is the check), and every lamas service
+// runs exactly the command line `lamas launch` gives that role, so the compose
+// topology is the launched one (issue 4, Deployment).
+#include <gtest/gtest.h>
+
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "tests/net/net_support.hpp"
+
+namespace lamas::net::testing {
+namespace {
+
+using lamas::testing::ReadText;
+using lamas::testing::RunCommand;
+
+const std::string kCompose = std::string(LAMAS_SOURCE_DIR) + "/deploy/docker-compose.yml";
+const std::string kProfile = "/usr/local/share/lamas/profiles/discovery-server.xml";
+
+struct ComposeService {
+  std::string command;  // the list form joined by spaces
+  std::string restart;
+  bool fixed_name_or_ports = false;
+};
+
+std::string Unquote(std::string value) {
+  if (value.size() >= 2 && (value.front() == '\'' || value.front() == '"') && value.back() == value.front()) {
+    value = value.substr(1, value.size() - 2);
+  }
+  return value;
+}
+
+// The services of `docker-compose config`'s normalised output: two-space
+// service keys, list-form commands.
+std::map<std::string, ComposeService> ParseConfig(const std::string& yaml) {
+  std::map<std::string, ComposeService> services;
+  std::istringstream in(yaml);
+  std::string line, section, service;
+  bool in_command = false;
+  while (std::getline(in, line)) {
+    if (!line.empty() && line[0] != ' ') section = line;
+    if (section != "services:") continue;
+    if (line.rfind("  ", 0) == 0 && line.size() > 2 && line[2] != ' ' && line.back() == ':') {
+      service = line.substr(2, line.size() - 3);
+      services[service];
+      in_command = false;
+      continue;
+    }
+    if (line.rfind("    command:", 0) == 0) {
+      in_command = true;
+      continue;
+    }
+    if (in_command && line.rfind("    - ", 0) == 0) {
+      std::string& command = services[service].command;
+      command += (command.empty() ? "" : " ") + Unquote(line.substr(6));
+      continue;
+    }
+    in_command = false;
+    if (line.rfind("    restart: ", 0) == 0) services[service].restart = line.substr(13);
+    if (line.rfind("    container_name:", 0) == 0 || line.rfind("    ports:", 0) == 0) {
+      services[service].fixed_name_or_ports = true;
+    }
+  }
+  return services;
+}
+
+std::map<std::string, ComposeService> ComposeConfig() {
+  const auto r = RunCommand("docker-compose -f " + kCompose + " config");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  return ParseConfig(r.out);
+}
+
+// The command lines of `lamas launch` for the compose run, one per role.
+std::set<std::string> LaunchCommands() {
+  const auto r = RunCommand(Bin("lamas") + " launch --dry-run --domain 0 --walkers 8 --episodes 1000 --out /data/out "
+                            "--profile " + kProfile);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  std::set<std::string> lines;
+  std::istringstream in(r.out);
+  for (std::string line; std::getline(in, line);) lines.insert(line);
+  return lines;
+}
+
+TEST(Compose, DockerComposeConfigAcceptsTheFileWithTheWholeTopology) {
+  const auto services = ComposeConfig();
+  std::set<std::string> names;
+  for (const auto& [name, s] : services) names.insert(name);
+  EXPECT_EQ(names, (std::set<std::string>{"agent-0", "agent-1", "discovery", "referee", "store", "walker"}));
+  for (const auto& [name, s] : services) EXPECT_EQ(s.restart, "on-failure") << name;
+  EXPECT_EQ(services.at("discovery").command.rfind("fastdds discovery -i 0", 0), 0u);
+  // `--scale walker=8` needs a walker without a fixed container name or ports.
+  EXPECT_FALSE(services.at("walker").fixed_name_or_ports);
+}
+
+TEST(Compose, EveryLamasServiceRunsExactlyTheCommandLamasLaunchUses) {
+  const std::set<std::string> launch = LaunchCommands();
+  ASSERT_EQ(launch.size(), 5u) << "store, referee, two agents and one walker command line";
+  std::set<std::string> compose;
+  for (const auto& [name, s] : ComposeConfig()) {
+    if (name != "discovery") compose.insert(s.command);
+  }
+  EXPECT_EQ(compose, launch);
+}
+
+TEST(Compose, EveryServiceUsesTheDiscoveryServerProfile) {
+  const std::string yaml = RunCommand("docker-compose -f " + kCompose + " config").out;
+  const auto services = ComposeConfig();
+  for (const auto& [name, s] : services) {
+    if (name == "discovery") continue;
+    EXPECT_NE(s.command.find("--dds-profile " + kProfile), std::string::npos) << name;
+  }
+  std::size_t env = 0;
+  for (std::size_t at = yaml.find("ROS_DISCOVERY_SERVER: discovery:11811"); at != std::string::npos;
+       at = yaml.find("ROS_DISCOVERY_SERVER: discovery:11811", at + 1)) {
+    ++env;
+  }
+  EXPECT_EQ(env, services.size());
+}
+
+// The image installs what scripts/setup.sh installs by running it on Debian 12.
+TEST(Compose, TheDockerfileBuildsOnDebian12ThroughScriptsSetupSh) {
+  const std::string dockerfile = ReadText(std::string(LAMAS_SOURCE_DIR) + "/deploy/Dockerfile");
+  EXPECT_NE(dockerfile.find("\nFROM debian:12\n"), std::string::npos);
+  EXPECT_NE(dockerfile.find("scripts/setup.sh"), std::string::npos);
+  EXPECT_NE(dockerfile.find("/usr/local/share/lamas/profiles"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace lamas::net::testing

@@ -1,0 +1,44 @@
+// Lockstep parity (design S5, S7): `lamas launch --mode lockstep` runs every
+// role as its own process on loopback and must end with the very table that
+// `lamas train --runs 1` computes in process, whatever the walker count.
+#include <gtest/gtest.h>
+
+#include "tests/net/net_support.hpp"
+
+namespace lamas::net::testing {
+namespace {
+
+using lamas::testing::JsonField;
+
+void ExpectLaunchMatchesTrain(int walkers, int episodes, int seed) {
+  const std::string flags = QuickRunFlags(episodes, seed);
+  const std::string train = TrainSummary(flags);
+  const auto launch = Launch(flags + " --mode lockstep --walkers " + std::to_string(walkers));
+  ASSERT_EQ(launch.exit_code, 0) << launch.err;
+  ASSERT_FALSE(JsonField(train, "table_sha256").empty());
+  EXPECT_EQ(JsonField(launch.out, "table_sha256"), JsonField(train, "table_sha256"));
+  EXPECT_EQ(JsonField(launch.out, "nash_path_rate"), JsonField(train, "nash_path_rate"));
+  EXPECT_EQ(JsonField(launch.out, "la_updates"), JsonField(train, "la_updates"));
+  EXPECT_EQ(JsonField(launch.out, "walkers_max"), std::to_string(walkers));
+  EXPECT_EQ(JsonField(launch.out, "entropy_only_steps"), "0");
+  EXPECT_EQ(JsonField(launch.out, "store_rejected"), "0");
+}
+
+TEST(LockstepParity, OneWalkerProcessGivesTheInProcessTable) { ExpectLaunchMatchesTrain(1, 20, 11); }
+TEST(LockstepParity, TwoWalkerProcessesGiveTheInProcessTable) { ExpectLaunchMatchesTrain(2, 20, 12); }
+TEST(LockstepParity, FourWalkerProcessesGiveTheInProcessTable) { ExpectLaunchMatchesTrain(4, 20, 13); }
+
+// No walker at all: every step goes on entropy only, which is exactly the
+// in-process `entropy` algorithm (the dummies never act; S7 keeps the draws).
+TEST(LockstepParity, ZeroWalkersCompletesEntropyOnlyLikeTheEntropyAlgorithm) {
+  const auto launch = Launch(QuickRunFlags(15, 14) + " --mode lockstep --walkers 0");
+  ASSERT_EQ(launch.exit_code, 0) << launch.err;
+  const std::string steps = JsonField(launch.out, "steps");
+  EXPECT_NE(steps, "0");
+  EXPECT_EQ(JsonField(launch.out, "entropy_only_steps"), steps);
+  const std::string entropy = TrainSummary("--game gg1 --algorithm entropy --episodes 15 --seed 14");
+  EXPECT_EQ(JsonField(launch.out, "table_sha256"), JsonField(entropy, "table_sha256"));
+}
+
+}  // namespace
+}  // namespace lamas::net::testing

@@ -1,0 +1,64 @@
+// Agents and walkers need only the domain: they take the run from the
+// referee's GameSpec and refuse, with exit code 2 and a one-line message, a
+// run whose protocol version or game hash they do not match (issue 4, Contract).
+#include <gtest/gtest.h>
+
+#include "common/dds/writer.hpp"
+#include "common/games/registry.hpp"
+#include "common/net/run_spec.hpp"
+#include "tests/net/net_support.hpp"
+
+namespace lamas::net::testing {
+namespace {
+
+using namespace std::chrono_literals;
+
+// Starts agent 0 and a walker, which must both refuse the run with `message`.
+void ExpectAgentAndWalkerRefuse(Topology& t, const std::vector<std::string>& extra, const std::string& message) {
+  t.start_agents(1, extra);
+  t.start_walker("w0", extra);
+  for (const std::string name : {"agent-0", "w0"}) {
+    EXPECT_EQ(t.wait(name, 30s), 2) << name << ": " << t.log(name);
+    const std::string log = t.log(name);
+    EXPECT_NE(log.find(message), std::string::npos) << name << ": " << log;
+    EXPECT_EQ(std::count(log.begin(), log.end(), '\n'), 1) << "one line: " << log;
+  }
+}
+
+TEST(GameSpecRefusal, AgentAndWalkerExpectingAnotherGameRefuseTheRefereesGame) {
+  Topology t;
+  t.start_referee({"--game", "gg1", "--episodes", "5", "--startup-timeout", "30"});
+  const std::string gg2 = PayloadHash(EncodeGame(*LoadGame("gg2")));
+  ExpectAgentAndWalkerRefuse(t, {"--expect-game-hash", gg2}, "plays game 'gg1' with hash ");
+  EXPECT_NE(t.log("w0").find("not the expected " + gg2), std::string::npos);
+}
+
+// A referee of another build: the GameSpec sample of a real run, with one field changed.
+wire::GameSpec Gg1GameSpec() {
+  RunConfig config;
+  config.episodes = 5;
+  return ToGameSpec(MakeRunSpec(LoadGame("gg1"), config, 1, RunMode::kLockstep, FreshRunId()));
+}
+
+TEST(GameSpecRefusal, AgentAndWalkerRefuseAnotherProtocolVersion) {
+  Topology t;
+  NetNode referee(NodeOn(t.domain()));
+  dds::Writer<wire::GameSpec> writer(referee.game_spec);
+  wire::GameSpec spec = Gg1GameSpec();
+  spec.protocol_version(spec.protocol_version() + 1);
+  writer.write(spec);
+  ExpectAgentAndWalkerRefuse(t, {}, "protocol version " + std::to_string(spec.protocol_version()));
+}
+
+TEST(GameSpecRefusal, AgentAndWalkerRefuseAGameHashThatIsNotTheGamesSha256) {
+  Topology t;
+  NetNode referee(NodeOn(t.domain()));
+  dds::Writer<wire::GameSpec> writer(referee.game_spec);
+  wire::GameSpec spec = Gg1GameSpec();
+  spec.game_hash(PayloadHash(EncodeGame(*LoadGame("gg2"))));
+  writer.write(spec);
+  ExpectAgentAndWalkerRefuse(t, {}, "is not the SHA-256 of the game definition");
+}
+
+}  // namespace
+}  // namespace lamas::net::testing

@@ -1,0 +1,94 @@
+// The store's checks on each batch (common/net/store_core.hpp): empty and
+// oversized batches are refused by their own counters, and in lockstep a
+// stale batch is still checked update by update, so bad input is counted by
+// kind whatever step it names, and only its good updates count as duplicates.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "common/games/registry.hpp"
+#include "common/net/store_core.hpp"
+#include "common/net/table_replica.hpp"
+
+namespace lamas::net::testing {
+namespace {
+
+class StoreChecks : public ::testing::Test {
+ protected:
+  StoreChecks() : spec_(MakeRunSpec(LoadGame("gg1"), RunConfig{}, /*seed=*/1, RunMode::kAsync, /*run_id=*/7)),
+                  table_(*spec_.game), changed_(NumShards(spec_), 0) {}
+
+  wire::ReinforcementBatch batch(std::size_t n, double beta = 0.5) const {
+    wire::ReinforcementBatch b;
+    b.run_id(spec_.run_id);
+    b.game_hash(spec_.game_hash);
+    for (std::size_t i = 0; i < n; ++i) {
+      wire::Reinforcement r;
+      r.automaton(static_cast<std::uint32_t>(i % spec_.total_automata));
+      r.action(0);
+      r.beta(beta);
+      b.reinforcements().push_back(r);
+    }
+    return b;
+  }
+
+  RunSpec spec_;
+  ProbabilityTable table_;
+  StoreCounters counters_;
+  std::vector<std::uint8_t> changed_;
+};
+
+TEST_F(StoreChecks, EmptyBatchIsRejectedAsEmpty) {
+  EXPECT_EQ(ApplyBatch(spec_, batch(0), table_, counters_, changed_), 0u);
+  EXPECT_EQ(counters_.empty_batch, 1u);
+  EXPECT_EQ(counters_.rejected(), 1u);
+}
+
+TEST_F(StoreChecks, BatchPastTheLimitIsRejectedWholeAndOneAtTheLimitApplied) {
+  EXPECT_EQ(ApplyBatch(spec_, batch(BatchLimit(spec_) + 1), table_, counters_, changed_), 0u);
+  EXPECT_EQ(counters_.oversized_batch, 1u);
+  EXPECT_EQ(ApplyBatch(spec_, batch(BatchLimit(spec_)), table_, counters_, changed_), BatchLimit(spec_));
+  EXPECT_EQ(counters_.rejected(), 1u);
+}
+
+TEST_F(StoreChecks, StaleLockstepBatchIsCountedByKindAndItsGoodUpdatesAsDuplicates) {
+  spec_.mode = RunMode::kLockstep;
+  DummyLayout layout(spec_);
+  LockstepCollector collector(spec_, layout, table_);
+  wire::Tick tick;
+  tick.run_id(spec_.run_id);
+  tick.step(0);
+  tick.old_state(EpisodeStart(spec_, 0));
+  tick.dummies_act(false);
+  collector.on_tick(tick);
+  // Step 0's expected updates arrive and are applied: the store is at step 1.
+  std::vector<AutomatonId> expected;
+  ExpectedUpdates(table_, tick.old_state(), layout.acting(tick.old_state(), false), layout, expected);
+  wire::ReinforcementBatch step0 = batch(0);
+  for (AutomatonId id : expected) {
+    wire::Reinforcement r;
+    r.automaton(static_cast<std::uint32_t>(id));
+    r.action(0);
+    r.beta(0.5);
+    step0.reinforcements().push_back(r);
+  }
+  collector.on_batch(step0, counters_);
+  ASSERT_TRUE(collector.try_apply(table_, counters_));
+  ASSERT_EQ(collector.step(), 1u);
+  // A stale step-0 batch: one good update, one NaN, one unknown automaton.
+  wire::ReinforcementBatch stale = batch(1);
+  stale.reinforcements().push_back(batch(1, std::numeric_limits<double>::quiet_NaN()).reinforcements()[0]);
+  wire::Reinforcement unknown = batch(1).reinforcements()[0];
+  unknown.automaton(spec_.total_automata);
+  stale.reinforcements().push_back(unknown);
+  const std::uint64_t applied = counters_.applied;
+  collector.on_batch(stale, counters_);
+  EXPECT_EQ(counters_.non_finite_beta, 1u);
+  EXPECT_EQ(counters_.unknown_automaton, 1u);
+  EXPECT_EQ(counters_.duplicates, 1u);
+  EXPECT_EQ(counters_.applied, applied);
+}
+
+}  // namespace
+}  // namespace lamas::net::testing
