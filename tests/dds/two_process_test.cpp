@@ -78,16 +78,28 @@ TEST(TwoProcesses, AStalledWalkersHeartbeatWriterIsReportedLost) {
   WaitSetLoop loop;
   loop.attach(reader);
   std::optional<eprosima::fastdds::dds::InstanceHandle_t> walker;  // its writer
+  eprosima::fastdds::dds::InstanceHandle_t instance;                // its heartbeat instance
   bool lost = false;
   const auto deadline = std::chrono::steady_clock::now() + testing::kDeadline;
   while (!lost && std::chrono::steady_clock::now() < deadline) {
-    if (!loop.wait(50ms).contains(reader)) continue;
+    // The participant's lease (also 1 s) may run out first: then Fast DDS drops
+    // the writer without reporting lost liveliness, and the reader has no
+    // writer left.
+    eprosima::fastdds::dds::SubscriptionMatchedStatus matched;
+    reader.native().get_subscription_matched_status(matched);
+    if (walker && matched.current_count == 0) lost = true;
+    if (lost || !loop.wait(50ms).contains(reader)) continue;
     for (const auto& sample : reader.take_samples()) {
       if (sample.valid && sample.data.walker().to_string() == "walker-7" && !walker) {
         walker = sample.publication;
+        instance = sample.instance;
         peer.signal(SIGSTOP);  // alive but silent: its 1 s liveliness lease runs out
       }
-      if (walker && !sample.valid && !sample.alive && sample.publication == *walker) lost = true;
+      // Two ways to learn it, whichever 1 s lease runs out first: the writer's
+      // liveliness (the writer is named) or the participant's (its instance
+      // loses its last writer).
+      const bool ours = walker && (sample.publication == *walker || sample.instance == instance);
+      if (ours && !sample.valid && !sample.alive) lost = true;
     }
   }
   peer.signal(SIGCONT);
