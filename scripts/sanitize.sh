@@ -10,9 +10,13 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 build_dir=${LAMAS_ASAN_BUILD_DIR:-build-asan}
+# new_delete_type_mismatch=0: Debian's libfastrtps 2.9.1 itself deletes its
+# StatisticsReaderImpl through an RTPSReader pointer of another size (reported
+# from ~RTPSReader on every participant teardown), so that one check is off;
+# every other ASan and UBSan check stays fatal.
 # The options are exported before the build too: gtest discovery runs the test
 # binaries at build time.
-export ASAN_OPTIONS="abort_on_error=1:halt_on_error=1:detect_leaks=1:strict_init_order=1:check_initialization_order=1:detect_stack_use_after_return=1:print_summary=1"
+export ASAN_OPTIONS="new_delete_type_mismatch=0:abort_on_error=1:halt_on_error=1:detect_leaks=1:strict_init_order=1:check_initialization_order=1:detect_stack_use_after_return=1:print_summary=1"
 export UBSAN_OPTIONS="halt_on_error=1:abort_on_error=1:print_stacktrace=1:print_summary=1"
 
 cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DLAMAS_SANITIZE=ON >/dev/null
