@@ -1,7 +1,7 @@
 # The thin DDS layer: RAII entities, topic names, the QoS table, profiles.
 # No engine logic here.
 lamas_add_library(NAME dds
-  SRCS dds_error.cpp participant.cpp profile.cpp qos.cpp reader.cpp writer.cpp waitset_loop.cpp
+  SRCS dds_error.cpp fresh_identity.cpp participant.cpp profile.cpp qos.cpp reader.cpp writer.cpp waitset_loop.cpp
        signal_stop.cpp shard_view.cpp
   DEPS lamas::idl lamas::core fastrtps)
 target_compile_definitions(lamas_dds PRIVATE

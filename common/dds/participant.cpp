@@ -3,6 +3,7 @@
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 
 #include "common/dds/dds_error.hpp"
+#include "common/dds/fresh_identity.hpp"
 
 namespace lamas::dds {
 namespace {
@@ -61,34 +62,25 @@ std::shared_ptr<TopicCore> MakeTopic(const Participant& participant, fdds::TypeS
 
 }  // namespace detail
 
-Participant::Participant(int domain, const ProfileSelection& profile) : domain_(domain) {
-  CheckDomain(domain);
-  LoadProfile(profile);
-  auto core = std::make_shared<detail::ParticipantCore>();
-  core->participant = RequireEntity(
-      fdds::DomainParticipantFactory::get_instance()->create_participant_with_profile(
-          static_cast<fdds::DomainId_t>(domain), profile.name),
-      "DDS participant from profile '" + profile.name + "' in " + profile.file);
-  core_ = Complete(std::move(core));
-}
+Participant::Participant(int domain, const ProfileSelection& profile)
+    : Participant(domain, profile, SecurityFiles{}) {}
 
 Participant::Participant(int domain, const ProfileSelection& profile, const SecurityFiles& security)
     : domain_(domain) {
-  if (security.dir.empty()) {
-    *this = Participant(domain, profile);
-    return;
-  }
   CheckDomain(domain);
   LoadProfile(profile);
   fdds::DomainParticipantQos qos;
   CheckReturn(fdds::DomainParticipantFactory::get_instance()->get_participant_qos_from_profile(profile.name, qos),
               "DDS participant profile '" + profile.name + "'");
   AddSecurityProperties(security, qos);
+  UseFreshShmPort(qos);
   auto core = std::make_shared<detail::ParticipantCore>();
   core->participant = RequireEntity(
-      fdds::DomainParticipantFactory::get_instance()->create_participant(static_cast<fdds::DomainId_t>(domain), qos),
-      "secure DDS participant (role '" + security.role + "', " + security.dir +
-          "): its certificate, permissions or governance were refused");
+      CreateFreshParticipant(domain, qos),
+      security.dir.empty()
+          ? "DDS participant from profile '" + profile.name + "' in " + profile.file
+          : "secure DDS participant (role '" + security.role + "', " + security.dir +
+                "): its certificate, permissions or governance were refused");
   core_ = Complete(std::move(core));
 }
 

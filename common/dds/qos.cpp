@@ -14,7 +14,8 @@ namespace fdds = eprosima::fastdds::dds;
 using std::chrono::milliseconds;
 
 constexpr TopicPolicy kState{.durable = true};
-constexpr TopicPolicy kStream{.depth = 64, .max_samples_per_instance = 64};
+// Deep enough that a store busy applying a flood of batches keeps every step.
+constexpr TopicPolicy kStream{.depth = 1024, .max_samples_per_instance = 1024};
 
 // Indexed by TopicKind.
 constexpr std::array<TopicPolicy, static_cast<std::size_t>(TopicKind::kBench) + 1> kPolicies = {{

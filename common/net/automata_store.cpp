@@ -22,38 +22,6 @@ using std::chrono::milliseconds;
 
 double Seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
 
-proto::StoreCounters ToProto(const StoreCounters& c) {
-  proto::StoreCounters out;
-  out.set_batches(c.batches);
-  out.set_applied(c.applied);
-  out.set_unknown_automaton(c.unknown_automaton);
-  out.set_action_out_of_range(c.action_out_of_range);
-  out.set_non_finite_beta(c.non_finite_beta);
-  out.set_beta_out_of_range(c.beta_out_of_range);
-  out.set_wrong_run(c.wrong_run);
-  out.set_wrong_game(c.wrong_game);
-  out.set_malformed_batch(c.malformed_batch);
-  out.set_duplicates(c.duplicates);
-  out.set_conflicts(c.conflicts);
-  return out;
-}
-
-StoreCounters FromProto(const proto::StoreCounters& c) {
-  StoreCounters out;
-  out.batches = c.batches();
-  out.applied = c.applied();
-  out.unknown_automaton = c.unknown_automaton();
-  out.action_out_of_range = c.action_out_of_range();
-  out.non_finite_beta = c.non_finite_beta();
-  out.beta_out_of_range = c.beta_out_of_range();
-  out.wrong_run = c.wrong_run();
-  out.wrong_game = c.wrong_game();
-  out.malformed_batch = c.malformed_batch();
-  out.duplicates = c.duplicates();
-  out.conflicts = c.conflicts();
-  return out;
-}
-
 // The checkpoint's reason to be refused for this run, or "".
 std::string RefuseForRun(const proto::StoreCheckpoint& c, const RunSpec& spec, const ProbabilityTable& table) {
   if (c.run_id() != spec.run_id) {
@@ -103,7 +71,7 @@ class StoreSession {
   // Continues the run of `checkpoint` (already validated for this run).
   void resume(const proto::StoreCheckpoint& checkpoint) {
     RestoreTable(checkpoint, table_);
-    counters_ = FromProto(checkpoint.counters());
+    counters_ = CountersFromProto(checkpoint.counters());
     epoch_ = checkpoint.assignment_epoch();
     position_.restore(checkpoint);
     version_ = checkpoint.version();
@@ -129,7 +97,8 @@ class StoreSession {
     reassign();
     started_ = Clock::now();
     for (;;) {
-      if (loop.wait(milliseconds(10)).stopped) return RunEnd::kStopped;
+      // Batches left behind by a bounded take do not wake the loop again.
+      if (loop.wait(milliseconds(more_batches_ ? 0 : 10)).stopped) return RunEnd::kStopped;
       const Clock::time_point now = Clock::now();
       take_heartbeats(now);
       if (roster_.expire(now)) reassign();
@@ -169,6 +138,7 @@ class StoreSession {
   // its transition too (the position after it depends on it); the checkpoint
   // of version t + 1 is on disk before anyone sees that version.
   void apply_lockstep(Clock::time_point now) {
+    report_wait(now);
     if (!collector_.complete()) return;
     const std::uint64_t step = collector_.step();
     const auto transition = transitions_of_.find(step);
@@ -184,15 +154,57 @@ class StoreSession {
     publish_all(collector_.step());
   }
 
-  // Async: the position follows the referee's steps as their transitions arrive.
-  void follow_async() {
-    for (auto t = transitions_of_.begin(); t != transitions_of_.end();) {
-      const auto tick = ticks_of_.find(t->first);
-      if (tick == ticks_of_.end() || t->first != position_.step()) break;
-      position_.on_applied(tick->second, t->second, layout_, table_);
-      t = transitions_of_.erase(t);
+  // Once per step after 2 s: what the step waits for (a walker's or an agent's
+  // updates, the tick, or the transition the checkpoint needs).
+  void report_wait(Clock::time_point now) {
+    const std::uint64_t step = collector_.step();
+    if (step != waiting_step_) {
+      waiting_step_ = step;
+      waiting_since_ = now;
+      return;
     }
-    forget_before(position_.step());
+    if (reported_step_ == step || now - waiting_since_ < std::chrono::seconds(2)) return;
+    reported_step_ = step;
+    std::cerr << "lamas-store: step " << step << ": waiting for ";
+    if (!collector_.has_tick()) {
+      std::cerr << "the referee's tick";
+    } else {
+      std::cerr << collector_.expected() - collector_.held_expected() << " of " << collector_.expected()
+                << " updates";
+      if (writer_ && collector_.complete()) std::cerr << " (all held) and the step's transition";
+    }
+    std::cerr << "; " << roster_.live().size() << " walker(s) live, assignment epoch " << epoch_ << std::endl;
+  }
+
+  // Async: the position follows the referee's steps as their transitions
+  // arrive. Both topics are delivered in order, so a held Tick or Transition
+  // past the position means the one at the position is gone for good: the
+  // position jumps to the next held Tick rather than wait for ever (and hold
+  // every later step meanwhile).
+  void follow_async() {
+    for (;;) {
+      const auto tick = ticks_of_.find(position_.step());
+      const auto t = transitions_of_.find(position_.step());
+      if (tick != ticks_of_.end() && t != transitions_of_.end()) {
+        position_.on_applied(tick->second, t->second, layout_, table_);
+        forget_before(position_.step());
+        continue;
+      }
+      const bool tick_lost = tick == ticks_of_.end() && !ticks_of_.empty();
+      const bool transition_lost = t == transitions_of_.end() && !transitions_of_.empty() &&
+                                   transitions_of_.begin()->first > position_.step();
+      if (!tick_lost && !transition_lost) break;
+      const auto next = ticks_of_.upper_bound(position_.step());
+      if (next == ticks_of_.end()) break;
+      const std::uint64_t from = position_.step();
+      const std::uint64_t skipped = position_.skip_to(next->second);
+      forget_before(position_.step());
+      skipped_steps_ += skipped;
+      if (skipped_steps_ == skipped) {  // said once; the summary has the total
+        std::cerr << "lamas-store: steps " << from << ".." << from + skipped - 1
+                  << " never reached the store; its run position goes on at step " << position_.step() << std::endl;
+      }
+    }
   }
 
   void forget_before(std::uint64_t step) {
@@ -209,7 +221,7 @@ class StoreSession {
     c.set_version(spec_.mode == RunMode::kLockstep ? collector_.step() : counters_.applied);
     position_.fill(c);
     for (int g = 0; g < layout_.num_groups(); ++g) c.add_dummy_positions(layout_.position(g));
-    *c.mutable_counters() = ToProto(counters_);
+    *c.mutable_counters() = CountersToProto(counters_);
     c.set_assignment_epoch(epoch_);
     writer_->write(c);
     schedule_->mark(position_.step(), now);
@@ -290,8 +302,13 @@ class StoreSession {
     assignments_.write(out);
   }
 
+  // At most kBatchesPerPass per pass: walkers that send faster than the store
+  // applies would otherwise keep one take() going forever, its vector growing
+  // without bound and nothing else (ticks, heartbeats, shards) being served.
   void take_batches() {
-    for (const wire::ReinforcementBatch& batch : batches_.take()) {
+    const std::vector<wire::ReinforcementBatch> batches = batches_.take(kBatchesPerPass);
+    more_batches_ = batches.size() == kBatchesPerPass;
+    for (const wire::ReinforcementBatch& batch : batches) {
       if (spec_.mode == RunMode::kLockstep) {
         collector_.on_batch(batch, counters_);
       } else {
@@ -314,7 +331,7 @@ class StoreSession {
     const Clock::time_point deadline = Clock::now() + milliseconds(10000);
     last_batch_ = Clock::now();
     while (Clock::now() - last_batch_ < milliseconds(300) && Clock::now() < deadline) {
-      if (loop.wait(milliseconds(20)).stopped) break;
+      if (loop.wait(milliseconds(more_batches_ ? 0 : 20)).stopped) break;
       take_batches();
       ticks_.take();
       heartbeats_.take();
@@ -330,7 +347,8 @@ class StoreSession {
               << static_cast<std::int64_t>(peak_rate_) << "/s), rejected " << counters_.rejected()
               << ", duplicates " << counters_.duplicates << ", conflicts " << counters_.conflicts
               << ", checkpoints " << checkpoints_ << " (" << checkpoint_seconds_ * 1e3 << " ms)"
-              << (resumed_ ? ", resumed" : "") << "\n";
+              << (resumed_ ? ", resumed" : "")
+              << (skipped_steps_ > 0 ? ", position skipped " + std::to_string(skipped_steps_) + " steps" : "") << "\n";
   }
 
   const StoreOptions& options_;
@@ -366,6 +384,12 @@ class StoreSession {
   Clock::time_point last_stats_ = Clock::now();
   Clock::time_point next_publish_ = Clock::now();
   Clock::time_point last_batch_ = Clock::now();
+  static constexpr std::size_t kBatchesPerPass = 16;
+  bool more_batches_ = false;
+  std::uint64_t skipped_steps_ = 0;
+  std::uint64_t waiting_step_ = ~0ull;
+  std::uint64_t reported_step_ = ~0ull;
+  Clock::time_point waiting_since_ = Clock::now();
   std::uint64_t applied_at_stats_ = 0;
   double peak_rate_ = 0.0;
 };

@@ -98,7 +98,8 @@ class WalkerSession {
 
   // Lockstep: every acting assigned group of the current Tick, as one batch.
   void play_tick() {
-    if (!pending_ || !tick_ || !replica_.at_version(tick_->step())) return;
+    if (!pending_ || !tick_) return;
+    if (!replica_.at_version(tick_->step())) return report_wait();
     pending_ = false;
     if (!tick_->dummies_act() || groups_.empty()) return;
     mine_.clear();
@@ -108,6 +109,20 @@ class WalkerSession {
     updates_.clear();
     DummyUpdates(spec_, replica_.table(), layout_, K_.at(tick_->episode()), tick_->step(), mine_, updates_);
     send(tick_->step());
+  }
+
+  // Once per step after 2 s: the table version this walker waits for.
+  void report_wait() {
+    const std::uint64_t step = tick_->step();
+    if (step != waiting_step_) {
+      waiting_step_ = step;
+      waiting_since_ = Clock::now();
+    }
+    if (reported_step_ == step || Clock::now() - waiting_since_ < std::chrono::seconds(2)) return;
+    reported_step_ = step;
+    std::cerr << "lamas-walker " << options_.id << ": step " << step << ": waiting for the store's table (replica "
+              << (replica_.complete() ? "at version " + std::to_string(replica_.min_version()) : "incomplete")
+              << ")" << std::endl;
   }
 
   // Async: the next `batch` reinforcements, round robin over the groups; a
@@ -189,6 +204,9 @@ class WalkerSession {
   std::uint64_t beats_ = 0;
   std::uint64_t sent_ = 0;
   std::uint64_t batches_sent_ = 0;
+  std::uint64_t waiting_step_ = ~0ull;
+  std::uint64_t reported_step_ = ~0ull;
+  Clock::time_point waiting_since_ = Clock::now();
   Clock::time_point next_beat_ = Clock::now();
 };
 

@@ -40,12 +40,15 @@ class AgentSession {
       if (loop_.wait(std::chrono::milliseconds(200)).stopped) return RunEnd::kStopped;
       for (const wire::AutomatonShard& shard : shards_.take()) replica_.apply(shard);
       for (wire::Tick& tick : ticks_.take()) {
-        if (tick.run_id() == spec_.run_id) tick_ = std::move(tick);
+        if (tick.run_id() != spec_.run_id) continue;
+        tick_ = std::move(tick);
+        tick_seen_ = Clock::now();
       }
       for (wire::Transition& t : transitions_.take()) {
         if (t.run_id() == spec_.run_id) transition_ = std::move(t);
       }
       answer_tick();
+      report_wait();
       answer_transition();
       for (const wire::EpisodeReport& report : reports_.take()) {
         if (IsFinalReport(spec_, report)) return finish();
@@ -71,6 +74,17 @@ class AgentSession {
     sent_at_ = Clock::now();
     sent_step_ = tick_->step();
     tick_.reset();
+  }
+
+  // Once per step after 2 s: why this agent has not answered, so the
+  // referee's "waiting for agent k" has its cause in the agent's log.
+  void report_wait() {
+    if (!tick_ || reported_step_ == tick_->step() || Clock::now() - tick_seen_ < std::chrono::seconds(2)) return;
+    reported_step_ = tick_->step();
+    std::cerr << "lamas-agent " << options_.agent << ": step " << tick_->step()
+              << ": waiting for the store's table (replica "
+              << (replica_.complete() ? "at version " + std::to_string(replica_.min_version()) : "incomplete")
+              << ", " << replica_.refused() << " shards refused)" << std::endl;
   }
 
   void answer_transition() {
@@ -116,6 +130,8 @@ class AgentSession {
   std::uint64_t batch_ = 0;
   Clock::time_point sent_at_;
   std::uint64_t sent_step_ = ~0ull;
+  Clock::time_point tick_seen_;
+  std::uint64_t reported_step_ = ~0ull;
   std::vector<double> round_trip_us_;
 };
 

@@ -1,5 +1,7 @@
 #include "common/net/run_position.hpp"
 
+#include "common/core/error.hpp"
+
 namespace lamas::net {
 namespace {
 
@@ -50,6 +52,17 @@ void RunPosition::on_applied(const wire::Tick& tick, const wire::Transition& tra
   episode_ = tick.episode() + 1;
   episode_step_ = 0;
   state_ = EpisodeStart(*spec_, step_);
+}
+
+std::uint64_t RunPosition::skip_to(const wire::Tick& tick) {
+  LAMAS_CHECK(tick.step() >= step_, "a position only moves forward");
+  const std::uint64_t skipped = tick.step() - step_;
+  if (tick.episode() != episode_) current_ = EmptyRecord(spec_->game->num_agents());
+  step_ = tick.step();
+  episode_ = tick.episode();
+  episode_step_ = tick.episode_step();
+  state_ = tick.old_state();
+  return skipped;
 }
 
 void RunPosition::fill(proto::StoreCheckpoint& checkpoint) const {

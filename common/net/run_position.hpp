@@ -34,6 +34,11 @@ class RunPosition {
   // Step `tick.step()` ended with `transition` and is applied to `table`.
   void on_applied(const wire::Tick& tick, const wire::Transition& transition, DummyLayout& layout,
                   const ProbabilityTable& table);
+  // Async only: steps whose Tick or Transition never reached the store (a
+  // store restarted mid-run, or one so far behind that the keep-last history
+  // dropped them) cannot be followed; the position jumps to `tick` instead, and
+  // an episode it jumps out of is not recorded. Returns the steps skipped.
+  std::uint64_t skip_to(const wire::Tick& tick);
   // Writes step, episode, episode_step, old_state, k, current_episode, episodes.
   void fill(proto::StoreCheckpoint& checkpoint) const;
 

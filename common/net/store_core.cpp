@@ -7,6 +7,42 @@
 
 namespace lamas::net {
 
+proto::StoreCounters CountersToProto(const StoreCounters& c) {
+  proto::StoreCounters out;
+  out.set_batches(c.batches);
+  out.set_applied(c.applied);
+  out.set_unknown_automaton(c.unknown_automaton);
+  out.set_action_out_of_range(c.action_out_of_range);
+  out.set_non_finite_beta(c.non_finite_beta);
+  out.set_beta_out_of_range(c.beta_out_of_range);
+  out.set_wrong_run(c.wrong_run);
+  out.set_wrong_game(c.wrong_game);
+  out.set_malformed_batch(c.malformed_batch);
+  out.set_empty_batch(c.empty_batch);
+  out.set_oversized_batch(c.oversized_batch);
+  out.set_duplicates(c.duplicates);
+  out.set_conflicts(c.conflicts);
+  return out;
+}
+
+StoreCounters CountersFromProto(const proto::StoreCounters& c) {
+  StoreCounters out;
+  out.batches = c.batches();
+  out.applied = c.applied();
+  out.unknown_automaton = c.unknown_automaton();
+  out.action_out_of_range = c.action_out_of_range();
+  out.non_finite_beta = c.non_finite_beta();
+  out.beta_out_of_range = c.beta_out_of_range();
+  out.wrong_run = c.wrong_run();
+  out.wrong_game = c.wrong_game();
+  out.malformed_batch = c.malformed_batch();
+  out.empty_batch = c.empty_batch();
+  out.oversized_batch = c.oversized_batch();
+  out.duplicates = c.duplicates();
+  out.conflicts = c.conflicts();
+  return out;
+}
+
 std::uint64_t StoreCounters::rejected() const {
   return unknown_automaton + action_out_of_range + non_finite_beta + beta_out_of_range +
          wrong_run + wrong_game + malformed_batch + empty_batch + oversized_batch;

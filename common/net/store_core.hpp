@@ -26,6 +26,7 @@
 #include "common/automata/probability_table.hpp"
 #include "common/net/run_spec.hpp"
 #include "common/net/step_rules.hpp"
+#include "common/proto/checkpoint.pb.h"
 #include "lamas_wire.h"
 
 namespace lamas::net {
@@ -47,6 +48,11 @@ struct StoreCounters {
 
   std::uint64_t rejected() const;
 };
+
+// The counters a checkpoint carries (every field, so a resumed store's
+// StoreStats go on where they were).
+proto::StoreCounters CountersToProto(const StoreCounters& counters);
+StoreCounters CountersFromProto(const proto::StoreCounters& counters);
 
 // Rejections by kind, as (name, count) in StoreStats' field order; and their sum.
 std::vector<std::pair<const char*, std::uint64_t>> RejectedByKind(const wire::StoreStats& stats);

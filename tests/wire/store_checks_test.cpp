@@ -90,5 +90,20 @@ TEST_F(StoreChecks, StaleLockstepBatchIsCountedByKindAndItsGoodUpdatesAsDuplicat
   EXPECT_EQ(counters_.applied, applied);
 }
 
+TEST(StoreCounterCheckpoint, EveryCounterSurvivesTheCheckpointRoundTrip) {
+  // Distinct values in every proto field: a counter the conversion forgets
+  // comes back 0 and breaks the equality below.
+  proto::StoreCounters in;
+  const auto* descriptor = in.GetDescriptor();
+  const auto* reflection = in.GetReflection();
+  for (int i = 0; i < descriptor->field_count(); ++i) {
+    reflection->SetUInt64(&in, descriptor->field(i), static_cast<std::uint64_t>(100 + i));
+  }
+  const proto::StoreCounters out = CountersToProto(CountersFromProto(in));
+  EXPECT_EQ(out.SerializeAsString(), in.SerializeAsString()) << out.DebugString();
+  EXPECT_EQ(CountersFromProto(in).empty_batch, in.empty_batch());
+  EXPECT_EQ(CountersFromProto(in).oversized_batch, in.oversized_batch());
+}
+
 }  // namespace
 }  // namespace lamas::net::testing
