@@ -114,7 +114,7 @@ class StoreSession {
       if (final_report_seen()) break;
     }
     if (spec_.mode == RunMode::kAsync) drain(loop);
-    if (writer_) checkpoint(Clock::now());
+    if (writer_) checkpoint(Clock::now(), /*last=*/true);
     publish_stats(Clock::now());
     Flush(shards_, milliseconds(3000));
     Flush(stats_, milliseconds(1000));
@@ -212,8 +212,10 @@ class StoreSession {
     transitions_of_.erase(transitions_of_.begin(), transitions_of_.lower_bound(step));
   }
 
-  void checkpoint(Clock::time_point now) {
+  void checkpoint(Clock::time_point now, bool last = false) {
     const Clock::time_point start = Clock::now();
+    const bool sync = last || options_.checkpoint_sync_seconds <= 0 ||
+                      Seconds(now - last_sync_) >= options_.checkpoint_sync_seconds;
     proto::StoreCheckpoint c = CheckpointFromTable(table_, spec_.game_hash);
     c.set_run_id(spec_.run_id);
     c.set_algorithm(spec_.config.algorithm);
@@ -223,7 +225,8 @@ class StoreSession {
     for (int g = 0; g < layout_.num_groups(); ++g) c.add_dummy_positions(layout_.position(g));
     *c.mutable_counters() = CountersToProto(counters_);
     c.set_assignment_epoch(epoch_);
-    writer_->write(c);
+    writer_->write(c, sync);
+    if (sync) last_sync_ = now;
     schedule_->mark(position_.step(), now);
     ++checkpoints_;
     checkpoint_seconds_ += Seconds(Clock::now() - start);
@@ -386,6 +389,7 @@ class StoreSession {
   Clock::time_point last_batch_ = Clock::now();
   static constexpr std::size_t kBatchesPerPass = 16;
   bool more_batches_ = false;
+  Clock::time_point last_sync_;  // epoch: the first checkpoint is synced
   std::uint64_t skipped_steps_ = 0;
   std::uint64_t waiting_step_ = ~0ull;
   std::uint64_t reported_step_ = ~0ull;
@@ -416,6 +420,11 @@ void AddStoreFlags(CLI::App& app, StoreOptions& options) {
                  "checkpoint file: written on the schedule below, resumed from when it exists");
   app.add_option("--checkpoint-every-steps", options.checkpoint_every_steps,
                  "checkpoint after this many steps (0: off; default: lockstep 1, async 0)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--checkpoint-sync-seconds", options.checkpoint_sync_seconds,
+                 "fsync a checkpoint at most this often (0: every one; each is atomic against a crash "
+                 "of the process either way, the interval bounds what a power loss takes back)")
+      ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
   app.add_option("--checkpoint-every-seconds", options.checkpoint_every_seconds,
                  "checkpoint after this many seconds (0: off; default: lockstep 0, async 1)")

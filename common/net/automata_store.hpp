@@ -41,6 +41,11 @@ struct StoreOptions {
   std::string checkpoint;
   std::int64_t checkpoint_every_steps = -1;
   double checkpoint_every_seconds = -1;
+  // fsync a checkpoint at most this often (0: every one). Every checkpoint is
+  // atomic against process death either way; the interval bounds what a power
+  // loss can take back (a store that comes back behind stops the referee with
+  // one line). The last checkpoint of a run is always synced.
+  double checkpoint_sync_seconds = 1.0;
 };
 
 void AddStoreFlags(CLI::App& app, StoreOptions& options);

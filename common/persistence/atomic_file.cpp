@@ -66,13 +66,13 @@ std::string TemporaryPathFor(const std::string& path) {
 }
 
 void ReplaceFileAtomically(const std::string& path, std::string_view bytes,
-                           const std::string& backup) {
+                           const std::string& backup, bool sync) {
   const std::string tmp = TemporaryPathFor(path);
   try {
     Fd fd(::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644));
     if (fd.get() < 0) FailSystem(tmp, "open");
     WriteAll(fd.get(), bytes, tmp);
-    if (::fsync(fd.get()) != 0) FailSystem(tmp, "fsync");
+    if (sync && ::fsync(fd.get()) != 0) FailSystem(tmp, "fsync");
     if (::close(fd.release()) != 0) FailSystem(tmp, "close");
     if (!backup.empty() && ::rename(path.c_str(), backup.c_str()) != 0 && errno != ENOENT) {
       FailSystem(path, "rename to backup");
@@ -82,7 +82,7 @@ void ReplaceFileAtomically(const std::string& path, std::string_view bytes,
     ::unlink(tmp.c_str());
     throw;
   }
-  SyncDirectory(path);
+  if (sync) SyncDirectory(path);
 }
 
 int RemoveStaleTemporaries(const std::string& path) {

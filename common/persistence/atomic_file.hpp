@@ -19,9 +19,11 @@ namespace lamas {
 
 // Throws UsageError naming `path` and the failing system call when the file
 // cannot be written (missing directory, no permission, disk full). `backup`
-// empty: the current file is simply replaced.
+// empty: the current file is simply replaced. `sync` false skips both fsyncs:
+// the replacement is still atomic for every process (a kill -9 included), but
+// after a power loss or kernel crash `path` may hold the previous content.
 void ReplaceFileAtomically(const std::string& path, std::string_view bytes,
-                           const std::string& backup);
+                           const std::string& backup, bool sync = true);
 
 // The temporary name ReplaceFileAtomically uses in this process.
 std::string TemporaryPathFor(const std::string& path);

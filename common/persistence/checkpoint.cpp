@@ -108,7 +108,7 @@ std::string BackupPathFor(const std::string& path) { return path + ".prev"; }
 CheckpointWriter::CheckpointWriter(std::string path, CheckpointValidator validate)
     : path_(std::move(path)), validate_(std::move(validate)) {}
 
-void CheckpointWriter::write(const proto::StoreCheckpoint& checkpoint) {
+void CheckpointWriter::write(const proto::StoreCheckpoint& checkpoint, bool sync) {
   bool keep_current = current_is_ours_;
   if (!current_is_ours_) {
     RemoveStaleTemporaries(path_);
@@ -116,7 +116,7 @@ void CheckpointWriter::write(const proto::StoreCheckpoint& checkpoint) {
     keep_current = TryLoad(path_, validate_, current).empty();
   }
   ReplaceFileAtomically(path_, EncodeCheckpoint(checkpoint),
-                        keep_current ? BackupPathFor(path_) : std::string());
+                        keep_current ? BackupPathFor(path_) : std::string(), sync);
   current_is_ours_ = true;
 }
 

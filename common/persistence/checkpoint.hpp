@@ -58,7 +58,8 @@ class CheckpointWriter {
  public:
   explicit CheckpointWriter(std::string path, CheckpointValidator validate = {});
   // Throws UsageError (naming the path) when the file cannot be written.
-  void write(const proto::StoreCheckpoint& checkpoint);
+  // `sync`: as ReplaceFileAtomically's (false: safe against process death only).
+  void write(const proto::StoreCheckpoint& checkpoint, bool sync = true);
   const std::string& path() const { return path_; }
 
  private:

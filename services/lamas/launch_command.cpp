@@ -78,6 +78,9 @@ std::vector<ChildCommand> LaunchPlan(const LaunchOptions& o, int num_agents) {
   if (o.checkpoint_every_seconds >= 0) {
     store.insert(store.end(), {"--checkpoint-every-seconds", Number(o.checkpoint_every_seconds)});
   }
+  if (o.checkpoint_sync_seconds >= 0) {
+    store.insert(store.end(), {"--checkpoint-sync-seconds", Number(o.checkpoint_sync_seconds)});
+  }
   plan.push_back({"store", "lamas-store", store});
   std::vector<std::string> referee = {"--mode", o.mode, "--wait-walkers", std::to_string(o.walkers)};
   const std::vector<std::string> run = RunFlagArgs(o.run);
@@ -336,6 +339,9 @@ void AddLaunchCommand(CLI::App& app) {
       ->check(CLI::NonNegativeNumber);
   launch->add_option("--checkpoint-every-seconds", o->checkpoint_every_seconds,
                      "the store's checkpoint interval in seconds (default: lockstep 0, async 1)")
+      ->check(CLI::NonNegativeNumber);
+  launch->add_option("--checkpoint-sync-seconds", o->checkpoint_sync_seconds,
+                     "fsync the store's checkpoint at most this often (default 1; 0: every one)")
       ->check(CLI::NonNegativeNumber);
   launch->callback([o, secure] {
     o->secure = secure->count() > 0;

@@ -4,7 +4,7 @@
 // processes a run consists of and the exact command line of each, so that
 // deploy/docker-compose.yml can be checked against it:
 //   lamas-store    --domain D --checkpoint DIR/store.ckpt [--checkpoint-every-steps N]
-//                  [--checkpoint-every-seconds S]
+//                  [--checkpoint-every-seconds S] [--checkpoint-sync-seconds S]
 //   lamas-referee  --domain D --mode M --wait-walkers W <run flags> --out DIR --quiet
 //                  --resume-from DIR/store.ckpt
 //   lamas-agent    --domain D --agent i             (one per real agent)
@@ -47,6 +47,7 @@ struct LaunchOptions {
   double restart_delay_s = 1.5;           // > the 1 s DDS participant lease (deploy/profiles)
   std::int64_t checkpoint_every_steps = -1;   // -1: the store's default
   double checkpoint_every_seconds = -1;
+  double checkpoint_sync_seconds = -1;  // -1: the store's default
 };
 
 struct ChildCommand {
