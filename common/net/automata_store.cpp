@@ -126,7 +126,11 @@ class StoreSession {
   void take_ticks_and_transitions() {
     for (const wire::Tick& tick : ticks_.take()) {
       if (tick.run_id() != spec_.run_id) continue;
-      if (spec_.mode == RunMode::kLockstep) collector_.on_tick(tick);
+      if (spec_.mode == RunMode::kLockstep) {
+        // The referee announces step t + 1 before step t is applied.
+        if (tick.step() > collector_.step()) next_ticks_[tick.step()] = tick;
+        collector_.on_tick(tick);
+      }
       if (writer_ && tick.step() >= position_.step()) ticks_of_[tick.step()] = tick;
     }
     for (const wire::Transition& t : transitions_.take()) {
@@ -152,6 +156,10 @@ class StoreSession {
       if (schedule_->due(collector_.step(), now)) checkpoint(now);
     }
     publish_all(collector_.step());
+    next_ticks_.erase(next_ticks_.begin(), next_ticks_.lower_bound(collector_.step()));
+    if (const auto next = next_ticks_.find(collector_.step()); next != next_ticks_.end()) {
+      collector_.on_tick(next->second);
+    }
   }
 
   // Once per step after 2 s: what the step waits for (a walker's or an agent's
@@ -371,6 +379,7 @@ class StoreSession {
   std::optional<CheckpointSchedule> schedule_;
   std::optional<CheckpointWriter> writer_;
   std::map<std::uint64_t, wire::Tick> ticks_of_;
+  std::map<std::uint64_t, wire::Tick> next_ticks_;  // lockstep: announced ahead of the collected step
   std::map<std::uint64_t, wire::Transition> transitions_of_;
   std::uint64_t checkpoints_ = 0;
   double checkpoint_seconds_ = 0.0;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <functional>
 #include <iostream>
+#include <map>
 #include <optional>
 
 #include "common/net/net_node.hpp"
@@ -63,8 +64,10 @@ class WalkerSession {
       // A walker that joins mid-run paces itself from the step it joins at,
       // not from step 0 (a burst of catch-up sweeps would over-train its groups).
       if (!tick_) sweep_ = std::max<std::uint64_t>(sweep_, tick.step());
+      // Lockstep: the referee announces step t + 1 before step t's table is
+      // out, so a step still waiting for its table must not be replaced.
+      if (spec_.mode == RunMode::kLockstep) due_[tick.step()] = tick;
       tick_ = std::move(tick);
-      pending_ = true;
     }
     for (const wire::WalkerAssignment& a : assignments_.take()) {
       if (a.walker() != options_.id || a.run_id() != spec_.run_id || a.epoch() <= epoch_) continue;
@@ -76,7 +79,7 @@ class WalkerSession {
           groups_.push_back(layout_.group_at(state));
         }
       }
-      pending_ = tick_.has_value();  // recompute the current step for the new groups
+      if (tick_ && spec_.mode == RunMode::kLockstep) due_[tick_->step()] = *tick_;  // recompute the current step for the new groups
       if (options_.verbose) {
         std::cerr << "lamas-walker " << options_.id << ": epoch " << epoch_ << ", "
                   << groups_.size() << " group(s)\n";
@@ -98,22 +101,26 @@ class WalkerSession {
 
   // Lockstep: every acting assigned group of the current Tick, as one batch.
   void play_tick() {
-    if (!pending_ || !tick_) return;
-    if (!replica_.at_version(tick_->step())) return report_wait();
-    pending_ = false;
-    if (!tick_->dummies_act() || groups_.empty()) return;
+    // Steps the table has passed were applied without this walker's help.
+    while (!due_.empty() && replica_.complete() && due_.begin()->first < replica_.min_version()) {
+      due_.erase(due_.begin());
+    }
+    if (due_.empty()) return;
+    const wire::Tick tick = due_.begin()->second;
+    if (!replica_.at_version(tick.step())) return report_wait(tick.step());
+    due_.erase(due_.begin());
+    if (!tick.dummies_act() || groups_.empty()) return;
     mine_.clear();
-    for (int g : layout_.acting(tick_->old_state(), true)) {
+    for (int g : layout_.acting(tick.old_state(), true)) {
       if (std::find(groups_.begin(), groups_.end(), g) != groups_.end()) mine_.push_back(g);
     }
     updates_.clear();
-    DummyUpdates(spec_, replica_.table(), layout_, K_.at(tick_->episode()), tick_->step(), mine_, updates_);
-    send(tick_->step());
+    DummyUpdates(spec_, replica_.table(), layout_, K_.at(tick.episode()), tick.step(), mine_, updates_);
+    send(tick.step());
   }
 
   // Once per step after 2 s: the table version this walker waits for.
-  void report_wait() {
-    const std::uint64_t step = tick_->step();
+  void report_wait(std::uint64_t step) {
     if (step != waiting_step_) {
       waiting_step_ = step;
       waiting_since_ = Clock::now();
@@ -193,7 +200,7 @@ class WalkerSession {
   KSchedule K_;
   std::uint64_t async_base_;
   std::optional<wire::Tick> tick_;
-  bool pending_ = false;
+  std::map<std::uint64_t, wire::Tick> due_;  // lockstep: announced steps not yet played
   bool final_ = false;
   std::uint64_t epoch_ = 0;
   std::vector<int> groups_;

@@ -6,7 +6,8 @@
 // (UsageError, exit 2) a run whose protocol version or game hash it does not
 // match.
 //   lockstep  on Tick(t), with the table at version t, it plays every acting
-//             assigned group (PlayActor, actor g + 1) and sends one batch; a
+//             assigned group (PlayActor, actor g + 1) and sends one batch
+//             (a Tick announced ahead of its table waits its turn); a
 //             new assignment or a repeated Tick makes it send again (the
 //             store drops duplicates, S7 makes them identical)
 //   async     it loops over its groups at its own pace on the latest table,

@@ -4,6 +4,7 @@
 
 #include <iostream>
 #include <map>
+#include <utility>
 
 #include "common/algorithms/la_learner.hpp"
 #include "common/core/error.hpp"
@@ -222,6 +223,8 @@ class RefereeSession {
       metrics.la_updates += static_cast<std::int64_t>(
           spec_.game->num_agents() * (1 + layout_.acting(state, tick_.dummies_act()).size()));
       figures_.entropy_only_steps += spec_.dummy_groups > 0 && !tick_.dummies_act() ? 1 : 0;
+      metrics.la_updates -= std::exchange(la_overcount_, 0);
+      figures_.entropy_only_steps += std::exchange(dummies_dropped_, 0);
       state = move->outcome.next;
       ++step_;
     }
@@ -229,25 +232,39 @@ class RefereeSession {
     return true;
   }
 
-  // One step; nullopt when stopped.
+  // One step; nullopt when stopped. Lockstep pipelines one step: Tick(t + 1)
+  // goes out with Transition(t), before step t's table is applied, so agents
+  // and walkers hold it when table t + 1 arrives (one DDS hop less per step;
+  // they still act only on table t + 1). An episode's last step is awaited:
+  // the episode is judged on its table.
   std::optional<ActorMove> play_step(const wire::Tick& tick) {
     tick_ = tick;
     std::fill(joint_.begin(), joint_.end(), -1);
     const Clock::time_point start = Clock::now();
     ticks_.write(tick_);
     Clock::time_point sent = start;
+    std::optional<Clock::time_point> table_ready;  // since when agents could answer
+    std::optional<Clock::time_point> first_retick;
+    if (!pending_) table_ready = start;
     int missing = spec_.game->num_agents();
     bool reported = false;
     while (missing > 0) {
       if (loop_.wait(milliseconds(options_.retick_ms)).stopped) return std::nullopt;
       take_common();
       missing -= take_actions();
-      if (missing > 0 && Clock::now() - sent >= milliseconds(options_.retick_ms)) {
+      if (settle_pending()) table_ready = Clock::now();
+      if (missing == 0) break;
+      if (table_ready) {
+        reported |= report_missing_agents(*table_ready, reported, [&](int i) { return joint_[i] < 0; }, "no action");
+      } else if (first_retick) {
+        reported |= report_missing_agents(start, reported, [&](int i) { return heard_[i] < *first_retick; },
+                                          "no answer to the re-announced step");
+      }
+      if (Clock::now() - sent >= milliseconds(options_.retick_ms)) {
+        if (!first_retick) first_retick = Clock::now();
+        if (pending_) re_announce_pending();
         ticks_.write(tick_);
         sent = Clock::now();
-      }
-      if (missing > 0) {
-        reported |= report_missing_agents(start, reported, [&](int i) { return joint_[i] < 0; }, "no action");
       }
     }
     if (reported) {
@@ -259,10 +276,37 @@ class RefereeSession {
     const wire::Transition transition = ToTransition(spec_, tick_.episode(), tick_.step(), move);
     transitions_.write(transition);
     if (spec_.mode == RunMode::kLockstep) {
-      if (!await_applied(transition)) return std::nullopt;
-      figures_.step_us.push_back(Micros(Clock::now() - start));
+      pending_ = Pending{tick_, transition, start};
+      const bool ends = spec_.game->is_terminal(move.outcome.next) ||
+                        static_cast<int>(tick_.episode_step()) + 1 >= spec_.config.max_steps;
+      if (ends && !await_applied()) return std::nullopt;
     }
     return move;
+  }
+
+  // The pending step's table is out: true (and the step is settled) once.
+  bool settle_pending() {
+    if (!pending_ || !replica_.at_version(pending_->tick.step() + 1)) return false;
+    figures_.step_us.push_back(Micros(Clock::now() - pending_->started));
+    pending_.reset();
+    return true;
+  }
+
+  // The pending step stalls: with no walker for walker_grace_s it goes on
+  // without its dummies (the store then expects only the agents' updates),
+  // and its Tick and Transition are announced again (a restarted store needs
+  // them; live agents answer the Tick, which shows who is missing).
+  void re_announce_pending() {
+    if (pending_->tick.dummies_act() && !dummies_may_act()) {
+      std::cerr << "lamas-referee: no walker for " << options_.walker_grace_s << " s; step "
+                << pending_->tick.step() << " goes on without dummies (entropy only)\n";
+      pending_->tick.dummies_act(false);
+      ++dummies_dropped_;
+      la_overcount_ += static_cast<std::int64_t>(
+          spec_.game->num_agents() * layout_.acting(pending_->tick.old_state(), true).size());
+    }
+    ticks_.write(pending_->tick);
+    transitions_.write(pending_->transition);
   }
 
   // After agent_timeout_s names the agents `missing` selects (once per step);
@@ -293,17 +337,22 @@ class RefereeSession {
   void note_actions() {
     const Clock::time_point now = Clock::now();
     for (const wire::AgentAction& a : actions_.take()) {
-      if (a.run_id() == spec_.run_id && a.step() == tick_.step() && a.agent() < heard_.size()) heard_[a.agent()] = now;
+      if (a.run_id() == spec_.run_id && answers_announced(a) && a.agent() < heard_.size()) heard_[a.agent()] = now;
     }
+  }
+
+  bool answers_announced(const wire::AgentAction& a) const {
+    return a.step() == tick_.step() || (pending_ && a.step() == pending_->tick.step());
   }
 
   // Returns how many agents' actions for the current step were new.
   int take_actions() {
     int fresh = 0;
     for (const wire::AgentAction& a : actions_.take()) {
-      if (a.run_id() != spec_.run_id || a.step() != tick_.step()) continue;
+      if (a.run_id() != spec_.run_id || !answers_announced(a)) continue;
       const auto agent = static_cast<int>(a.agent());
       if (agent < static_cast<int>(heard_.size())) heard_[agent] = Clock::now();
+      if (a.step() != tick_.step()) continue;  // an answer to the re-announced pending step
       if (agent >= static_cast<int>(joint_.size()) || joint_[agent] >= 0) continue;
       if (a.action() >= spec_.game->num_actions(tick_.old_state(), agent)) continue;
       joint_[agent] = a.action();
@@ -312,35 +361,30 @@ class RefereeSession {
     return fresh;
   }
 
-  // Lockstep: waits for the table at version step + 1, re-announcing the step
-  // when it stalls; with no walker for walker_grace_s the step goes on without
-  // its dummies (the store then expects only the agents' updates).
-  bool await_applied(const wire::Transition& transition) {
+  // Lockstep: waits for the pending step's table, re-announcing the step when
+  // it stalls.
+  bool await_applied() {
     const Clock::time_point start = Clock::now();
     Clock::time_point sent = start;
     std::optional<Clock::time_point> first_retick;
+    const std::uint64_t step = pending_->tick.step();
     bool reported = false;
-    while (!replica_.at_version(tick_.step() + 1)) {
+    while (!settle_pending()) {
       if (loop_.wait(milliseconds(options_.retick_ms)).stopped) return false;
       take_common();
       note_actions();
+      if (settle_pending()) break;
       if (first_retick) {
         reported |= report_missing_agents(
             start, reported, [&](int i) { return heard_[i] < *first_retick; }, "no answer to the re-announced step");
       }
       if (Clock::now() - sent < milliseconds(options_.retick_ms)) continue;
       if (!first_retick) first_retick = Clock::now();
-      if (tick_.dummies_act() && !dummies_may_act()) {
-        std::cerr << "lamas-referee: no walker for " << options_.walker_grace_s << " s; step "
-                  << tick_.step() << " goes on without dummies (entropy only)\n";
-        tick_.dummies_act(false);
-      }
-      ticks_.write(tick_);
-      transitions_.write(transition);
+      re_announce_pending();
       sent = Clock::now();
     }
     if (reported) {
-      std::cerr << "lamas-referee: step " << tick_.step() << " applied after "
+      std::cerr << "lamas-referee: step " << step << " applied after "
                 << std::chrono::duration<double>(Clock::now() - start).count() << " s; going on" << std::endl;
     }
     return true;
@@ -390,6 +434,16 @@ class RefereeSession {
   bool ever_walkers_ = false;
   Clock::time_point last_walkers_ = Clock::now();
   wire::Tick tick_;
+  // Lockstep: the step whose transition is out but whose table is not yet seen.
+  struct Pending {
+    wire::Tick tick;
+    wire::Transition transition;
+    Clock::time_point started;
+  };
+  std::optional<Pending> pending_;
+  // Pending steps switched to entropy only after play_episode counted them.
+  int dummies_dropped_ = 0;
+  std::int64_t la_overcount_ = 0;
   std::vector<int> joint_;
   std::vector<Clock::time_point> heard_;  // per agent: its last action for the current step
   std::uint64_t step_ = 0;

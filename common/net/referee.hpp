@@ -6,8 +6,11 @@
 // the transition sampled with u(step, kTransition, actor 0), an episode ends on
 // a terminal state or after max_steps, and K grows after each episode (every
 // process derives K from Tick.episode, see KSchedule).
-//   lockstep  step t + 1 is ticked only once the store has published the whole
-//             table at version t + 1, i.e. after every update of step t
+//   lockstep  step t + 1 is played only on the whole table at version t + 1,
+//             i.e. after every update of step t; its Tick goes out with
+//             Transition(t), ahead of that table (agents and walkers hold it
+//             until the table arrives), except after an episode's last step,
+//             whose table the episode is judged on
 //   async     steps follow one another as soon as the actions are in
 // Restarted with --resume-from (the store's checkpoint), a lockstep referee
 // continues that run at the checkpoint's position: same run id, same episode
