@@ -17,6 +17,9 @@ build_dir=${LAMAS_ASAN_BUILD_DIR:-build-asan}
 # The options are exported before the build too: gtest discovery runs the test
 # binaries at build time.
 export ASAN_OPTIONS="new_delete_type_mismatch=0:abort_on_error=1:halt_on_error=1:detect_leaks=1:strict_init_order=1:check_initialization_order=1:detect_stack_use_after_return=1:print_summary=1"
+# scripts/lsan.supp: the one third-party leak (OpenSSL objects inside Fast DDS's
+# security plugin), nothing of ours.
+export LSAN_OPTIONS="suppressions=$PWD/scripts/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="halt_on_error=1:abort_on_error=1:print_stacktrace=1:print_summary=1"
 
 cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DLAMAS_SANITIZE=ON >/dev/null
