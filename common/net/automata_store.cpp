@@ -13,6 +13,7 @@
 #include "common/persistence/checkpoint.hpp"
 #include "common/persistence/checkpoint_schedule.hpp"
 #include "common/persistence/checkpoint_table.hpp"
+#include "common/persistence/episode_log.hpp"
 
 namespace lamas::net {
 namespace {
@@ -74,6 +75,9 @@ class StoreSession {
     counters_ = CountersFromProto(checkpoint.counters());
     epoch_ = checkpoint.assignment_epoch();
     position_.restore(checkpoint);
+    // The log keeps exactly the resumed checkpoint's records (an older file
+    // carried them inline: the next checkpoint logs them all).
+    episode_log_.emplace(EpisodeLogPathFor(options_.checkpoint), checkpoint.episodes_in_log());
     version_ = checkpoint.version();
     if (spec_.mode == RunMode::kLockstep) collector_.resume_at(checkpoint.version());
     if (schedule_) schedule_->mark(position_.step(), Clock::now());
@@ -230,6 +234,11 @@ class StoreSession {
     c.set_seed(spec_.seed);
     c.set_version(spec_.mode == RunMode::kLockstep ? collector_.step() : counters_.applied);
     position_.fill(c);
+    // A fresh run starts the log afresh; a resumed one continues it (resume()).
+    if (!episode_log_) episode_log_.emplace(EpisodeLogPathFor(options_.checkpoint), 0);
+    const auto& finished = position_.finished();
+    for (std::size_t i = episode_log_->records(); i < finished.size(); ++i) episode_log_->append(finished[i]);
+    if (sync) episode_log_->sync();
     for (int g = 0; g < layout_.num_groups(); ++g) c.add_dummy_positions(layout_.position(g));
     *c.mutable_counters() = CountersToProto(counters_);
     c.set_assignment_epoch(epoch_);
@@ -378,6 +387,7 @@ class StoreSession {
   RunPosition position_;
   std::optional<CheckpointSchedule> schedule_;
   std::optional<CheckpointWriter> writer_;
+  std::optional<EpisodeLogWriter> episode_log_;
   std::map<std::uint64_t, wire::Tick> ticks_of_;
   std::map<std::uint64_t, wire::Tick> next_ticks_;  // lockstep: announced ahead of the collected step
   std::map<std::uint64_t, wire::Transition> transitions_of_;

@@ -4,6 +4,7 @@
 
 #include <iostream>
 #include <map>
+#include <set>
 #include <utility>
 
 #include "common/algorithms/la_learner.hpp"
@@ -26,10 +27,20 @@ using std::chrono::milliseconds;
 double Micros(Clock::duration d) { return std::chrono::duration<double, std::micro>(d).count(); }
 
 // Walkers that hold groups, as the assigner (the store) last published them.
+// Only the newest store's assignments count: a restarted store numbers its
+// epochs from what the walkers report, possibly below an epoch its dead
+// predecessor published, and it knows nothing of walkers that died with it.
 class WalkerPresence {
  public:
-  void on_assignment(const wire::WalkerAssignment& a, std::uint64_t run_id) {
-    if (a.run_id() != run_id) return;
+  void on_assignment(const dds::Sample<wire::WalkerAssignment>& sample, std::uint64_t run_id) {
+    if (!sample.valid || sample.data.run_id() != run_id) return;
+    if (!(sample.publication == store_)) {
+      if (!stores_.insert(sample.publication).second) return;  // an earlier store's leftover
+      store_ = sample.publication;
+      latest_.clear();
+      epoch_ = 0;
+    }
+    const wire::WalkerAssignment& a = sample.data;
     latest_[a.walker().to_string()] = {a.epoch(), !a.dummy_states().empty()};
     epoch_ = std::max(epoch_, a.epoch());
   }
@@ -42,6 +53,8 @@ class WalkerPresence {
  private:
   std::map<std::string, std::pair<std::uint64_t, bool>> latest_;
   std::uint64_t epoch_ = 0;
+  eprosima::fastdds::dds::InstanceHandle_t store_;
+  std::set<eprosima::fastdds::dds::InstanceHandle_t> stores_;
 };
 
 class RefereeSession {
@@ -145,7 +158,7 @@ class RefereeSession {
       figures_.store_peak_updates_per_second =
           std::max(figures_.store_peak_updates_per_second, stats.updates_per_second());
     }
-    for (const wire::WalkerAssignment& a : assignments_.take()) walkers_.on_assignment(a, spec_.run_id);
+    for (const auto& sample : assignments_.take_samples()) walkers_.on_assignment(sample, spec_.run_id);
     const int walkers = walkers_.count();
     figures_.walkers_max = std::max(figures_.walkers_max, walkers);
     if (walkers > 0) {
@@ -276,7 +289,7 @@ class RefereeSession {
     const wire::Transition transition = ToTransition(spec_, tick_.episode(), tick_.step(), move);
     transitions_.write(transition);
     if (spec_.mode == RunMode::kLockstep) {
-      pending_ = Pending{tick_, transition, start};
+      pending_ = Pending{tick_, transition, start, false};
       const bool ends = spec_.game->is_terminal(move.outcome.next) ||
                         static_cast<int>(tick_.episode_step()) + 1 >= spec_.config.max_steps;
       if (ends && !await_applied()) return std::nullopt;
@@ -297,6 +310,13 @@ class RefereeSession {
   // and its Tick and Transition are announced again (a restarted store needs
   // them; live agents answer the Tick, which shows who is missing).
   void re_announce_pending() {
+    if (!pending_->reported && Clock::now() - pending_->started >= std::chrono::seconds(2)) {
+      pending_->reported = true;
+      std::cerr << "lamas-referee: step " << pending_->tick.step() << ": waiting for the store's table at version "
+                << pending_->tick.step() + 1 << " (replica "
+                << (replica_.complete() ? "at version " + std::to_string(replica_.min_version()) : "incomplete")
+                << ", " << walkers_.count() << " walker(s) assigned)" << std::endl;
+    }
     if (pending_->tick.dummies_act() && !dummies_may_act()) {
       std::cerr << "lamas-referee: no walker for " << options_.walker_grace_s << " s; step "
                 << pending_->tick.step() << " goes on without dummies (entropy only)\n";
@@ -439,6 +459,7 @@ class RefereeSession {
     wire::Tick tick;
     wire::Transition transition;
     Clock::time_point started;
+    bool reported = false;
   };
   std::optional<Pending> pending_;
   // Pending steps switched to entropy only after play_episode counted them.

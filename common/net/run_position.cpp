@@ -75,8 +75,9 @@ void RunPosition::fill(proto::StoreCheckpoint& checkpoint) const {
   KSchedule K(spec_->config.K, spec_->config.K_growth);
   checkpoint.set_k(K.at(episode_));
   *checkpoint.mutable_current_episode() = current_;
+  // The records themselves go to the episode log (the store appends them).
   checkpoint.clear_episodes();
-  for (const proto::EpisodeRecord& record : finished_) *checkpoint.add_episodes() = record;
+  checkpoint.set_episodes_in_log(finished_.size());
 }
 
 }  // namespace lamas::net

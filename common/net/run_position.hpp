@@ -39,8 +39,10 @@ class RunPosition {
   // dropped them) cannot be followed; the position jumps to `tick` instead, and
   // an episode it jumps out of is not recorded. Returns the steps skipped.
   std::uint64_t skip_to(const wire::Tick& tick);
-  // Writes step, episode, episode_step, old_state, k, current_episode, episodes.
+  // Writes step, episode, episode_step, old_state, k, current_episode and
+  // episodes_in_log (the count of finished(); the records go to the episode log).
   void fill(proto::StoreCheckpoint& checkpoint) const;
+  const std::vector<proto::EpisodeRecord>& finished() const { return finished_; }
 
   std::uint64_t step() const { return step_; }
   std::uint64_t episode() const { return episode_; }

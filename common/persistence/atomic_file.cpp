@@ -1,4 +1,5 @@
 #include "common/persistence/atomic_file.hpp"
+#include "common/persistence/file_io.hpp"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -15,36 +16,6 @@
 namespace lamas {
 namespace {
 
-[[noreturn]] void FailSystem(const std::string& path, const char* what) {
-  throw UsageError("file '" + path + "': " + what + " failed: " + std::strerror(errno));
-}
-
-// Closes the descriptor on every path out, including exceptions.
-class Fd {
- public:
-  explicit Fd(int fd) : fd_(fd) {}
-  Fd(const Fd&) = delete;
-  Fd& operator=(const Fd&) = delete;
-  ~Fd() {
-    if (fd_ >= 0) ::close(fd_);
-  }
-  int get() const { return fd_; }
-  int release() { return std::exchange(fd_, -1); }
-
- private:
-  int fd_;
-};
-
-void WriteAll(int fd, std::string_view bytes, const std::string& path) {
-  while (!bytes.empty()) {
-    const ssize_t n = ::write(fd, bytes.data(), bytes.size());
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      FailSystem(path, "write");
-    }
-    bytes.remove_prefix(static_cast<std::size_t>(n));
-  }
-}
 
 std::string DirectoryOf(const std::string& path) {
   const std::filesystem::path parent = std::filesystem::path(path).parent_path();
@@ -74,6 +45,12 @@ void ReplaceFileAtomically(const std::string& path, std::string_view bytes,
     WriteAll(fd.get(), bytes, tmp);
     if (sync && ::fsync(fd.get()) != 0) FailSystem(tmp, "fsync");
     if (::close(fd.release()) != 0) FailSystem(tmp, "close");
+    // Unsynced: no rename over an existing file, for which ext4 starts writing
+    // the renamed file's data back at once (auto_da_alloc), a disk round trip
+    // on every step. The moment without `backup` still has `path`.
+    if (!sync && !backup.empty() && ::unlink(backup.c_str()) != 0 && errno != ENOENT) {
+      FailSystem(backup, "unlink");
+    }
     if (!backup.empty() && ::rename(path.c_str(), backup.c_str()) != 0 && errno != ENOENT) {
       FailSystem(path, "rename to backup");
     }

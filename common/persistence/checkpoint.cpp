@@ -1,4 +1,5 @@
 #include "common/persistence/checkpoint.hpp"
+#include "common/persistence/episode_log.hpp"
 
 #include <array>
 #include <cstring>
@@ -35,13 +36,20 @@ std::array<std::uint8_t, 32> PayloadDigest(std::string_view payload) {
   return sha.digest();
 }
 
-// "" when the file at `path` decodes and passes `validate`, else why not.
-std::string TryLoad(const std::string& path, const CheckpointValidator& validate,
+// "" when the file at `path` decodes, its episodes are in the log at
+// `episode_log` and it passes `validate`, else why not.
+std::string TryLoad(const std::string& path, const std::string& episode_log, const CheckpointValidator& validate,
                     std::optional<proto::StoreCheckpoint>& out) {
   try {
     const std::optional<std::string> bytes = ReadWholeFile(path);
     if (!bytes) return "missing";
     proto::StoreCheckpoint checkpoint = DecodeCheckpoint(*bytes);
+    if (checkpoint.episodes_in_log() > 0) {
+      std::vector<proto::EpisodeRecord> records;
+      std::string why = ReadEpisodeLog(episode_log, checkpoint.episodes_in_log(), records);
+      if (!why.empty()) return why;
+      checkpoint.mutable_episodes()->Assign(records.begin(), records.end());
+    }
     if (validate) {
       std::string problem = validate(checkpoint);
       if (!problem.empty()) return problem;
@@ -113,7 +121,7 @@ void CheckpointWriter::write(const proto::StoreCheckpoint& checkpoint, bool sync
   if (!current_is_ours_) {
     RemoveStaleTemporaries(path_);
     std::optional<proto::StoreCheckpoint> current;
-    keep_current = TryLoad(path_, validate_, current).empty();
+    keep_current = TryLoad(path_, EpisodeLogPathFor(path_), validate_, current).empty();
   }
   ReplaceFileAtomically(path_, EncodeCheckpoint(checkpoint),
                         keep_current ? BackupPathFor(path_) : std::string(), sync);
@@ -130,9 +138,10 @@ std::optional<proto::StoreCheckpoint> LoadLatestCheckpoint(const std::string& pa
   std::optional<proto::StoreCheckpoint> loaded;
   const std::string backup = BackupPathFor(path);
   std::string why;
-  const std::string first = TryLoad(path, validate, loaded);
+  const std::string log = EpisodeLogPathFor(path);
+  const std::string first = TryLoad(path, log, validate, loaded);
   if (!first.empty()) {
-    const std::string second = TryLoad(backup, validate, loaded);
+    const std::string second = TryLoad(backup, log, validate, loaded);
     if (loaded) {
       why = "checkpoint " + path + ": " + first + "; using " + backup;
     } else if (first != "missing" || second != "missing") {

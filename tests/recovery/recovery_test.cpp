@@ -62,7 +62,8 @@ std::string Diagnostics(const RunUnderTest& run) {
 }
 
 TEST(Recovery, LockstepRunWithKilledStoreAndWalkerEndsWithTheUninterruptedTable) {
-  constexpr int kEpisodes = 100;
+  // Long enough that the walker dies mid-run after the store's restart (about 2,000 steps).
+  constexpr int kEpisodes = 400;
   RunUnderTest run;
   const pid_t launch = Launch(run, kEpisodes);
   ASSERT_TRUE(WaitUntil([&] { return CheckpointVersion(run.checkpoint()) >= 80; }, seconds(60))) << Diagnostics(run);

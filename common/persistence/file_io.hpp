@@ -1,0 +1,33 @@
+// File: file_io.hpp
+// The POSIX file handling the persistence writers share: a descriptor closed
+// on every path out, complete writes, and failures as one UsageError that
+// names the file and the system call.
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <utility>
+
+namespace lamas {
+
+[[noreturn]] void FailSystem(const std::string& path, const char* what);
+
+class Fd {
+ public:
+  explicit Fd(int fd) : fd_(fd) {}
+  Fd(Fd&& other) noexcept : fd_(std::exchange(other.fd_, -1)) {}
+  Fd& operator=(Fd&& other) noexcept;
+  Fd(const Fd&) = delete;
+  Fd& operator=(const Fd&) = delete;
+  ~Fd();
+  int get() const { return fd_; }
+  int release() { return std::exchange(fd_, -1); }
+
+ private:
+  int fd_;
+};
+
+// Writes all of `bytes` (retrying short writes and EINTR); FailSystem on error.
+void WriteAll(int fd, std::string_view bytes, const std::string& path);
+
+}  // namespace lamas
