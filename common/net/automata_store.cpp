@@ -112,7 +112,7 @@ class StoreSession {
       if (spec_.mode == RunMode::kAsync) {
         follow_async();
         if (schedule_ && schedule_->due(position_.step(), now)) checkpoint(now);
-        if (now >= next_publish_) publish_changed(now);
+        if (publish_due(now)) publish_changed(now);
       }
       if (now - last_stats_ >= milliseconds(options_.stats_ms)) publish_stats(now);
       if (final_report_seen()) break;
@@ -252,22 +252,46 @@ class StoreSession {
   void publish_all(std::uint64_t version) {
     version_ = version;
     for (std::uint32_t s = 0; s < changed_.size(); ++s) {
-      shards_.write(MakeShard(spec_, table_, s, version));
+      const std::uint64_t agent_steps = spec_.mode == RunMode::kLockstep ? version : agent_steps_;
+      shards_.write(MakeShard(spec_, table_, s, version, agent_steps));
       changed_[s] = 0;
     }
+    published_agent_steps_ = agent_steps_;
   }
 
   // Publishing takes at most about a fifth of the store's time, so a large
-  // table does not starve ingest.
+  // table does not starve ingest. It is due every publish_ms, and at once
+  // when the agents' updates of a new step are in (they wait for them, with
+  // a bound: real_agent.hpp) as long as the fifth allows.
+  bool publish_due(Clock::time_point now) const {
+    if (now >= next_publish_) return true;
+    return agent_steps_ > published_agent_steps_ && now >= next_prompt_publish_;
+  }
+
   void publish_changed(Clock::time_point now) {
     version_ = counters_.applied;
     for (std::uint32_t s = 0; s < changed_.size(); ++s) {
       if (!changed_[s]) continue;
-      shards_.write(MakeShard(spec_, table_, s, version_));
+      shards_.write(MakeShard(spec_, table_, s, version_, agent_steps_));
       changed_[s] = 0;
     }
+    published_agent_steps_ = agent_steps_;
     const Clock::time_point done = Clock::now();
     next_publish_ = done + milliseconds(options_.publish_ms) + 4 * (done - now);
+    next_prompt_publish_ = done + 4 * (done - now);
+  }
+
+  // Async: the real agents' latest applied steps (their batches' `step` is
+  // the transition's step), and the steps all of them have in the table.
+  void note_agent_batch(const wire::ReinforcementBatch& batch) {
+    const std::string source = batch.source().to_string();
+    if (source.rfind("agent-", 0) != 0 || batch.run_id() != spec_.run_id) return;
+    std::uint64_t& last = agent_next_step_[source];
+    last = std::max<std::uint64_t>(last, batch.step() + 1);
+    if (static_cast<int>(agent_next_step_.size()) < spec_.game->num_agents()) return;
+    std::uint64_t lowest = ~0ull;
+    for (const auto& [name, next] : agent_next_step_) lowest = std::min(lowest, next);
+    agent_steps_ = std::max(agent_steps_, lowest);
   }
 
   void publish_stats(Clock::time_point now) {
@@ -331,8 +355,8 @@ class StoreSession {
     for (const wire::ReinforcementBatch& batch : batches) {
       if (spec_.mode == RunMode::kLockstep) {
         collector_.on_batch(batch, counters_);
-      } else {
-        ApplyBatch(spec_, batch, table_, counters_, changed_);
+      } else if (ApplyBatch(spec_, batch, table_, counters_, changed_) > 0) {
+        note_agent_batch(batch);
       }
       last_batch_ = Clock::now();
     }
@@ -405,6 +429,10 @@ class StoreSession {
   Clock::time_point started_ = Clock::now();
   Clock::time_point last_stats_ = Clock::now();
   Clock::time_point next_publish_ = Clock::now();
+  Clock::time_point next_prompt_publish_ = Clock::now();
+  std::map<std::string, std::uint64_t> agent_next_step_;
+  std::uint64_t agent_steps_ = 0;
+  std::uint64_t published_agent_steps_ = 0;
   Clock::time_point last_batch_ = Clock::now();
   static constexpr std::size_t kBatchesPerPass = 16;
   bool more_batches_ = false;

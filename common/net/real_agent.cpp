@@ -37,7 +37,9 @@ class AgentSession {
   RunEnd run(StopSource& stop) {
     StopScope scope(stop, loop_);
     for (;;) {
-      if (loop_.wait(std::chrono::milliseconds(200)).stopped) return RunEnd::kStopped;
+      // A tick waiting for fresher shards is looked at again within 5 ms.
+    const auto period = tick_ ? std::chrono::milliseconds(5) : std::chrono::milliseconds(200);
+    if (loop_.wait(period).stopped) return RunEnd::kStopped;
       for (const wire::AutomatonShard& shard : shards_.take()) replica_.apply(shard);
       for (wire::Tick& tick : ticks_.take()) {
         if (tick.run_id() != spec_.run_id) continue;
@@ -62,8 +64,19 @@ class AgentSession {
     return spec_.mode == RunMode::kLockstep ? replica_.at_version(step) : replica_.complete();
   }
 
+  // Async: the table holds the agents' updates up to the staleness bound, or
+  // the bounded wait for them is over.
+  bool fresh_enough(const wire::Tick& tick) const {
+    if (spec_.mode != RunMode::kAsync) return true;
+    const std::uint64_t need = tick.step() > static_cast<std::uint64_t>(options_.max_staleness)
+                                   ? tick.step() - static_cast<std::uint64_t>(options_.max_staleness)
+                                   : 0;
+    return replica_.agent_steps() >= need ||
+           Clock::now() - tick_seen_ >= std::chrono::milliseconds(options_.staleness_wait_ms);
+  }
+
   void answer_tick() {
-    if (!tick_ || !ready_for(tick_->step())) return;
+    if (!tick_ || !ready_for(tick_->step()) || !fresh_enough(*tick_)) return;
     wire::AgentAction out;
     out.agent(static_cast<std::uint32_t>(options_.agent));
     out.run_id(spec_.run_id);
@@ -145,6 +158,14 @@ void AddAgentFlags(CLI::App& app, AgentOptions& options) {
   app.add_option("--run-id", options.run_id, "join this run only (0: the first run seen)");
   app.add_option("--expect-game-hash", options.expect_game_hash,
                  "refuse a run whose game has another SHA-256");
+  app.add_option("--max-staleness", options.max_staleness,
+                 "async: steps the agents' own updates may lag behind in the table they act on")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--staleness-wait-ms", options.staleness_wait_ms,
+                 "async: the longest wait for that table before acting anyway")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
 }
 
 RealAgent::RealAgent(AgentOptions options, StopSource& stop) : options_(std::move(options)), stop_(stop) {}

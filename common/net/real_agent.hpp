@@ -6,6 +6,12 @@
 // on Transition(t) it sends its one reinforcement (Eq. 13) to the store. Both
 // answers are pure functions of (seed, step, table), so answering a repeated
 // Tick or Transition again is harmless.
+// Async: it answers Tick(t) on a table that holds its own (and the other
+// agents') updates up to step t - 1 - max_staleness (AutomatonShard.agent_steps),
+// waiting at most staleness_wait_ms for it: a table tens of steps old made
+// async learning fall into the collision loop of GG1 far more often than in
+// process (docs/dds-figures.md, async quality). The wait is a bound, not a
+// lock: a store restarted without some updates does not stop the run.
 //
 //   RealAgent agent(options, stop);   // options.agent = 0
 //   RunEnd end = agent.run();         // until the final EpisodeReport
@@ -24,6 +30,8 @@ struct AgentOptions {
   int agent = 0;
   std::uint64_t run_id = 0;
   std::string expect_game_hash;
+  int max_staleness = 0;         // async: steps the agents' own updates may lag
+  int staleness_wait_ms = 250;   // async: longest wait for them
 };
 
 void AddAgentFlags(CLI::App& app, AgentOptions& options);

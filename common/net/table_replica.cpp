@@ -12,13 +12,14 @@ std::uint32_t NumShards(const RunSpec& spec) {
 }
 
 wire::AutomatonShard MakeShard(const RunSpec& spec, const ProbabilityTable& table,
-                               std::uint32_t shard, std::uint64_t version) {
+                               std::uint32_t shard, std::uint64_t version, std::uint64_t agent_steps) {
   const dds::ShardRange range = dds::RangeOfShard(shard, spec.total_automata, spec.shard_size);
   wire::AutomatonShard out;
   out.shard(shard);
   out.run_id(spec.run_id);
   out.game_hash(spec.game_hash);
   out.version(version);
+  out.agent_steps(agent_steps);
   out.first_automaton(range.first);
   out.count(range.count);
   out.shard_count(NumShards(spec));
@@ -82,6 +83,7 @@ bool TableReplica::apply(const wire::AutomatonShard& shard) {
     --missing_;
   }
   versions_[s] = shard.version();
+  agent_steps_ = std::max<std::uint64_t>(agent_steps_, shard.agent_steps());
   return true;
 }
 

@@ -28,9 +28,10 @@ inline constexpr std::uint64_t kFinalVersion = std::numeric_limits<std::uint64_t
 
 std::uint32_t NumShards(const RunSpec& spec);
 
-// Shard `shard` of `table`, stamped with the run and `version`.
+// Shard `shard` of `table`, stamped with the run, `version` and `agent_steps`
+// (lockstep: the version).
 wire::AutomatonShard MakeShard(const RunSpec& spec, const ProbabilityTable& table,
-                               std::uint32_t shard, std::uint64_t version);
+                               std::uint32_t shard, std::uint64_t version, std::uint64_t agent_steps);
 
 class TableReplica {
  public:
@@ -44,6 +45,9 @@ class TableReplica {
   bool at_version(std::uint64_t version) const;
   // The lowest version held (0 while incomplete).
   std::uint64_t min_version() const;
+  // The highest agent_steps of any shard held: async agents act on a table
+  // that holds their own updates up to a bound (real_agent.hpp).
+  std::uint64_t agent_steps() const { return agent_steps_; }
   std::uint64_t refused() const { return refused_; }
   const ProbabilityTable& table() const { return table_; }
 
@@ -56,6 +60,7 @@ class TableReplica {
   std::vector<std::uint8_t> received_;
   std::uint32_t missing_;
   std::uint64_t refused_ = 0;
+  std::uint64_t agent_steps_ = 0;
 };
 
 }  // namespace lamas::net

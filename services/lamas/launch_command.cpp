@@ -89,7 +89,9 @@ std::vector<ChildCommand> LaunchPlan(const LaunchOptions& o, int num_agents) {
   referee.insert(referee.end(), {"--resume-from", checkpoint, "--quiet"});
   plan.push_back({"referee", "lamas-referee", with_node(referee)});
   for (int i = 0; i < num_agents; ++i) {
-    plan.push_back({"agent-" + std::to_string(i), "lamas-agent", with_node({"--agent", std::to_string(i)})});
+    std::vector<std::string> agent = {"--agent", std::to_string(i)};
+    if (o.max_staleness >= 0) agent.insert(agent.end(), {"--max-staleness", std::to_string(o.max_staleness)});
+    plan.push_back({"agent-" + std::to_string(i), "lamas-agent", with_node(agent)});
   }
   std::vector<std::string> walker = node;
   if (o.walker_pace != 1.0) walker.insert(walker.end(), {"--sweeps-per-step", Number(o.walker_pace)});
@@ -310,6 +312,9 @@ void AddLaunchCommand(CLI::App& app) {
   AddRunFlags(*launch, o->run, /*with_runs=*/false);
   launch->add_option("--mode", o->mode, "lockstep (bit-identical to lamas train) | async")->capture_default_str();
   launch->add_option("--walkers", o->walkers, "dummy-walker processes")->capture_default_str()->check(CLI::NonNegativeNumber);
+  launch->add_option("--max-staleness", o->max_staleness,
+                     "async: steps the agents' own updates may lag in the table they act on (default 0)")
+      ->check(CLI::NonNegativeNumber);
   launch->add_option("--walker-pace", o->walker_pace,
                      "async: sweeps over its groups each walker may make per real step (0: no cap)")
       ->capture_default_str()

@@ -7,7 +7,7 @@
 //                  [--checkpoint-every-seconds S] [--checkpoint-sync-seconds S]
 //   lamas-referee  --domain D --mode M --wait-walkers W <run flags> --out DIR --quiet
 //                  --resume-from DIR/store.ckpt
-//   lamas-agent    --domain D --agent i             (one per real agent)
+//   lamas-agent    --domain D --agent i [--max-staleness S]   (one per real agent)
 //   lamas-walker   --domain D [--sweeps-per-step R] (W of them; R only when not 1)
 // plus `--dds-profile FILE` on each when a profile is given, and `--security DIR`
 // with --secure (deploy/security/).
@@ -48,6 +48,7 @@ struct LaunchOptions {
   std::int64_t checkpoint_every_steps = -1;   // -1: the store's default
   double checkpoint_every_seconds = -1;
   double checkpoint_sync_seconds = -1;  // -1: the store's default
+  int max_staleness = -1;               // -1: the agents' default
 };
 
 struct ChildCommand {

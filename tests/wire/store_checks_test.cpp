@@ -105,5 +105,20 @@ TEST(StoreCounterCheckpoint, EveryCounterSurvivesTheCheckpointRoundTrip) {
   EXPECT_EQ(CountersFromProto(in).oversized_batch, in.oversized_batch());
 }
 
+TEST(TableReplicaAgentSteps, ReplicaKnowsTheNewestAgentStepsItHoldsAndIgnoresOlderCopies) {
+  // Async agents wait for agent_steps (common/net/real_agent.hpp): it comes
+  // from the shards applied, and an older copy of a shard does not count.
+  const RunSpec spec = MakeRunSpec(LoadGame("gg1"), RunConfig{}, /*seed=*/1, RunMode::kAsync, /*run_id=*/7);
+  const ProbabilityTable table(*spec.game);
+  TableReplica replica(spec);
+  EXPECT_EQ(replica.agent_steps(), 0u);
+  ASSERT_TRUE(replica.apply(MakeShard(spec, table, 0, /*version=*/100, /*agent_steps=*/12)));
+  EXPECT_EQ(replica.agent_steps(), 12u);
+  ASSERT_TRUE(replica.apply(MakeShard(spec, table, 0, /*version=*/90, /*agent_steps=*/40)));  // older copy
+  EXPECT_EQ(replica.agent_steps(), 12u);
+  ASSERT_TRUE(replica.apply(MakeShard(spec, table, 0, /*version=*/120, /*agent_steps=*/13)));
+  EXPECT_EQ(replica.agent_steps(), 13u);
+}
+
 }  // namespace
 }  // namespace lamas::net::testing
