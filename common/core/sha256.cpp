@@ -100,6 +100,12 @@ std::string Sha256::hex_digest() {
   return hex;
 }
 
+std::array<std::uint8_t, 32> Sha256Digest(std::string_view bytes) {
+  Sha256 sha;
+  sha.update(std::span(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size()));
+  return sha.digest();
+}
+
 std::string Sha256Hex(const std::string& text) {
   Sha256 sha;
   sha.update(text);

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <span>
 #include <string>
+#include <string_view>
 
 namespace lamas {
 
@@ -31,5 +32,7 @@ class Sha256 {
 };
 
 std::string Sha256Hex(const std::string& text);
+// The raw digest of `bytes` (the persistence frames' checksum).
+std::array<std::uint8_t, 32> Sha256Digest(std::string_view bytes);
 
 }  // namespace lamas

@@ -1,5 +1,6 @@
 #include "common/persistence/checkpoint.hpp"
 #include "common/persistence/episode_log.hpp"
+#include "common/persistence/file_io.hpp"
 
 #include <array>
 #include <cstring>
@@ -17,24 +18,6 @@ constexpr char kMagic[8] = {'L', 'A', 'M', 'A', 'S', 'C', 'K', 'P'};
 constexpr std::size_t kVersionAt = 8;
 constexpr std::size_t kLengthAt = 12;
 constexpr std::size_t kChecksumAt = 20;
-
-void PutLittleEndian(std::string& out, std::uint64_t value, int bytes) {
-  for (int i = 0; i < bytes; ++i) out.push_back(static_cast<char>((value >> (8 * i)) & 0xff));
-}
-
-std::uint64_t GetLittleEndian(std::string_view in, std::size_t at, int bytes) {
-  std::uint64_t value = 0;
-  for (int i = 0; i < bytes; ++i) {
-    value |= std::uint64_t{static_cast<unsigned char>(in[at + i])} << (8 * i);
-  }
-  return value;
-}
-
-std::array<std::uint8_t, 32> PayloadDigest(std::string_view payload) {
-  Sha256 sha;
-  sha.update(std::span(reinterpret_cast<const std::uint8_t*>(payload.data()), payload.size()));
-  return sha.digest();
-}
 
 // "" when the file at `path` decodes, its episodes are in the log at
 // `episode_log` and it passes `validate`, else why not.
@@ -70,7 +53,7 @@ std::string EncodeCheckpoint(const proto::StoreCheckpoint& checkpoint) {
   out.reserve(kCheckpointHeaderSize + payload.size());
   PutLittleEndian(out, kCheckpointFormatVersion, 4);
   PutLittleEndian(out, payload.size(), 8);
-  const auto digest = PayloadDigest(payload);
+  const auto digest = Sha256Digest(payload);
   out.append(reinterpret_cast<const char*>(digest.data()), digest.size());
   out += payload;
   return out;
@@ -96,7 +79,7 @@ proto::StoreCheckpoint DecodeCheckpoint(std::string_view bytes) {
                      std::to_string(payload.size()) +
                      " bytes follow the header (file truncated or corrupted)");
   }
-  const auto digest = PayloadDigest(payload);
+  const auto digest = Sha256Digest(payload);
   if (std::memcmp(digest.data(), bytes.data() + kChecksumAt, digest.size()) != 0) {
     throw UsageError("checksum mismatch (file truncated or corrupted)");
   }

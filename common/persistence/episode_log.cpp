@@ -19,12 +19,6 @@ constexpr std::size_t kFrameHeader = 4 + 32;
 // A record is a handful of numbers; a larger length is corruption.
 constexpr std::uint32_t kMaxRecordBytes = 1u << 20;
 
-std::array<std::uint8_t, 32> Digest(std::string_view payload) {
-  Sha256 sha;
-  sha.update(std::span(reinterpret_cast<const std::uint8_t*>(payload.data()), payload.size()));
-  return sha.digest();
-}
-
 // Parses frames from the start of `bytes` until `count` records are read;
 // returns the offset after the last one, or "why" in `why`.
 std::size_t ParseFrames(std::string_view bytes, std::uint64_t count, std::vector<proto::EpisodeRecord>* out,
@@ -36,14 +30,13 @@ std::size_t ParseFrames(std::string_view bytes, std::uint64_t count, std::vector
       why = where + " is missing (log truncated)";
       return at;
     }
-    std::uint32_t length = 0;
-    for (int b = 0; b < 4; ++b) length |= std::uint32_t{static_cast<unsigned char>(bytes[at + b])} << (8 * b);
+    const auto length = static_cast<std::uint32_t>(GetLittleEndian(bytes, at, 4));
     if (length > kMaxRecordBytes || bytes.size() - at - kFrameHeader < length) {
       why = where + " is truncated or corrupted (length " + std::to_string(length) + ")";
       return at;
     }
     const std::string_view payload = bytes.substr(at + kFrameHeader, length);
-    const auto digest = Digest(payload);
+    const auto digest = Sha256Digest(payload);
     if (std::memcmp(digest.data(), bytes.data() + at + 4, digest.size()) != 0) {
       why = where + ": checksum mismatch (log corrupted)";
       return at;
@@ -101,9 +94,8 @@ void EpisodeLogWriter::append(const proto::EpisodeRecord& record) {
   LAMAS_CHECK(record.SerializeToString(&payload), "an episode record encodes");
   std::string frame;
   frame.reserve(kFrameHeader + payload.size());
-  const auto length = static_cast<std::uint32_t>(payload.size());
-  for (int b = 0; b < 4; ++b) frame.push_back(static_cast<char>((length >> (8 * b)) & 0xff));
-  const auto digest = Digest(payload);
+  PutLittleEndian(frame, payload.size(), 4);
+  const auto digest = Sha256Digest(payload);
   frame.append(reinterpret_cast<const char*>(digest.data()), digest.size());
   frame += payload;
   WriteAll(fd_.get(), frame, path_);

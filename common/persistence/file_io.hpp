@@ -1,9 +1,11 @@
 // File: file_io.hpp
-// The POSIX file handling the persistence writers share: a descriptor closed
-// on every path out, complete writes, and failures as one UsageError that
-// names the file and the system call.
+// What the persistence files share: a descriptor closed on every path out,
+// complete writes, failures as one UsageError that names the file and the
+// system call, and the little-endian integers of their frames.
 #pragma once
 
+#include <cstddef>
+#include <cstdint>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -29,5 +31,10 @@ class Fd {
 
 // Writes all of `bytes` (retrying short writes and EINTR); FailSystem on error.
 void WriteAll(int fd, std::string_view bytes, const std::string& path);
+
+// Appends the low `bytes` bytes of `value`, least significant first.
+void PutLittleEndian(std::string& out, std::uint64_t value, int bytes);
+// Reads `bytes` bytes at `at` (the caller checked the size), least significant first.
+std::uint64_t GetLittleEndian(std::string_view in, std::size_t at, int bytes);
 
 }  // namespace lamas
