@@ -8,6 +8,7 @@
 #include "common/net/assignment.hpp"
 #include "common/net/net_node.hpp"
 #include "common/net/run_position.hpp"
+#include "common/net/stall_notice.hpp"
 #include "common/net/store_core.hpp"
 #include "common/net/table_replica.hpp"
 #include "common/persistence/checkpoint.hpp"
@@ -166,17 +167,11 @@ class StoreSession {
     }
   }
 
-  // Once per step after 2 s: what the step waits for (a walker's or an agent's
-  // updates, the tick, or the transition the checkpoint needs).
+  // A stalled step: what it waits for (a walker's or an agent's updates, the
+  // tick, or the transition the checkpoint needs).
   void report_wait(Clock::time_point now) {
     const std::uint64_t step = collector_.step();
-    if (step != waiting_step_) {
-      waiting_step_ = step;
-      waiting_since_ = now;
-      return;
-    }
-    if (reported_step_ == step || now - waiting_since_ < std::chrono::seconds(2)) return;
-    reported_step_ = step;
+    if (!stall_.due(step, now)) return;
     std::cerr << "lamas-store: step " << step << ": waiting for ";
     if (!collector_.has_tick()) {
       std::cerr << "the referee's tick";
@@ -438,9 +433,7 @@ class StoreSession {
   bool more_batches_ = false;
   Clock::time_point last_sync_;  // epoch: the first checkpoint is synced
   std::uint64_t skipped_steps_ = 0;
-  std::uint64_t waiting_step_ = ~0ull;
-  std::uint64_t reported_step_ = ~0ull;
-  Clock::time_point waiting_since_ = Clock::now();
+  StallNotice stall_;
   std::uint64_t applied_at_stats_ = 0;
   double peak_rate_ = 0.0;
 };

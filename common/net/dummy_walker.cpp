@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "common/net/net_node.hpp"
+#include "common/net/stall_notice.hpp"
 #include "common/net/step_rules.hpp"
 #include "common/net/table_replica.hpp"
 
@@ -119,17 +120,11 @@ class WalkerSession {
     send(tick.step());
   }
 
-  // Once per step after 2 s: the table version this walker waits for.
+  // A stalled step: the table version this walker waits for.
   void report_wait(std::uint64_t step) {
-    if (step != waiting_step_) {
-      waiting_step_ = step;
-      waiting_since_ = Clock::now();
-    }
-    if (reported_step_ == step || Clock::now() - waiting_since_ < std::chrono::seconds(2)) return;
-    reported_step_ = step;
+    if (!stall_.due(step, Clock::now())) return;
     std::cerr << "lamas-walker " << options_.id << ": step " << step << ": waiting for the store's table (replica "
-              << (replica_.complete() ? "at version " + std::to_string(replica_.min_version()) : "incomplete")
-              << ")" << std::endl;
+              << replica_.describe() << ")" << std::endl;
   }
 
   // Async: the next `batch` reinforcements, round robin over the groups; a
@@ -211,9 +206,7 @@ class WalkerSession {
   std::uint64_t beats_ = 0;
   std::uint64_t sent_ = 0;
   std::uint64_t batches_sent_ = 0;
-  std::uint64_t waiting_step_ = ~0ull;
-  std::uint64_t reported_step_ = ~0ull;
-  Clock::time_point waiting_since_ = Clock::now();
+  StallNotice stall_;
   Clock::time_point next_beat_ = Clock::now();
 };
 

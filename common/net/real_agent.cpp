@@ -6,6 +6,7 @@
 #include "common/core/error.hpp"
 #include "common/net/net_node.hpp"
 #include "common/net/referee_report.hpp"
+#include "common/net/stall_notice.hpp"
 #include "common/net/step_rules.hpp"
 #include "common/net/table_replica.hpp"
 
@@ -92,12 +93,10 @@ class AgentSession {
   // Once per step after 2 s: why this agent has not answered, so the
   // referee's "waiting for agent k" has its cause in the agent's log.
   void report_wait() {
-    if (!tick_ || reported_step_ == tick_->step() || Clock::now() - tick_seen_ < std::chrono::seconds(2)) return;
-    reported_step_ = tick_->step();
+    if (!tick_ || !stall_.due(tick_->step(), Clock::now())) return;
     std::cerr << "lamas-agent " << options_.agent << ": step " << tick_->step()
-              << ": waiting for the store's table (replica "
-              << (replica_.complete() ? "at version " + std::to_string(replica_.min_version()) : "incomplete")
-              << ", " << replica_.refused() << " shards refused)" << std::endl;
+              << ": waiting for the store's table (replica " << replica_.describe() << ", "
+              << replica_.refused() << " shards refused)" << std::endl;
   }
 
   void answer_transition() {
@@ -144,7 +143,7 @@ class AgentSession {
   Clock::time_point sent_at_;
   std::uint64_t sent_step_ = ~0ull;
   Clock::time_point tick_seen_;
-  std::uint64_t reported_step_ = ~0ull;
+  StallNotice stall_;
   std::vector<double> round_trip_us_;
 };
 

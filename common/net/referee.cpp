@@ -14,6 +14,7 @@
 #include "common/experiments/train_outputs.hpp"
 #include "common/net/net_node.hpp"
 #include "common/net/referee_report.hpp"
+#include "common/net/stall_notice.hpp"
 #include "common/net/step_rules.hpp"
 #include "common/net/table_replica.hpp"
 #include "common/persistence/checkpoint.hpp"
@@ -310,12 +311,11 @@ class RefereeSession {
   // and its Tick and Transition are announced again (a restarted store needs
   // them; live agents answer the Tick, which shows who is missing).
   void re_announce_pending() {
-    if (!pending_->reported && Clock::now() - pending_->started >= std::chrono::seconds(2)) {
+    if (!pending_->reported && Clock::now() - pending_->started >= kStallNotice) {
       pending_->reported = true;
       std::cerr << "lamas-referee: step " << pending_->tick.step() << ": waiting for the store's table at version "
-                << pending_->tick.step() + 1 << " (replica "
-                << (replica_.complete() ? "at version " + std::to_string(replica_.min_version()) : "incomplete")
-                << ", " << walkers_.count() << " walker(s) assigned)" << std::endl;
+                << pending_->tick.step() + 1 << " (replica " << replica_.describe() << ", " << walkers_.count()
+                << " walker(s) assigned)" << std::endl;
     }
     if (pending_->tick.dummies_act() && !dummies_may_act()) {
       std::cerr << "lamas-referee: no walker for " << options_.walker_grace_s << " s; step "

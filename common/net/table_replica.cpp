@@ -87,6 +87,10 @@ bool TableReplica::apply(const wire::AutomatonShard& shard) {
   return true;
 }
 
+std::string TableReplica::describe() const {
+  return complete() ? "at version " + std::to_string(min_version()) : "incomplete";
+}
+
 bool TableReplica::at_version(std::uint64_t version) const {
   if (!complete()) return false;
   for (std::uint64_t v : versions_) {

@@ -15,6 +15,7 @@
 
 #include <cstdint>
 #include <limits>
+#include <string>
 #include <vector>
 
 #include "common/automata/probability_table.hpp"
@@ -48,6 +49,8 @@ class TableReplica {
   // The highest agent_steps of any shard held: async agents act on a table
   // that holds their own updates up to a bound (real_agent.hpp).
   std::uint64_t agent_steps() const { return agent_steps_; }
+  // "at version V" or "incomplete", for the logs of a waiting process.
+  std::string describe() const;
   std::uint64_t refused() const { return refused_; }
   const ProbabilityTable& table() const { return table_; }
 

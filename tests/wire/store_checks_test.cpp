@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "common/games/registry.hpp"
+#include "common/net/stall_notice.hpp"
 #include "common/net/store_core.hpp"
 #include "common/net/table_replica.hpp"
 
@@ -118,6 +119,17 @@ TEST(TableReplicaAgentSteps, ReplicaKnowsTheNewestAgentStepsItHoldsAndIgnoresOld
   EXPECT_EQ(replica.agent_steps(), 12u);
   ASSERT_TRUE(replica.apply(MakeShard(spec, table, 0, /*version=*/120, /*agent_steps=*/13)));
   EXPECT_EQ(replica.agent_steps(), 13u);
+}
+
+TEST(StallNotice, IsDueOncePerStepAndOnlyAfterTheStepHasWaitedTwoSeconds) {
+  StallNotice stall;
+  const StallNotice::Clock::time_point t0{};
+  EXPECT_FALSE(stall.due(7, t0));
+  EXPECT_FALSE(stall.due(7, t0 + std::chrono::milliseconds(1999)));
+  EXPECT_TRUE(stall.due(7, t0 + kStallNotice));
+  EXPECT_FALSE(stall.due(7, t0 + std::chrono::seconds(60)));  // said once
+  EXPECT_FALSE(stall.due(8, t0 + std::chrono::seconds(61)));  // a new step starts its own wait
+  EXPECT_TRUE(stall.due(8, t0 + std::chrono::seconds(63)));
 }
 
 }  // namespace
