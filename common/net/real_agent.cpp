@@ -39,8 +39,8 @@ class AgentSession {
     StopScope scope(stop, loop_);
     for (;;) {
       // A tick waiting for fresher shards is looked at again within 5 ms.
-    const auto period = tick_ ? std::chrono::milliseconds(5) : std::chrono::milliseconds(200);
-    if (loop_.wait(period).stopped) return RunEnd::kStopped;
+      const auto period = tick_ ? std::chrono::milliseconds(5) : std::chrono::milliseconds(200);
+      if (loop_.wait(period).stopped) return RunEnd::kStopped;
       for (const wire::AutomatonShard& shard : shards_.take()) replica_.apply(shard);
       for (wire::Tick& tick : ticks_.take()) {
         if (tick.run_id() != spec_.run_id) continue;
