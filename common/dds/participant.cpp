@@ -1,6 +1,10 @@
 #include "common/dds/participant.hpp"
 
+#include <cstdlib>
+#include <string>
+
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/log/Log.hpp>
 
 #include "common/dds/dds_error.hpp"
 #include "common/dds/fresh_identity.hpp"
@@ -14,6 +18,24 @@ void CheckDomain(int domain) {
   if (domain < 0 || domain > kMaxDomainId) {
     throw DdsError("DDS domain id " + std::to_string(domain) + " is outside 0.." +
                    std::to_string(kMaxDomainId));
+  }
+}
+
+// Fast DDS reports transport trouble (an SHM port it declared unhealthy, a
+// locator it could not open) only as warnings, which it hides by default;
+// LAMAS_DDS_LOG=warning|info shows them in the process's log.
+void ApplyLogLevelFromEnvironment() {
+  const char* level = std::getenv("LAMAS_DDS_LOG");
+  if (level == nullptr || *level == '\0') return;
+  const std::string value(level);
+  if (value == "error") {
+    fdds::Log::SetVerbosity(fdds::Log::Kind::Error);
+  } else if (value == "warning") {
+    fdds::Log::SetVerbosity(fdds::Log::Kind::Warning);
+  } else if (value == "info") {
+    fdds::Log::SetVerbosity(fdds::Log::Kind::Info);
+  } else {
+    throw DdsError("LAMAS_DDS_LOG='" + value + "': expected error, warning or info");
   }
 }
 
@@ -68,6 +90,7 @@ Participant::Participant(int domain, const ProfileSelection& profile)
 Participant::Participant(int domain, const ProfileSelection& profile, const SecurityFiles& security)
     : domain_(domain) {
   CheckDomain(domain);
+  ApplyLogLevelFromEnvironment();
   LoadProfile(profile);
   fdds::DomainParticipantQos qos;
   CheckReturn(fdds::DomainParticipantFactory::get_instance()->get_participant_qos_from_profile(profile.name, qos),

@@ -25,8 +25,12 @@ std::vector<std::string> RunFlags(int episodes) {
   return {"--game", "gg1", "--seed", "3", "--episodes", std::to_string(episodes)};
 }
 
-pid_t ChildOf(pid_t parent, const std::string& program) {
+namespace {
+
+// (pid, executable name) of every child of `parent`.
+std::vector<std::pair<pid_t, std::string>> ChildrenOf(pid_t parent) {
   namespace fs = std::filesystem;
+  std::vector<std::pair<pid_t, std::string>> children;
   std::error_code error;
   for (const fs::directory_entry& entry : fs::directory_iterator("/proc", error)) {
     const std::string name = entry.path().filename().string();
@@ -43,9 +47,29 @@ pid_t ChildOf(pid_t parent, const std::string& program) {
     if (ppid != parent) continue;
     std::error_code ignored;
     const fs::path exe = fs::read_symlink(entry.path() / "exe", ignored);
-    if (exe.filename() == program) return static_cast<pid_t>(std::stoi(name));
+    children.emplace_back(static_cast<pid_t>(std::stoi(name)), exe.filename().string());
+  }
+  return children;
+}
+
+}  // namespace
+
+pid_t ChildOf(pid_t parent, const std::string& program) {
+  for (const auto& [pid, exe] : ChildrenOf(parent)) {
+    if (exe == program) return pid;
   }
   return -1;
+}
+
+std::string ChildStacks(pid_t parent) {
+  if (!std::filesystem::exists("/usr/bin/gdb")) return "";
+  std::string text;
+  for (const auto& [pid, exe] : ChildrenOf(parent)) {
+    const CommandResult r =
+        RunCommand("/usr/bin/gdb -batch -p " + std::to_string(pid) + " -ex 'thread apply all bt 14' 2>&1");
+    text += "\n=== stacks of " + exe + " (pid " + std::to_string(pid) + ")\n" + r.out;
+  }
+  return text;
 }
 
 bool WaitUntil(const std::function<bool()>& done, std::chrono::milliseconds timeout) {

@@ -53,6 +53,10 @@ std::vector<std::string> RunFlags(int episodes);
 // "lamas-store"), or -1.
 pid_t ChildOf(pid_t parent, const std::string& program);
 
+// The threads' stacks of every child of `parent` (gdb, when installed; ""
+// otherwise): a stalled multi-process run shows where each process waits.
+std::string ChildStacks(pid_t parent);
+
 bool WaitUntil(const std::function<bool()>& done, std::chrono::milliseconds timeout);
 
 // The checkpoint at `path` (or its .prev), or nullopt.

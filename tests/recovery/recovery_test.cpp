@@ -58,7 +58,7 @@ std::string Diagnostics(const RunUnderTest& run) {
   for (const char* role : {"store", "referee", "agent-0", "agent-1", "walker-0", "walker-1"}) {
     text += std::string("\n--- ") + role + ": " + ReadText(run.out() + "/logs/" + role + ".log");
   }
-  return text;
+  return text + ChildStacks(run.group.pid_of("launch"));
 }
 
 TEST(Recovery, LockstepRunWithKilledStoreAndWalkerEndsWithTheUninterruptedTable) {
