@@ -3,7 +3,8 @@
 // section 3). Every file in deploy/profiles/ defines one participant profile
 // named "lamas_participant", so switching networks means switching the file:
 //
-//   loopback.xml          the default: SHM + UDPv4 on 127.0.0.1 only, no multicast
+//   loopback.xml          the default: UDPv4 on 127.0.0.1 only, no multicast
+//   loopback-shm.xml      the same plus shared memory (not safe against kill -9)
 //   discovery-server.xml  CLIENT of a `fastdds discovery` server
 //   cross-host.xml        unicast discovery with explicit peers (a template)
 //

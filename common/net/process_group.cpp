@@ -1,5 +1,7 @@
 #include "common/net/process_group.hpp"
 
+#include "common/dds/zombie_shm.hpp"
+
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/prctl.h>
@@ -126,11 +128,7 @@ bool ProcessGroup::stop_all(std::chrono::milliseconds grace) {
   return clean;
 }
 
-void CleanZombieShm() {
-  if (std::system("command -v fastdds >/dev/null 2>&1 && fastdds shm clean >/dev/null 2>&1") != 0) {
-    // Best effort: nothing more to do without the tool.
-  }
-}
+void CleanZombieShm() { dds::RemoveZombieShmFiles("/dev/shm"); }
 
 std::string ExecutableDir() {
   std::error_code error;

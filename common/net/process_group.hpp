@@ -63,8 +63,8 @@ class ProcessGroup {
   std::map<std::string, ChildExit> exits_;
 };
 
-// Removes the Fast DDS SHM files of dead processes (`fastdds shm clean`,
-// which leaves the files of live participants alone). Quiet; best effort.
+// Removes the Fast DDS SHM files of dead processes from /dev/shm
+// (dds/zombie_shm.hpp; live participants' files are left alone). Quiet; best effort.
 void CleanZombieShm();
 
 // The directory of the running executable (/proc/self/exe).

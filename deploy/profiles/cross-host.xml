@@ -14,17 +14,13 @@
 
       LAMAS_DDS_PROFILE=/path/to/cross-host.xml lamas-dummy-walker ...
 
-  Transports: SHM between processes on one host (same IPC namespace), UDPv4
-  between hosts. Leases as in loopback.xml (1 s, announced every 0.25 s).
+  Transport: UDPv4, between hosts and between the processes of one host (no
+  shared memory: not safe against kill -9 in Fast DDS 2.9.1, loopback.xml). Leases as in loopback.xml (1 s, announced every 0.25 s).
   Profile name: lamas_participant.
 -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
     <transport_descriptors>
-      <transport_descriptor>
-        <transport_id>lamas_cross_host_shm</transport_id>
-        <type>SHM</type>
-      </transport_descriptor>
       <transport_descriptor>
         <transport_id>lamas_cross_host_udp</transport_id>
         <type>UDPv4</type>
@@ -37,7 +33,6 @@
         <name>lamas</name>
         <useBuiltinTransports>false</useBuiltinTransports>
         <userTransports>
-          <transport_id>lamas_cross_host_shm</transport_id>
           <transport_id>lamas_cross_host_udp</transport_id>
         </userTransports>
         <builtin>

@@ -21,16 +21,27 @@
   below (RemoteServer, prefix of server id 0 = "DS" 00 "_EPROSIMA"); select it
   with LAMAS_DDS_PROFILE=lamas_participant_static_server@/path/to/discovery-server.xml.
 
-  Both use the builtin transports (SHM + UDPv4 on every interface) because
-  peers may be on other hosts; multicast is off (empty metatraffic unicast
+  Both use UDPv4 on every interface, because peers may be on other hosts, and
+  no shared memory (not safe against kill -9 in Fast DDS 2.9.1, loopback.xml); multicast is off (empty metatraffic unicast
   locator = every interface, default port, no multicast locator). Leases as
   in loopback.xml: a dead participant is dropped after 1 s.
 -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
+    <transport_descriptors>
+      <transport_descriptor>
+        <transport_id>lamas_ds_udp</transport_id>
+        <type>UDPv4</type>
+      </transport_descriptor>
+    </transport_descriptors>
+
     <participant profile_name="lamas_participant">
       <rtps>
         <name>lamas</name>
+        <useBuiltinTransports>false</useBuiltinTransports>
+        <userTransports>
+          <transport_id>lamas_ds_udp</transport_id>
+        </userTransports>
         <propertiesPolicy>
           <properties>
             <property>
@@ -60,6 +71,10 @@
     <participant profile_name="lamas_participant_static_server">
       <rtps>
         <name>lamas</name>
+        <useBuiltinTransports>false</useBuiltinTransports>
+        <userTransports>
+          <transport_id>lamas_ds_udp</transport_id>
+        </userTransports>
         <builtin>
           <discovery_config>
             <discoveryProtocol>CLIENT</discoveryProtocol>

@@ -2,9 +2,17 @@
 <!--
   lamas default DDS profile (design.md section 3): every process on this host,
   nothing leaves loopback, no multicast.
-  * Transports: SHM for user data between local processes, plus UDPv4 bound to
-    127.0.0.1 (interfaceWhiteList) for discovery and as the fallback. The
-    builtin transports are off, so nothing else is opened.
+  * Transport: UDPv4 bound to 127.0.0.1 (interfaceWhiteList), for discovery
+    and user data. The builtin transports are off, so nothing else is opened.
+  * No shared memory, although design.md section 3 names SHM + UDPv4: Fast
+    DDS 2.9.1's SHM transport is not safe against kill -9. A process killed
+    while it pushes into a peer's port dies holding that port's interprocess
+    mutex; every later push to the port waits a second for the mutex and
+    fails, and the peer stays deaf or crawls (about 2 s per lockstep step).
+    Store-and-walker SIGKILL runs beside two CPU hogs: 4 of 148 SHM
+    runs stalled or crawled, none of 98 over UDP (docs/reliability-figures.md).
+    UDP costs 7-13% of lockstep steps per second. loopback-shm.xml is
+    this profile with SHM, for runs nothing kills.
   * Discovery: unicast only. The custom metatraffic unicast locator replaces
     the multicast one; the initial peer 127.0.0.1 without a port expands to
     participant ids 0..maxInitialPeersRange-1 on this domain, so up to 32
@@ -20,10 +28,6 @@
   <profiles>
     <transport_descriptors>
       <transport_descriptor>
-        <transport_id>lamas_loopback_shm</transport_id>
-        <type>SHM</type>
-      </transport_descriptor>
-      <transport_descriptor>
         <transport_id>lamas_loopback_udp</transport_id>
         <type>UDPv4</type>
         <interfaceWhiteList>
@@ -38,7 +42,6 @@
         <name>lamas</name>
         <useBuiltinTransports>false</useBuiltinTransports>
         <userTransports>
-          <transport_id>lamas_loopback_shm</transport_id>
           <transport_id>lamas_loopback_udp</transport_id>
         </userTransports>
         <builtin>

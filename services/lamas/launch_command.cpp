@@ -105,7 +105,7 @@ namespace {
 class LaunchProgress {
  public:
   LaunchProgress(const LaunchOptions& o, int episodes)
-      : node_(net::NodeOptions{o.domain, o.profile, o.security}), reports_(node_.episode_report),
+      : node_(net::NodeOptions{o.domain, o.profile, o.security, /*security_role=*/""}), reports_(node_.episode_report),
         bar_("episodes", episodes, true) {
     loop_.attach(reports_);
   }

@@ -21,7 +21,8 @@ namespace {
 
 namespace fdds = eprosima::fastdds::dds;
 
-const std::string kLoopback = std::filesystem::canonical(LAMAS_SOURCE_DIR "/deploy/profiles/loopback.xml");
+// The SHM variant of the default profile (loopback.xml has no shared memory).
+const std::string kLoopback = std::filesystem::canonical(LAMAS_SOURCE_DIR "/deploy/profiles/loopback-shm.xml");
 
 fdds::DomainParticipantQos LoopbackQos() {
   LoadProfile(ProfileSelection{kLoopback});
@@ -59,6 +60,14 @@ TEST(FreshIdentity, QosWithExplicitLocatorsOrWithoutShmIsLeftAsItIs) {
   fdds::DomainParticipantQos udp_only;
   udp_only.transport().use_builtin_transports = false;
   EXPECT_FALSE(UseFreshShmPort(udp_only));
+}
+
+TEST(FreshIdentity, TheDefaultUdpOnlyProfileHasNoShmPortToDraw) {
+  const ProfileSelection udp_only = ResolveProfile();
+  LoadProfile(udp_only);
+  fdds::DomainParticipantQos qos;
+  fdds::DomainParticipantFactory::get_instance()->get_participant_qos_from_profile(udp_only.name, qos);
+  EXPECT_FALSE(UseFreshShmPort(qos));
 }
 
 TEST(FreshIdentity, ParticipantsShareTheProcessBytesOfTheirPrefixButNotTheRest) {

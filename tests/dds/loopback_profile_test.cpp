@@ -1,6 +1,7 @@
 // The default profile keeps DDS on loopback (design.md section 3): every UDP
 // socket a loopback participant opens is bound to 127.0.0.1, so nothing can
-// listen for (or join) multicast, and SHM carries the local user data.
+// listen for (or join) multicast, and UDP carries the local user data too
+// (loopback-shm.xml adds shared memory).
 #include <gtest/gtest.h>
 
 #include <arpa/inet.h>
@@ -9,6 +10,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <set>
 #include <sstream>
 
 #include "common/dds/reader.hpp"
@@ -66,21 +68,35 @@ TEST(LoopbackProfile, ParticipantsOpenUdpSocketsOnlyOn127001) {
   EXPECT_TRUE(NotOnLoopback(sockets).empty()) << Describe(sockets);
 }
 
-TEST(LoopbackProfile, LocalUserDataGoesThroughSharedMemory) {
-  Participant a(testing::ProcessDomain());
-  Participant b(testing::ProcessDomain());
+// Exchanges one Tick between two participants of `profile` and returns the
+// /dev/shm files this process mapped meanwhile.
+std::set<std::string> ShmFilesOfAnExchange(const ProfileSelection& profile) {
+  Participant a(testing::ProcessDomain(), profile);
+  Participant b(testing::ProcessDomain(), profile);
   Topic<wire::Tick> topic_a(a);
   Topic<wire::Tick> topic_b(b);
   Writer<wire::Tick> writer(topic_a);
   Reader<wire::Tick> reader(topic_b);
-  ASSERT_TRUE(writer.wait_for_readers(1, testing::kDeadline));
-  ASSERT_TRUE(writer.write(wire::Tick()));
-  ASSERT_EQ(testing::Collect(reader, [](const auto& g) { return !g.empty(); }).size(), 1u);
+  EXPECT_TRUE(writer.wait_for_readers(1, testing::kDeadline));
+  EXPECT_TRUE(writer.write(wire::Tick()));
+  EXPECT_EQ(testing::Collect(reader, [](const auto& g) { return !g.empty(); }).size(), 1u);
+  return testing::MappedShmFiles();
+}
 
-  const auto shm = testing::MappedShmFiles();
-  EXPECT_TRUE(std::any_of(shm.begin(), shm.end(), [](const std::string& f) {
-    return f.rfind("/dev/shm/fastrtps_", 0) == 0;
-  })) << "no Fast DDS segment mapped";
+bool AnyFastDdsFile(const std::set<std::string>& files) {
+  return std::any_of(files.begin(), files.end(),
+                     [](const std::string& f) { return f.rfind("/dev/shm/fastrtps_", 0) == 0; });
+}
+
+// The default profile carries user data over UDP: a process killed inside a
+// shared-memory push would leave its peers' ports locked (loopback.xml).
+TEST(LoopbackProfile, LocalUserDataGoesOverUdpNotSharedMemory) {
+  EXPECT_FALSE(AnyFastDdsFile(ShmFilesOfAnExchange(ResolveProfile())));
+}
+
+TEST(LoopbackProfile, TheShmVariantCarriesLocalUserDataThroughSharedMemory) {
+  const std::string shm_profile = LAMAS_SOURCE_DIR "/deploy/profiles/loopback-shm.xml";
+  EXPECT_TRUE(AnyFastDdsFile(ShmFilesOfAnExchange(ProfileSelection{shm_profile}))) << "no Fast DDS segment mapped";
 }
 
 // Fast DDS's default maxInitialPeersRange of 4 means participants 4 and 5 of

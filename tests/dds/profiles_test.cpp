@@ -27,6 +27,7 @@ std::string CheckProfile(const std::string& spec, const std::vector<std::string>
 
 TEST(ShippedProfiles, EachFileParsesAndDefinesItsParticipantProfile) {
   EXPECT_EQ(CheckProfile(kProfiles + "loopback.xml"), "ok");
+  EXPECT_EQ(CheckProfile(kProfiles + "loopback-shm.xml"), "ok");
   EXPECT_EQ(CheckProfile(kProfiles + "cross-host.xml"), "ok");
   EXPECT_EQ(CheckProfile(kDiscoveryServerProfile, {"ROS_DISCOVERY_SERVER=127.0.0.1:11811"}), "ok");
   EXPECT_EQ(CheckProfile("lamas_participant_static_server@" + kDiscoveryServerProfile,

@@ -1,5 +1,5 @@
 // lamas-dds-bench: raw Fast DDS figures between two processes on this host,
-// through the lamas DDS layer with the default (loopback: SHM + UDP on
+// through the lamas DDS layer with the default (loopback: UDP on
 // 127.0.0.1) profile and the production QoS table, as the ceiling next to
 // which the store's ingest rate is reported. The tool starts its own peer
 // process (this executable with --role); Google Benchmark cannot measure

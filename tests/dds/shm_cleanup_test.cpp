@@ -1,5 +1,6 @@
 // Destroying the entity wrappers releases everything: the /dev/shm segments,
-// ports, lock files and port semaphores this process's participants used are removed.
+// ports, lock files and port semaphores this process's participants used are
+// removed (loopback-shm.xml; the default profile uses no shared memory).
 #include <gtest/gtest.h>
 
 #include "common/dds/dds_error.hpp"
@@ -12,11 +13,14 @@
 namespace lamas::dds {
 namespace {
 
+// The default profile has no shared memory; these tests need its SHM variant.
+const ProfileSelection kShmProfile{LAMAS_SOURCE_DIR "/deploy/profiles/loopback-shm.xml"};
+
 TEST(ShmCleanup, DestroyedParticipantsLeaveNoFastDdsFilesInDevShm) {
   std::set<std::string> used;
   {
-    Participant a(testing::ProcessDomain());
-    Participant b(testing::ProcessDomain());
+    Participant a(testing::ProcessDomain(), kShmProfile);
+    Participant b(testing::ProcessDomain(), kShmProfile);
     Topic<wire::AutomatonShard> topic_a(a);
     Topic<wire::AutomatonShard> topic_b(b);
     Writer<wire::AutomatonShard> writer(topic_a);
@@ -37,7 +41,7 @@ TEST(ShmCleanup, DestroyedParticipantsLeaveNoFastDdsFilesInDevShm) {
 TEST(ShmCleanup, FailedConstructionsLeaveNothingBehind) {
   std::set<std::string> used;
   {
-    Participant participant(testing::ProcessDomain());
+    Participant participant(testing::ProcessDomain(), kShmProfile);
     Topic<wire::Tick> topic(participant);
     EXPECT_THROW(Topic<wire::Tick>{participant}, DdsError);
     auto inconsistent = WriterQos(TopicKind::kTick);

@@ -1,6 +1,7 @@
 // Two processes on the loopback profile: durable keyed shards cross the
 // process boundary, a stalled walker's heartbeat writer is reported lost, and
-// the peer leaves no /dev/shm files behind after a clean SIGTERM.
+// the peer leaves no /dev/shm files behind after a clean SIGTERM (on the SHM
+// variant of the profile; the default uses none).
 #include <gtest/gtest.h>
 
 #include <signal.h>
@@ -19,8 +20,11 @@ namespace {
 using namespace std::chrono_literals;
 using testing::ChildProcess;
 
-ChildProcess StartPeer(const std::string& role, const std::string& arg) {
-  return ChildProcess(LAMAS_DDS_TEST_PEER, {role, std::to_string(testing::ProcessDomain()), arg});
+// The default profile has no shared memory; the cleanup check needs its SHM variant.
+const std::string kShmProfile = LAMAS_SOURCE_DIR "/deploy/profiles/loopback-shm.xml";
+
+ChildProcess StartPeer(const std::string& role, const std::string& arg, const std::vector<std::string>& env = {}) {
+  return ChildProcess(LAMAS_DDS_TEST_PEER, {role, std::to_string(testing::ProcessDomain()), arg}, env);
 }
 
 // SIGTERMs the peer and returns the /dev/shm files it reported as mapped.
@@ -37,13 +41,13 @@ std::set<std::string> StopPeer(ChildProcess& peer, int* exit_code) {
 
 TEST(TwoProcesses, DurableShardsWrittenByAnotherProcessReachALateReaderAndItCleansUp) {
   constexpr std::uint32_t kShards = 40;
-  auto peer = StartPeer("shard-writer", std::to_string(kShards));
+  auto peer = StartPeer("shard-writer", std::to_string(kShards), {"LAMAS_DDS_PROFILE=" + kShmProfile});
   ASSERT_EQ(peer.read_line(testing::kDeadline), "ready");
 
   std::set<std::uint32_t> ids;
   std::set<std::string> ours;
   {
-    Participant participant(testing::ProcessDomain());
+    Participant participant(testing::ProcessDomain(), ProfileSelection{kShmProfile});
     Topic<wire::AutomatonShard> topic(participant);
     Reader<wire::AutomatonShard> reader(topic);
     const auto got = testing::Collect(reader, [](const auto& g) { return g.size() >= kShards; });
