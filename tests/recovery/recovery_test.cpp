@@ -38,8 +38,10 @@ pid_t Launch(RunUnderTest& run, int episodes, std::vector<std::string> extra = {
 
 // Waits for the launch to end; its exit code, or -1 when it did not end.
 int LaunchExit(RunUnderTest& run) {
-  // Generous: on a loaded 2-core machine an async run slows down a lot.
-  if (!run.group.wait_for("launch", seconds(240))) return -1;
+  // Generous: on a loaded 2-core machine an async run slows down a lot, and
+  // one that never finds the Nash path plays every episode to max_steps
+  // (600 episodes: 217 s beside the reproduction test, 11 s when it learns).
+  if (!run.group.wait_for("launch", seconds(480))) return -1;
   return run.group.exits().at("launch").code;
 }
 
@@ -101,8 +103,8 @@ TEST(Recovery, LockstepRunWithKilledStoreAndWalkerEndsWithTheUninterruptedTable)
 // 0.7 on GG1), so this run checks continuation, and prints the Nash-path result
 // for repeated runs to count.
 TEST(Recovery, AsyncRunWithKilledStoreCompletesAndResumesTheLearnedTable) {
-  // GG1 reaches a Nash path well within 600 episodes (`lamas train`: from 200 on).
-  constexpr int kEpisodes = 600;
+  // GG1 reaches a Nash path well within 400 episodes (`lamas train`: from 200 on).
+  constexpr int kEpisodes = 400;
   RunUnderTest run;
   const pid_t launch = Launch(run, kEpisodes, {"--mode", "async", "--checkpoint-every-steps", "50"});
   ASSERT_TRUE(WaitUntil([&] {
