@@ -48,50 +48,40 @@ bool OlderThan(const fs::path& path, std::chrono::seconds age) {
   return !error && fs::file_time_type::clock::now() - written >= age;
 }
 
-class Remover {
- public:
-  explicit Remover(fs::path dir) : dir_(std::move(dir)) {}
-  void remove(const std::string& name) {
-    std::error_code error;
-    if (fs::remove(dir_ / name, error)) ++removed_.files;
-  }
-  ZombieShmRemoval result() const { return removed_; }
-
- private:
-  fs::path dir_;
-  ZombieShmRemoval removed_;
-};
-
 }  // namespace
 
-ZombieShmRemoval RemoveZombieShmFiles(const std::string& dir, std::chrono::seconds min_age) {
+int RemoveZombieShmFiles(const std::string& dir, std::chrono::seconds min_age) {
   std::set<std::string> names;
   std::error_code error;
   for (const fs::directory_entry& entry : fs::directory_iterator(dir, error)) {
     names.insert(entry.path().filename().string());
   }
-  Remover remover{fs::path(dir)};
+  int removed = 0;
+  const auto remove = [&](const std::string& name) {
+    std::error_code ignored;
+    removed += fs::remove(fs::path(dir) / name, ignored) ? 1 : 0;
+  };
   std::smatch match;
   for (const std::string& name : names) {
     if (!std::regex_match(name, match, kLockFile) || Locked(fs::path(dir) / name)) continue;
     const std::string owner = "fastrtps_" + match[1].str();
-    remover.remove(owner);
-    remover.remove(name);
-    remover.remove("sem." + owner + "_mutex");
+    remove(owner);
+    remove(name);
+    remove("sem." + owner + "_mutex");
   }
   const std::set<std::string> mapped = MappedFiles();
   for (const std::string& name : names) {
     const fs::path path = fs::path(dir) / name;
     if (std::regex_match(name, kPortFile) && !names.count(name + "_el") && !mapped.count(name) &&
         OlderThan(path, min_age)) {
-      remover.remove(name);
-      remover.remove("sem." + name + "_mutex");
+      remove(name);
+      remove("sem." + name + "_mutex");
     } else if (std::regex_match(name, match, kPortMutex) && !names.count(match[1].str()) &&
                OlderThan(path, min_age)) {
-      remover.remove(name);
+      remove(name);
     }
   }
-  return remover.result();
+  return removed;
 }
 
 }  // namespace lamas::dds

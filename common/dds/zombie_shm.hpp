@@ -9,7 +9,7 @@
 // so never sees the ports lamas draws above 65535 (fresh_identity.hpp);
 // every SIGKILLed lamas process leaked about 0.6 MB until this.
 //
-//   const ZombieShmRemoval removed = RemoveZombieShmFiles("/dev/shm");
+//   const int removed = RemoveZombieShmFiles("/dev/shm");
 #pragma once
 
 #include <chrono>
@@ -17,18 +17,13 @@
 
 namespace lamas::dds {
 
-struct ZombieShmRemoval {
-  int files = 0;
-};
-
 // Removes, in `dir`:
 //  * a segment or port whose _el lock no process holds, with its files;
 //  * a port file without a lock file that no process has mapped (a port a
 //    writer re-created after its owner died), with its mutex;
 //  * a port mutex older than `min_age` whose port is gone.
 // Files of live participants are never touched. Best effort: a file that
-// cannot be removed is left.
-ZombieShmRemoval RemoveZombieShmFiles(const std::string& dir,
-                                      std::chrono::seconds min_age = std::chrono::seconds(60));
+// cannot be removed is left. Returns the number of files removed.
+int RemoveZombieShmFiles(const std::string& dir, std::chrono::seconds min_age = std::chrono::seconds(60));
 
 }  // namespace lamas::dds

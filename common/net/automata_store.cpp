@@ -246,8 +246,8 @@ class StoreSession {
 
   void publish_all(std::uint64_t version) {
     version_ = version;
+    const std::uint64_t agent_steps = spec_.mode == RunMode::kLockstep ? version : agent_steps_;
     for (std::uint32_t s = 0; s < changed_.size(); ++s) {
-      const std::uint64_t agent_steps = spec_.mode == RunMode::kLockstep ? version : agent_steps_;
       shards_.write(MakeShard(spec_, table_, s, version, agent_steps));
       changed_[s] = 0;
     }

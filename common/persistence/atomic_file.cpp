@@ -16,7 +16,6 @@
 namespace lamas {
 namespace {
 
-
 std::string DirectoryOf(const std::string& path) {
   const std::filesystem::path parent = std::filesystem::path(path).parent_path();
   return parent.empty() ? "." : parent.string();

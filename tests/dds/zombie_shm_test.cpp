@@ -39,7 +39,7 @@ TEST(ZombieShm, DeadPortsAndSegmentsOfAnyNumberGoWithTheirLockAndMutex) {
   dir.port("fastrtps_port7411");
   Touch(dir.at("fastrtps_0123456789abcdef"));
   Touch(dir.at("fastrtps_0123456789abcdef_el"));
-  EXPECT_EQ(RemoveZombieShmFiles(dir.temp.path()).files, 8);
+  EXPECT_EQ(RemoveZombieShmFiles(dir.temp.path()), 8);
   EXPECT_TRUE(fs::is_empty(dir.temp.path()));
 }
 
@@ -49,20 +49,20 @@ TEST(ZombieShm, APortWhoseOwnerHoldsItsLockIsKept) {
   const int fd = ::open(dir.at("fastrtps_port90000001_el").c_str(), O_RDWR);
   ASSERT_GE(fd, 0);
   ASSERT_EQ(::flock(fd, LOCK_EX | LOCK_NB), 0);
-  EXPECT_EQ(RemoveZombieShmFiles(dir.temp.path()).files, 0);
+  EXPECT_EQ(RemoveZombieShmFiles(dir.temp.path()), 0);
   EXPECT_TRUE(fs::exists(dir.at("fastrtps_port90000001")));
   ::close(fd);
-  EXPECT_EQ(RemoveZombieShmFiles(dir.temp.path()).files, 3);
+  EXPECT_EQ(RemoveZombieShmFiles(dir.temp.path()), 3);
 }
 
 TEST(ZombieShm, AnOrphanPortOrMutexGoesOnlyOnceItIsOld) {
   ShmDir dir;
   Touch(dir.at("fastrtps_port90000002"));            // re-created by a writer, no owner
   Touch(dir.at("sem.fastrtps_port90000003_mutex"));  // its port removed, or being created
-  EXPECT_EQ(RemoveZombieShmFiles(dir.temp.path(), seconds(60)).files, 0);
+  EXPECT_EQ(RemoveZombieShmFiles(dir.temp.path(), seconds(60)), 0);
   Age(dir.at("fastrtps_port90000002"));
   Age(dir.at("sem.fastrtps_port90000003_mutex"));
-  EXPECT_EQ(RemoveZombieShmFiles(dir.temp.path(), seconds(60)).files, 2);
+  EXPECT_EQ(RemoveZombieShmFiles(dir.temp.path(), seconds(60)), 2);
 }
 
 TEST(ZombieShm, OtherFilesAreNotTouched) {
@@ -70,7 +70,7 @@ TEST(ZombieShm, OtherFilesAreNotTouched) {
   Touch(dir.at("someone_else"));
   Touch(dir.at("fastrtps_port12_el_backup"));
   Age(dir.at("someone_else"));
-  EXPECT_EQ(RemoveZombieShmFiles(dir.temp.path(), seconds(0)).files, 0);
+  EXPECT_EQ(RemoveZombieShmFiles(dir.temp.path(), seconds(0)), 0);
   EXPECT_TRUE(fs::exists(dir.at("someone_else")));
 }
 
