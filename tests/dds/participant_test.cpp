@@ -75,6 +75,18 @@ TEST_F(ProfileTest, AnUnknownProfileNameIsAUsageErrorNamingIt) {
   EXPECT_NE(message.find("'nope'"), std::string::npos) << message;
 }
 
+// LAMAS_DDS_LOG chooses Fast DDS's log level; a value it does not know is
+// refused by name, and a known one gives a working participant.
+TEST(Participant, AnUnknownLamasDdsLogLevelIsAUsageErrorNamingTheVariableAndValue) {
+  ::setenv("LAMAS_DDS_LOG", "loud", 1);
+  const std::string message = DdsErrorOf([] { Participant p(testing::ProcessDomain()); });
+  ::setenv("LAMAS_DDS_LOG", "error", 1);
+  const std::string accepted = DdsErrorOf([] { Participant p(testing::ProcessDomain()); });
+  ::unsetenv("LAMAS_DDS_LOG");
+  EXPECT_NE(message.find("LAMAS_DDS_LOG='loud'"), std::string::npos) << message;
+  EXPECT_EQ(accepted, "");
+}
+
 TEST(Participant, ADomainIdOutsideTheUdpPortRangeIsAUsageError) {
   const std::string message = DdsErrorOf([] { Participant p(kMaxDomainId + 1); });
   EXPECT_NE(message.find(std::to_string(kMaxDomainId + 1)), std::string::npos) << message;
