@@ -29,52 +29,40 @@ LaLearner::LaLearner(GamePtr game, const RunConfig& config, LaVariant variant, s
       rng_(seed, static_cast<std::uint64_t>(run)),
       table_(*game_),
       dummies_(*game_, DummyGroupsFor(*game_, config, variant), config.dummy_mode, rng_),
-      random_starts_(game_->random_start_states()) {
-  if (config.max_steps < 1) throw UsageError("--max-steps must be >= 1");
+      driver_(*game_, config_, rng_) {
   if (config.normalization == Normalization::kCumulative) history_.emplace(table_.num_automata());
   pending_.reserve(static_cast<std::size_t>(dummies_.num_groups() + 1) * game_->num_agents());
 }
 
-StateId LaLearner::episode_start() {
-  if (config_.start == StartMode::kFixed) return game_->start_state();
-  LAMAS_CHECK(!random_starts_.empty(), "the game has no random start states");
-  return random_starts_[rng_.below(random_starts_.size(), step_, Stream::kStartState, 0, 0)];
-}
-
-ActorMove LaLearner::step(StateId state, EpisodeMetrics& metrics) {
+ActorMove LaLearner::step(std::int64_t& updates) {
+  const StateId state = driver_.state();
+  const std::uint64_t t = driver_.step();  // the randomness key
+  params_.K = driver_.K();
   pending_.clear();
   RewardHistory* history = history_ ? &*history_ : nullptr;
-  const ActorMove real = PlayActor(*game_, table_, rng_, step_, /*actor=*/0, state);
+  const ActorMove real = PlayActor(*game_, table_, rng_, t, /*actor=*/0, state);
   AppendReinforcements(*game_, table_, real, params_, history, pending_);
   dummies_.acting_groups(state, acting_);
   for (int g : acting_) {
-    const ActorMove dummy = PlayActor(*game_, table_, rng_, step_, g + 1, dummies_.positions()[g]);
+    const ActorMove dummy = PlayActor(*game_, table_, rng_, t, g + 1, dummies_.positions()[g]);
     AppendReinforcements(*game_, table_, dummy, params_, history, pending_);
     dummies_.advance(g, dummy.outcome.next,
-                     table_.automaton(dummy.outcome.next, 0) == kNoAutomaton, step_);
+                     table_.automaton(dummy.outcome.next, 0) == kNoAutomaton, t);
   }
-  dummies_.restart_blocked(step_);
+  dummies_.restart_blocked(t);
   ApplyUpdates(pending_, params_.scheme, table_);
-  metrics.la_updates += static_cast<std::int64_t>(pending_.size());
-  ++step_;
+  updates = static_cast<std::int64_t>(pending_.size());
   return real;
 }
 
-EpisodeMetrics LaLearner::run_episode(int /*episode*/) {
-  EpisodeMetrics metrics;
-  StateId state = episode_start();
-  while (metrics.steps < config_.max_steps && !game_->is_terminal(state)) {
-    const ActorMove move = step(state, metrics);
-    ++metrics.steps;
-    for (int i = 0; i < game_->num_agents(); ++i) metrics.reward[i] += move.outcome.reward[i];
-    metrics.collisions += move.outcome.collision ? 1 : 0;
-    state = move.outcome.next;
+EpisodeMetrics LaLearner::run_episode(int episode) {
+  LAMAS_CHECK(episode == driver_.episode(), "episodes are played in order");
+  while (!driver_.episode_over()) {
+    std::int64_t updates = 0;
+    const ActorMove move = step(updates);
+    driver_.record_step(move, updates);
   }
-  const AutomatonId start = table_.automaton(game_->start_state(), 0);
-  metrics.start_entropy = start == kNoAutomaton ? 0.0 : table_.entropy(start);
-  metrics.general_entropy = table_.mean_entropy();
-  params_.K += config_.K_growth;
-  return metrics;
+  return driver_.finish_episode(table_);
 }
 
 JointPolicy GreedyPolicy(const MarkovGame& game, const ProbabilityTable& table) {

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "common/algorithms/dummy_agents.hpp"
+#include "common/algorithms/episode_driver.hpp"
 #include "common/algorithms/la_step.hpp"
 #include "common/algorithms/learner.hpp"
 
@@ -33,6 +34,8 @@ std::optional<LaVariant> LaVariantByName(const std::string& name);
 class LaLearner : public Learner {
  public:
   LaLearner(GamePtr game, const RunConfig& config, LaVariant variant, std::uint64_t seed, int run);
+  LaLearner(const LaLearner&) = delete;  // the driver points into it
+  LaLearner& operator=(const LaLearner&) = delete;
 
   EpisodeMetrics run_episode(int episode) override;
   JointPolicy greedy_policy() const override;
@@ -40,13 +43,13 @@ class LaLearner : public Learner {
 
   const ProbabilityTable& table() const { return table_; }
   const DummyAgents& dummies() const { return dummies_; }
-  std::uint64_t steps_taken() const { return step_; }
-  double current_K() const { return params_.K; }
+  std::uint64_t steps_taken() const { return driver_.step(); }
+  double current_K() const { return driver_.K(); }
 
  private:
-  StateId episode_start();
-  // One synchronous step from `state`; returns the real agents' move.
-  ActorMove step(StateId state, EpisodeMetrics& metrics);
+  // One synchronous step from the driver's state; returns the real agents'
+  // move and counts its updates in `updates`.
+  ActorMove step(std::int64_t& updates);
 
   GamePtr game_;
   RunConfig config_;
@@ -55,10 +58,9 @@ class LaLearner : public Learner {
   ProbabilityTable table_;
   DummyAgents dummies_;
   std::optional<RewardHistory> history_;
-  std::vector<StateId> random_starts_;
+  EpisodeDriver driver_;  // the episode loop, shared with the networked referee
   std::vector<PendingUpdate> pending_;
   std::vector<int> acting_;
-  std::uint64_t step_ = 0;  // global step counter of the run: the randomness key
 };
 
 JointPolicy GreedyPolicy(const MarkovGame& game, const ProbabilityTable& table);

@@ -1,9 +1,14 @@
 // File: error.hpp
-// The two kinds of failure in lamas.
+// The kinds of failure in lamas.
 //
-// * UsageError: bad input at an edge (a flag, a game file, a checkpoint, a wire
-//   message). It carries a one-line message a user can act on; `main` catches it,
-//   prints it and exits with code 2.
+// * UsageError: a refusal. Bad input at an edge (a flag, a game file, a
+//   checkpoint, a game hash or protocol version on the wire). It carries a
+//   one-line message a user can act on; `main` catches it, prints it and exits
+//   with code 2. A supervisor never restarts a refused process: it would be
+//   refused again.
+// * RuntimeFailure: the configuration is fine but the run could not go on (a
+//   DDS entity could not be created, peers never came, the store was lost).
+//   `main` prints it and exits with code 3; a supervisor restarts the process.
 // * LAMAS_CHECK: a broken contract inside the engine (a programming error). It
 //   throws ContractViolation with file and line; it stays on in every build.
 #pragma once
@@ -14,10 +19,16 @@
 namespace lamas {
 
 inline constexpr int kUsageExitCode = 2;
+inline constexpr int kRuntimeFailureExitCode = 3;
 
 class UsageError : public std::runtime_error {
  public:
   explicit UsageError(const std::string& message) : std::runtime_error(message) {}
+};
+
+class RuntimeFailure : public std::runtime_error {
+ public:
+  explicit RuntimeFailure(const std::string& message) : std::runtime_error(message) {}
 };
 
 class ContractViolation : public std::logic_error {

@@ -5,18 +5,20 @@
 
 #include "common/core/error.hpp"
 #include "common/dds/waitset_loop.hpp"
-#include "common/net/assignment.hpp"
+#include "common/protocol/assignment.hpp"
 #include "common/net/net_node.hpp"
-#include "common/net/run_position.hpp"
-#include "common/net/stall_notice.hpp"
-#include "common/net/store_core.hpp"
-#include "common/net/table_replica.hpp"
+#include "common/protocol/run_position.hpp"
+#include "common/protocol/stall_notice.hpp"
+#include "common/protocol/store_core.hpp"
+#include "common/protocol/table_replica.hpp"
 #include "common/persistence/checkpoint.hpp"
 #include "common/persistence/checkpoint_schedule.hpp"
 #include "common/persistence/checkpoint_table.hpp"
 #include "common/persistence/episode_log.hpp"
 
+namespace lamas::protocol {}
 namespace lamas::net {
+using namespace lamas::protocol;  // NOLINT: the roles are built on the protocol core
 namespace {
 
 using Clock = std::chrono::steady_clock;

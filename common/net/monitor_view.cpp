@@ -4,9 +4,11 @@
 #include <cstdio>
 #include <sstream>
 
-#include "common/net/store_core.hpp"
+#include "common/protocol/store_core.hpp"
 
+namespace lamas::protocol {}
 namespace lamas::net {
+using namespace lamas::protocol;  // NOLINT: the roles are built on the protocol core
 namespace {
 
 constexpr double kWindowSeconds = 5.0;

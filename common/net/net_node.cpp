@@ -5,7 +5,9 @@
 #include "common/dds/profile.hpp"
 #include "common/dds/waitset_loop.hpp"
 
+namespace lamas::protocol {}
 namespace lamas::net {
+using namespace lamas::protocol;  // NOLINT: the roles are built on the protocol core
 
 NetNode::NetNode(const NodeOptions& options)
     : participant(options.domain, dds::ResolveProfile(options.profile), SecurityFor(options)),

@@ -16,10 +16,12 @@
 #include "common/dds/participant.hpp"
 #include "common/dds/reader.hpp"
 #include "common/dds/writer.hpp"
-#include "common/net/run_spec.hpp"
+#include "common/protocol/run_spec.hpp"
 #include "common/net/service.hpp"
 
+namespace lamas::protocol {}
 namespace lamas::net {
+using namespace lamas::protocol;  // NOLINT: the roles are built on the protocol core
 
 class NetNode {
  public:

@@ -15,7 +15,9 @@
 
 #include "common/core/error.hpp"
 
+namespace lamas::protocol {}
 namespace lamas::net {
+using namespace lamas::protocol;  // NOLINT: the roles are built on the protocol core
 namespace {
 
 ChildExit Decode(const std::string& name, pid_t pid, int status, const rusage& usage) {

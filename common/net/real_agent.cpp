@@ -5,12 +5,14 @@
 
 #include "common/core/error.hpp"
 #include "common/net/net_node.hpp"
-#include "common/net/referee_report.hpp"
-#include "common/net/stall_notice.hpp"
-#include "common/net/step_rules.hpp"
-#include "common/net/table_replica.hpp"
+#include "common/protocol/referee_report.hpp"
+#include "common/protocol/stall_notice.hpp"
+#include "common/protocol/step_rules.hpp"
+#include "common/protocol/table_replica.hpp"
 
+namespace lamas::protocol {}
 namespace lamas::net {
+using namespace lamas::protocol;  // NOLINT: the roles are built on the protocol core
 namespace {
 
 using Clock = std::chrono::steady_clock;

@@ -32,10 +32,12 @@
 #include <string>
 
 #include "common/algorithms/learner.hpp"
-#include "common/net/run_spec.hpp"
+#include "common/protocol/run_spec.hpp"
 #include "common/net/service.hpp"
 
+namespace lamas::protocol {}
 namespace lamas::net {
+using namespace lamas::protocol;  // NOLINT: the roles are built on the protocol core
 
 struct RefereeOptions {
   NodeOptions node;

@@ -9,7 +9,9 @@
 #include "common/dds/participant.hpp"
 #include "common/dds/signal_stop.hpp"
 
+namespace lamas::protocol {}
 namespace lamas::net {
+using namespace lamas::protocol;  // NOLINT: the roles are built on the protocol core
 
 void StopSource::request() {
   requested_.store(true);

@@ -19,7 +19,7 @@
 #include "common/experiments/progress.hpp"
 #include "common/net/net_node.hpp"
 #include "common/net/process_group.hpp"
-#include "common/net/run_spec.hpp"
+#include "common/protocol/run_spec.hpp"
 
 namespace lamas {
 namespace {

@@ -2,7 +2,7 @@
 # its pid (support.hpp), so parallel runs do not talk to each other.
 add_library(lamas_dds_test_support STATIC support.cpp wire_samples.cpp)
 lamas_target_defaults(lamas_dds_test_support)
-target_link_libraries(lamas_dds_test_support PUBLIC lamas::dds)
+target_link_libraries(lamas_dds_test_support PUBLIC lamas::dds lamas::protocol)
 
 add_executable(dds_test_peer dds_test_peer.cpp)
 lamas_target_defaults(dds_test_peer)
@@ -11,7 +11,7 @@ target_link_libraries(dds_test_peer PRIVATE lamas_dds_test_support)
 lamas_add_test(NAME dds_test
   SRCS participant_test.cpp qos_test.cpp keyed_topics_test.cpp durability_test.cpp
        waitset_loop_test.cpp loopback_profile_test.cpp shm_cleanup_test.cpp
-       two_process_test.cpp profiles_test.cpp shard_view_test.cpp fresh_identity_test.cpp
+       two_process_test.cpp profiles_test.cpp fresh_identity_test.cpp
        zombie_shm_test.cpp
   DEPS lamas_dds_test_support lamas_test_support
   LABELS dds)

@@ -53,7 +53,7 @@ TEST(TwoProcesses, DurableShardsWrittenByAnotherProcessReachALateReaderAndItClea
     const auto got = testing::Collect(reader, [](const auto& g) { return g.size() >= kShards; });
     for (const auto& shard : got) {
       ids.insert(shard.shard());
-      EXPECT_EQ(ShardView(shard).probabilities(shard.first_automaton())[0],
+      EXPECT_EQ(protocol::ShardView(shard).probabilities(shard.first_automaton())[0],
                 testing::ExpectedFirstProbability(shard.shard(), 1));
     }
     ours = testing::MappedShmFiles();

@@ -8,7 +8,7 @@
 
 #include <cstdint>
 
-#include "common/dds/shard_view.hpp"
+#include "common/protocol/shard_view.hpp"
 
 namespace lamas::dds::testing {
 

@@ -10,7 +10,9 @@
 
 #include "tests/net/net_support.hpp"
 
+namespace lamas::protocol {}
 namespace lamas::net::testing {
+using namespace lamas::protocol;  // NOLINT: the roles are built on the protocol core
 namespace {
 
 using lamas::testing::ReadText;

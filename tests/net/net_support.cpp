@@ -5,7 +5,9 @@
 #include "common/net/process_group.hpp"
 #include "tests/dds/support.hpp"
 
+namespace lamas::protocol {}
 namespace lamas::net::testing {
+using namespace lamas::protocol;  // NOLINT: the roles are built on the protocol core
 
 std::string Bin(const std::string& program) { return std::string(LAMAS_BIN_DIR) + "/" + program; }
 

@@ -5,10 +5,12 @@
 
 #include "common/dds/writer.hpp"
 #include "common/games/registry.hpp"
-#include "common/net/run_spec.hpp"
+#include "common/protocol/run_spec.hpp"
 #include "tests/net/net_support.hpp"
 
+namespace lamas::protocol {}
 namespace lamas::net::testing {
+using namespace lamas::protocol;  // NOLINT: the roles are built on the protocol core
 namespace {
 
 using namespace std::chrono_literals;

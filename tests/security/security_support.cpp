@@ -5,7 +5,9 @@
 #include <memory>
 #include <thread>
 
+namespace lamas::protocol {}
 namespace lamas::net::testing {
+using namespace lamas::protocol;  // NOLINT: the roles are built on the protocol core
 namespace {
 
 using Clock = std::chrono::steady_clock;

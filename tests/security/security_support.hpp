@@ -17,10 +17,12 @@
 
 #include "common/dds/reader.hpp"
 #include "common/net/net_node.hpp"
-#include "common/net/table_replica.hpp"
+#include "common/protocol/table_replica.hpp"
 #include "tests/support/command_runner.hpp"
 
+namespace lamas::protocol {}
 namespace lamas::net::testing {
+using namespace lamas::protocol;  // NOLINT: the roles are built on the protocol core
 
 struct Keys {
   std::string lamas;  // the run's keys

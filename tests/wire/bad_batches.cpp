@@ -2,9 +2,11 @@
 
 #include <limits>
 
-#include "common/net/store_core.hpp"
+#include "common/protocol/store_core.hpp"
 
+namespace lamas::protocol {}
 namespace lamas::net::testing {
+using namespace lamas::protocol;  // NOLINT: the roles are built on the protocol core
 
 std::string KindName(BadKind kind) {
   switch (kind) {

@@ -14,10 +14,12 @@
 #include <vector>
 
 #include "common/automata/probability_table.hpp"
-#include "common/net/run_spec.hpp"
+#include "common/protocol/run_spec.hpp"
 #include "lamas_wire.h"
 
+namespace lamas::protocol {}
 namespace lamas::net::testing {
+using namespace lamas::protocol;  // NOLINT: the roles are built on the protocol core
 
 enum class BadKind {
   kUnknownAutomaton,   // automaton index past the table

@@ -11,7 +11,9 @@
 #include "tests/net/net_support.hpp"
 #include "tests/wire/bad_batches.hpp"
 
+namespace lamas::protocol {}
 namespace lamas::net::testing {
+using namespace lamas::protocol;  // NOLINT: the roles are built on the protocol core
 namespace {
 
 using lamas::testing::JsonField;

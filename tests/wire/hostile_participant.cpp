@@ -22,13 +22,15 @@
 #include <optional>
 #include <thread>
 
-#include "common/dds/shard_view.hpp"
+#include "common/protocol/shard_view.hpp"
 #include "common/experiments/json_writer.hpp"
 #include "common/net/net_node.hpp"
-#include "common/net/store_core.hpp"
+#include "common/protocol/store_core.hpp"
 #include "tests/wire/bad_batches.hpp"
 
+namespace lamas::protocol {}
 namespace lamas::net::testing {
+using namespace lamas::protocol;  // NOLINT: the roles are built on the protocol core
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -54,7 +56,7 @@ struct InvariantCheck {
   void check(const wire::AutomatonShard& shard) {
     ++shards;
     try {
-      const dds::ShardView view(shard);
+      const protocol::ShardView view(shard);
       for (std::uint32_t a = view.first(); a < view.first() + view.count(); ++a) {
         ++automata;
         double sum = 0;

@@ -3,9 +3,11 @@
 #include <gtest/gtest.h>
 
 #include "common/net/monitor_view.hpp"
-#include "common/net/store_core.hpp"
+#include "common/protocol/store_core.hpp"
 
+namespace lamas::protocol {}
 namespace lamas::net::testing {
+using namespace lamas::protocol;  // NOLINT: the roles are built on the protocol core
 namespace {
 
 TEST(MonitorRejections, ViewListsEachRejectedKindWithItsCountAndTheTotal) {

@@ -1,4 +1,4 @@
-// The store's checks on each batch (common/net/store_core.hpp): empty and
+// The store's checks on each batch (common/protocol/store_core.hpp): empty and
 // oversized batches are refused by their own counters, and in lockstep a
 // stale batch is still checked update by update, so bad input is counted by
 // kind whatever step it names, and only its good updates count as duplicates.
@@ -8,11 +8,13 @@
 #include <limits>
 
 #include "common/games/registry.hpp"
-#include "common/net/stall_notice.hpp"
-#include "common/net/store_core.hpp"
-#include "common/net/table_replica.hpp"
+#include "common/protocol/stall_notice.hpp"
+#include "common/protocol/store_core.hpp"
+#include "common/protocol/table_replica.hpp"
 
+namespace lamas::protocol {}
 namespace lamas::net::testing {
+using namespace lamas::protocol;  // NOLINT: the roles are built on the protocol core
 namespace {
 
 class StoreChecks : public ::testing::Test {

@@ -3,10 +3,10 @@
 #include <gtest/gtest.h>
 
 #include "common/core/error.hpp"
-#include "common/dds/shard_view.hpp"
+#include "common/protocol/shard_view.hpp"
 #include "tests/dds/wire_samples.hpp"
 
-namespace lamas::dds {
+namespace lamas::protocol {
 namespace {
 
 wire::AutomatonShard ThreeAutomata() {
@@ -60,11 +60,11 @@ TEST(ShardView, AnAutomatonWithNoActionsIsRejected) {
 }
 
 TEST(ShardView, TheTestShardsAreWellFormed) {
-  const auto shard = testing::MakeShard(3, 1);
+  const auto shard = dds::testing::MakeShard(3, 1);
   const ShardView view(shard);
   EXPECT_EQ(view.first(), 3 * kDefaultShardSize);
-  EXPECT_EQ(view.probabilities(view.first()).size(), testing::kTestActions);
+  EXPECT_EQ(view.probabilities(view.first()).size(), dds::testing::kTestActions);
 }
 
 }  // namespace
-}  // namespace lamas::dds
+}  // namespace lamas::protocol

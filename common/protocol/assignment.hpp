@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-namespace lamas::net {
+namespace lamas::protocol {
 
 class WalkerRoster {
  public:
@@ -41,4 +41,4 @@ class WalkerRoster {
 std::map<std::string, std::vector<int>> AssignGroups(int num_groups,
                                                      const std::vector<std::string>& walkers);
 
-}  // namespace lamas::net
+}  // namespace lamas::protocol

@@ -1,19 +1,19 @@
-#include "common/net/table_replica.hpp"
+#include "common/protocol/table_replica.hpp"
 
 #include <cmath>
 
 #include "common/core/error.hpp"
-#include "common/dds/shard_view.hpp"
+#include "common/protocol/shard_view.hpp"
 
-namespace lamas::net {
+namespace lamas::protocol {
 
 std::uint32_t NumShards(const RunSpec& spec) {
-  return dds::ShardCount(spec.total_automata, spec.shard_size);
+  return ShardCount(spec.total_automata, spec.shard_size);
 }
 
 wire::AutomatonShard MakeShard(const RunSpec& spec, const ProbabilityTable& table,
                                std::uint32_t shard, std::uint64_t version, std::uint64_t agent_steps) {
-  const dds::ShardRange range = dds::RangeOfShard(shard, spec.total_automata, spec.shard_size);
+  const ShardRange range = RangeOfShard(shard, spec.total_automata, spec.shard_size);
   wire::AutomatonShard out;
   out.shard(shard);
   out.run_id(spec.run_id);
@@ -46,11 +46,11 @@ TableReplica::TableReplica(const RunSpec& spec)
 bool TableReplica::valid(const wire::AutomatonShard& shard) const {
   if (shard.run_id() != spec_->run_id || shard.game_hash() != spec_->game_hash) return false;
   if (shard.shard() >= versions_.size() || shard.shard_count() != versions_.size()) return false;
-  const dds::ShardRange range =
-      dds::RangeOfShard(shard.shard(), spec_->total_automata, spec_->shard_size);
+  const ShardRange range =
+      RangeOfShard(shard.shard(), spec_->total_automata, spec_->shard_size);
   if (shard.first_automaton() != range.first || shard.count() != range.count) return false;
   try {
-    const dds::ShardView view(shard);
+    const ShardView view(shard);
     for (std::uint32_t a = range.first; a < range.first + range.count; ++a) {
       const auto p = view.probabilities(a);
       if (static_cast<int>(p.size()) != table_.num_actions(static_cast<AutomatonId>(a))) return false;
@@ -74,7 +74,7 @@ bool TableReplica::apply(const wire::AutomatonShard& shard) {
   }
   const std::uint32_t s = shard.shard();
   if (received_[s] && shard.version() < versions_[s]) return true;  // an older copy
-  const dds::ShardView view(shard);
+  const ShardView view(shard);
   for (std::uint32_t a = view.first(); a < view.first() + view.count(); ++a) {
     table_.assign(static_cast<AutomatonId>(a), view.probabilities(a));
   }
@@ -106,4 +106,4 @@ std::uint64_t TableReplica::min_version() const {
   return low;
 }
 
-}  // namespace lamas::net
+}  // namespace lamas::protocol

@@ -1,11 +1,11 @@
-#include "common/dds/shard_view.hpp"
+#include "common/protocol/shard_view.hpp"
 
 #include <algorithm>
 #include <string>
 
 #include "common/core/error.hpp"
 
-namespace lamas::dds {
+namespace lamas::protocol {
 
 std::uint32_t ShardCount(std::uint32_t total, std::uint32_t shard_size) {
   LAMAS_CHECK(shard_size > 0, "positive shard size");
@@ -45,4 +45,4 @@ std::span<const double> ShardView::probabilities(std::uint32_t automaton) const 
   return std::span<const double>(shard_->probabilities()).subspan(offsets_[k], offsets_[k + 1] - offsets_[k]);
 }
 
-}  // namespace lamas::dds
+}  // namespace lamas::protocol

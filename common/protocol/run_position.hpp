@@ -18,12 +18,12 @@
 #include <vector>
 
 #include "common/automata/probability_table.hpp"
-#include "common/net/run_spec.hpp"
-#include "common/net/step_rules.hpp"
+#include "common/protocol/run_spec.hpp"
+#include "common/protocol/step_rules.hpp"
 #include "common/proto/checkpoint.pb.h"
 #include "lamas_wire.h"
 
-namespace lamas::net {
+namespace lamas::protocol {
 
 class RunPosition {
  public:
@@ -57,4 +57,4 @@ class RunPosition {
   std::vector<proto::EpisodeRecord> finished_;
 };
 
-}  // namespace lamas::net
+}  // namespace lamas::protocol

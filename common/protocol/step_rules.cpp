@@ -1,8 +1,8 @@
-#include "common/net/step_rules.hpp"
+#include "common/protocol/step_rules.hpp"
 
 #include "common/core/error.hpp"
 
-namespace lamas::net {
+namespace lamas::protocol {
 namespace {
 
 LaParams ParamsWithK(const RunSpec& spec, double K) {
@@ -136,4 +136,4 @@ wire::Reinforcement ToWire(const PendingUpdate& update) {
   return out;
 }
 
-}  // namespace lamas::net
+}  // namespace lamas::protocol

@@ -11,7 +11,7 @@
 #include <chrono>
 #include <cstdint>
 
-namespace lamas::net {
+namespace lamas::protocol {
 
 inline constexpr std::chrono::seconds kStallNotice{2};
 
@@ -38,4 +38,4 @@ class StallNotice {
   bool told_ = false;
 };
 
-}  // namespace lamas::net
+}  // namespace lamas::protocol

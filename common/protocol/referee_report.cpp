@@ -1,13 +1,13 @@
-#include "common/net/referee_report.hpp"
+#include "common/protocol/referee_report.hpp"
 
 #include <algorithm>
 
 #include "common/algorithms/la_learner.hpp"
 #include "common/experiments/json_writer.hpp"
 #include "common/experiments/resource_usage.hpp"
-#include "common/net/store_core.hpp"
+#include "common/protocol/store_core.hpp"
 
-namespace lamas::net {
+namespace lamas::protocol {
 
 int EpisodesToNash(const std::vector<std::uint8_t>& nash_after_episode) {
   int kept_from = -1;
@@ -99,4 +99,4 @@ std::string NetFiguresJson(const RunSpec& spec, const NetFigures& f) {
   return "\"dds\":" + json.str();
 }
 
-}  // namespace lamas::net
+}  // namespace lamas::protocol

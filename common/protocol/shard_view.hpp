@@ -7,7 +7,7 @@
 // concatenated in automaton order. ShardView checks a received shard and
 // gives each automaton's probabilities without copying.
 //
-//   const lamas::dds::ShardView view(shard);          // throws UsageError if malformed
+//   const lamas::protocol::ShardView view(shard);          // throws UsageError if malformed
 //   std::span<const double> p = view.probabilities(view.first() + 3);
 #pragma once
 
@@ -17,7 +17,7 @@
 
 #include "lamas_wire.h"
 
-namespace lamas::dds {
+namespace lamas::protocol {
 
 inline constexpr std::uint32_t kDefaultShardSize = 1024;
 
@@ -49,4 +49,4 @@ class ShardView {
   std::vector<std::uint32_t> offsets_;  // count + 1 entries
 };
 
-}  // namespace lamas::dds
+}  // namespace lamas::protocol

@@ -1,11 +1,11 @@
-#include "common/net/store_core.hpp"
+#include "common/protocol/store_core.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "common/net/table_replica.hpp"
+#include "common/protocol/table_replica.hpp"
 
-namespace lamas::net {
+namespace lamas::protocol {
 
 proto::StoreCounters CountersToProto(const StoreCounters& c) {
   proto::StoreCounters out;
@@ -236,4 +236,4 @@ void LockstepCollector::reset() {
   tick_.reset();
 }
 
-}  // namespace lamas::net
+}  // namespace lamas::protocol

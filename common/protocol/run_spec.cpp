@@ -1,4 +1,4 @@
-#include "common/net/run_spec.hpp"
+#include "common/protocol/run_spec.hpp"
 
 #include <google/protobuf/io/coded_stream.h>
 #include <google/protobuf/io/zero_copy_stream_impl_lite.h>
@@ -13,12 +13,12 @@
 #include "common/core/counter_rng.hpp"
 #include "common/core/error.hpp"
 #include "common/core/sha256.hpp"
-#include "common/dds/shard_view.hpp"
+#include "common/protocol/shard_view.hpp"
 #include "common/games/game_file.hpp"
 #include "common/games/grid_game.hpp"
 #include "common/proto/markov_game.pb.h"
 
-namespace lamas::net {
+namespace lamas::protocol {
 namespace {
 
 std::string ProtoBytes(const proto::MarkovGameDef& def) {
@@ -38,7 +38,7 @@ void FillDerived(RunSpec& spec) {
   const int groups = ResolveDummyStates(*spec.game, spec.config.dummy_states);
   spec.dummy_groups = spec.variant.use_dummies ? groups : 0;
   spec.total_automata = static_cast<std::uint32_t>(ProbabilityTable(*spec.game).num_automata());
-  spec.shard_size = dds::kDefaultShardSize;
+  spec.shard_size = kDefaultShardSize;
 }
 
 LaVariant RequireLaVariant(const std::string& algorithm) {
@@ -196,4 +196,4 @@ double KSchedule::at(std::uint64_t episode) {
   return value_;
 }
 
-}  // namespace lamas::net
+}  // namespace lamas::protocol

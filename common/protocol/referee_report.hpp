@@ -14,10 +14,10 @@
 
 #include "common/automata/probability_table.hpp"
 #include "common/experiments/train_runner.hpp"
-#include "common/net/run_spec.hpp"
+#include "common/protocol/run_spec.hpp"
 #include "lamas_wire.h"
 
-namespace lamas::net {
+namespace lamas::protocol {
 
 struct NetFigures {
   int wait_walkers = 0;
@@ -49,4 +49,4 @@ std::string NetFiguresJson(const RunSpec& spec, const NetFigures& figures);
 
 double Percentile(std::vector<double> values, double q);
 
-}  // namespace lamas::net
+}  // namespace lamas::protocol

@@ -18,10 +18,10 @@
 
 #include "common/algorithms/dummy_agents.hpp"
 #include "common/algorithms/la_step.hpp"
-#include "common/net/run_spec.hpp"
+#include "common/protocol/run_spec.hpp"
 #include "lamas_wire.h"
 
-namespace lamas::net {
+namespace lamas::protocol {
 
 class DummyLayout {
  public:
@@ -79,4 +79,4 @@ void ExpectedUpdates(const ProbabilityTable& table, StateId old_state,
 
 wire::Reinforcement ToWire(const PendingUpdate& update);
 
-}  // namespace lamas::net
+}  // namespace lamas::protocol

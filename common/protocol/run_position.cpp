@@ -1,8 +1,8 @@
-#include "common/net/run_position.hpp"
+#include "common/protocol/run_position.hpp"
 
 #include "common/core/error.hpp"
 
-namespace lamas::net {
+namespace lamas::protocol {
 namespace {
 
 proto::EpisodeRecord EmptyRecord(int num_agents) {
@@ -80,4 +80,4 @@ void RunPosition::fill(proto::StoreCheckpoint& checkpoint) const {
   checkpoint.set_episodes_in_log(finished_.size());
 }
 
-}  // namespace lamas::net
+}  // namespace lamas::protocol

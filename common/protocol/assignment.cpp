@@ -1,6 +1,6 @@
-#include "common/net/assignment.hpp"
+#include "common/protocol/assignment.hpp"
 
-namespace lamas::net {
+namespace lamas::protocol {
 
 bool WalkerRoster::seen(const std::string& walker, Clock::time_point now) {
   const bool added = last_seen_.find(walker) == last_seen_.end();
@@ -38,4 +38,4 @@ std::map<std::string, std::vector<int>> AssignGroups(int num_groups,
   return out;
 }
 
-}  // namespace lamas::net
+}  // namespace lamas::protocol

@@ -19,10 +19,10 @@
 #include <vector>
 
 #include "common/automata/probability_table.hpp"
-#include "common/net/run_spec.hpp"
+#include "common/protocol/run_spec.hpp"
 #include "lamas_wire.h"
 
-namespace lamas::net {
+namespace lamas::protocol {
 
 // The version of the table an async store publishes once the run is over.
 inline constexpr std::uint64_t kFinalVersion = std::numeric_limits<std::uint64_t>::max();
@@ -66,4 +66,4 @@ class TableReplica {
   std::uint64_t agent_steps_ = 0;
 };
 
-}  // namespace lamas::net
+}  // namespace lamas::protocol

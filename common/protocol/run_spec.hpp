@@ -25,7 +25,7 @@
 #include "common/algorithms/learner.hpp"
 #include "lamas_wire.h"
 
-namespace lamas::net {
+namespace lamas::protocol {
 
 enum class RunMode { kLockstep, kAsync };
 
@@ -91,4 +91,4 @@ class KSchedule {
   double value_;
 };
 
-}  // namespace lamas::net
+}  // namespace lamas::protocol

@@ -24,12 +24,12 @@
 #include <vector>
 
 #include "common/automata/probability_table.hpp"
-#include "common/net/run_spec.hpp"
-#include "common/net/step_rules.hpp"
+#include "common/protocol/run_spec.hpp"
+#include "common/protocol/step_rules.hpp"
 #include "common/proto/checkpoint.pb.h"
 #include "lamas_wire.h"
 
-namespace lamas::net {
+namespace lamas::protocol {
 
 struct StoreCounters {
   std::uint64_t batches = 0;
@@ -124,4 +124,4 @@ class LockstepCollector {
   std::vector<PendingUpdate> ordered_;
 };
 
-}  // namespace lamas::net
+}  // namespace lamas::protocol
