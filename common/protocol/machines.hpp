@@ -50,11 +50,6 @@ struct RefereeConfig {
   std::optional<Resumed> resume;      // lockstep: continue the store's checkpointed run
 };
 
-class RefereeMachine;
-class StoreMachine;
-class AgentMachine;
-class WalkerMachine;
-
 struct StoreConfig {
   std::uint64_t run_id = 0;           // 0: the first run seen
   std::string expect_game_hash;       // "" = any
@@ -84,6 +79,115 @@ struct WalkerConfig {
   int batch = 2048;                   // async: reinforcements per batch
   double sweeps_per_step = 1.0;       // async: pace cap (0: none)
   std::uint64_t incarnation = 0;      // fresh per process start (batches are deduplicated by it)
+};
+
+// The referee: publishes GameSpec, waits for the store's table, the agents and
+// (with a grace period) walkers, then plays the episodes: a Tick per step, the
+// agents' actions back, the Transition out; lockstep waits for each step's
+// table before the next step's actions count. Ends with RunFinished.
+class RefereeMachine : public Role {
+ public:
+  explicit RefereeMachine(RefereeConfig config);
+  ~RefereeMachine() override;
+
+  void start(Time now, Outbox& out) override;
+  void on_input(Time now, const Input& input, Outbox& out) override;
+  void on_timer(Time now, Outbox& out) override;
+  Time next_timer() const override;
+  bool finished() const override;
+
+  const RunSpec& spec() const;
+  // The table as the referee last received it (the final one once finished).
+  const ProbabilityTable& table() const;
+
+ protected:
+  // Lockstep: every update of `step` is applied (the table at version step + 1
+  // is in). A seam for the simulator's planted-defect tests.
+  virtual bool step_applied(std::uint64_t step) const;
+
+ private:
+  class Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// The automata store: learns the run from GameSpec, then applies batches
+// (lockstep: a step's updates once all are in, in LaLearner's order; async: as
+// they come, each (source, incarnation, batch) once), publishes shards, assigns
+// dummy groups to live walkers, emits CheckpointWrite on its schedule.
+class StoreMachine : public Role {
+ public:
+  explicit StoreMachine(StoreConfig config);
+  ~StoreMachine() override;
+
+  void start(Time now, Outbox& out) override;
+  void on_input(Time now, const Input& input, Outbox& out) override;
+  void on_timer(Time now, Outbox& out) override;
+  Time next_timer() const override;
+  bool finished() const override;
+
+  // nullptr until the run's GameSpec arrived.
+  const RunSpec* spec() const;
+  const ProbabilityTable* table() const;
+  std::uint64_t updates_applied() const;  // every reinforcement applied to the table
+  std::uint64_t updates_rejected() const;
+
+ protected:
+  // A batch not applied before (async: by source, incarnation and batch
+  // number). Seam for the planted-defect tests.
+  virtual bool fresh_batch(const wire::ReinforcementBatch& batch);
+  // The finished episodes a resumed store continues with (the checkpoint's,
+  // read back from the episode log). Seam for the planted-defect tests.
+  virtual std::vector<proto::EpisodeRecord> resumed_episodes(const proto::StoreCheckpoint& checkpoint);
+
+ private:
+  class Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// One real agent.
+class AgentMachine : public Role {
+ public:
+  explicit AgentMachine(AgentConfig config);
+  ~AgentMachine() override;
+
+  void start(Time now, Outbox& out) override;
+  void on_input(Time now, const Input& input, Outbox& out) override;
+  void on_timer(Time now, Outbox& out) override;
+  Time next_timer() const override;
+  bool finished() const override;
+
+  const RunSpec* spec() const;
+  // Action -> transition round trips measured so far (microseconds of its clock).
+  const std::vector<double>& round_trips_us() const;
+
+ private:
+  class Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// One dummy walker.
+class WalkerMachine : public Role {
+ public:
+  explicit WalkerMachine(WalkerConfig config);
+  ~WalkerMachine() override;
+
+  void start(Time now, Outbox& out) override;
+  void on_input(Time now, const Input& input, Outbox& out) override;
+  void on_timer(Time now, Outbox& out) override;
+  Time next_timer() const override;
+  bool finished() const override;
+
+  const RunSpec* spec() const;
+  std::uint64_t reinforcements_sent() const;
+
+ protected:
+  // Takes the dummy groups of a newer assignment: replaces the groups held.
+  // Seam for the planted-defect tests.
+  virtual void take_groups(std::vector<int>& held, const std::vector<int>& assigned);
+
+ private:
+  class Impl;
+  std::unique_ptr<Impl> impl_;
 };
 
 }  // namespace lamas::protocol

@@ -64,6 +64,12 @@ inline constexpr int kNumTopics = static_cast<int>(std::variant_size_v<Payload>)
 inline Topic TopicOf(const Payload& payload) { return static_cast<Topic>(payload.index()); }
 const char* TopicName(Topic topic);  // "tick", "shard", ... (for logs and traces)
 
+// The roles of design section 2, and the topics each reads (its DDS readers;
+// the simulator subscribes its nodes the same way).
+enum class RoleKind : std::uint8_t { kReferee, kStore, kAgent, kWalker, kMonitor };
+const char* RoleName(RoleKind kind);  // "referee", "store", "agent", "walker", "monitor"
+const std::vector<Topic>& TopicsReadBy(RoleKind kind);
+
 // Who wrote a sample: one writer of one process incarnation. A restarted
 // process writes with a new id (DDS: a fresh GUID prefix, fresh_identity.hpp).
 using WriterId = std::uint64_t;
