@@ -84,4 +84,25 @@ class EpisodeDriver {
 // same floating-point additions as an EpisodeDriver that played them.
 double KOfEpisode(const RunConfig& config, int episode);
 
+// KOfEpisode for a role that asks episode after episode (the agents, the
+// walkers): incremental while the episodes grow.
+class KByEpisode {
+ public:
+  explicit KByEpisode(const RunConfig& config) : K0_(config.K), growth_(config.K_growth), value_(config.K) {}
+  double at(std::uint64_t episode) {
+    if (episode < episode_) {
+      episode_ = 0;
+      value_ = K0_;
+    }
+    for (; episode_ < episode; ++episode_) value_ += growth_;
+    return value_;
+  }
+
+ private:
+  double K0_;
+  double growth_;
+  std::uint64_t episode_ = 0;
+  double value_;
+};
+
 }  // namespace lamas

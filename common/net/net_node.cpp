@@ -1,5 +1,7 @@
 #include "common/net/net_node.hpp"
 
+#include <random>
+
 #include <unistd.h>
 
 #include "common/dds/profile.hpp"
@@ -22,25 +24,9 @@ NetNode::NetNode(const NodeOptions& options)
       assignment(participant),
       episode_report(participant) {}
 
-std::optional<RunSpec> AwaitRunSpec(NetNode& node, StopSource& stop,
-                                    const std::string& expect_game_hash, std::uint64_t run_id) {
-  dds::Reader<wire::GameSpec> reader(node.game_spec);
-  dds::WaitSetLoop loop;
-  StopScope scope(stop, loop);
-  loop.attach(reader);
-  for (;;) {
-    const dds::ReadySet ready = loop.wait(std::chrono::milliseconds(200));
-    if (ready.stopped) return std::nullopt;
-    for (const wire::GameSpec& sample : reader.take()) {
-      if (run_id != 0 && sample.run_id() != run_id) continue;
-      return FromGameSpec(sample, expect_game_hash);
-    }
-  }
-}
-
-bool IsFinalReport(const RunSpec& spec, const wire::EpisodeReport& report) {
-  return report.run_id() == spec.run_id &&
-         static_cast<std::int64_t>(report.episode()) + 1 >= spec.config.episodes;
+std::uint64_t FreshIncarnation() {
+  std::random_device device;
+  return (std::uint64_t{device()} << 32) ^ device();
 }
 
 std::string DefaultProcessId(const std::string& prefix) {

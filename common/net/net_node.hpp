@@ -1,11 +1,10 @@
 // File: net_node.hpp
 // One process's seat on the DDS domain: its participant (profile resolved as in
-// common/dds/profile.hpp) and every lamas topic, plus the first thing every
-// process but the referee does: wait for the run's GameSpec.
+// common/dds/profile.hpp) and every lamas topic; common/net/role_host.hpp runs
+// a role on it.
 //
 //   NetNode node(options.node);
-//   std::optional<RunSpec> spec = AwaitRunSpec(node, stop, expect_hash, /*run_id=*/0);
-//   if (!spec) return RunEnd::kStopped;
+//   RunEnd end = RoleHost(node, RoleKind::kWalker, "lamas-walker").run(walker, stop);
 #pragma once
 
 #include <chrono>
@@ -40,13 +39,8 @@ class NetNode {
   dds::Topic<wire::EpisodeReport> episode_report;
 };
 
-// Waits for the GameSpec of run `run_id` (0: the first run seen) and checks it
-// (FromGameSpec; throws UsageError on a mismatch). nullopt when stopped.
-std::optional<RunSpec> AwaitRunSpec(NetNode& node, StopSource& stop,
-                                    const std::string& expect_game_hash, std::uint64_t run_id);
-
-// True when `report` is the run's last episode: every process ends on it.
-bool IsFinalReport(const RunSpec& spec, const wire::EpisodeReport& report);
+// A fresh identity for this process start (batches are deduplicated by it).
+std::uint64_t FreshIncarnation();
 
 // A writer's reliable samples reach its matched readers before it is deleted
 // (at most `timeout`).

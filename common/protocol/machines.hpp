@@ -19,6 +19,9 @@
 #pragma once
 
 #include <chrono>
+#include <map>
+#include <utility>
+#include <vector>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -68,7 +71,8 @@ struct AgentConfig {
   std::uint64_t run_id = 0;           // 0: the first run seen
   std::string expect_game_hash;
   int max_staleness = 0;              // async: steps the agents' own updates may lag
-  Time staleness_wait = milliseconds(250); // async: the longest wait for that table
+  Time staleness_wait = milliseconds(250);  // async: the longest wait for that table
+  std::uint64_t incarnation = 0;      // fresh per process start (batches are deduplicated by it)
 };
 
 struct WalkerConfig {
@@ -80,6 +84,10 @@ struct WalkerConfig {
   double sweeps_per_step = 1.0;       // async: pace cap (0: none)
   std::uint64_t incarnation = 0;      // fresh per process start (batches are deduplicated by it)
 };
+
+// Why the referee of `spec` cannot continue the run of the store's checkpoint
+// `checkpoint` ("" when it can): another game, seed or algorithm, or async.
+std::string ResumeRefusal(const proto::StoreCheckpoint& checkpoint, const RunSpec& spec);
 
 // The referee: publishes GameSpec, waits for the store's table, the agents and
 // (with a grace period) walkers, then plays the episodes: a Tick per step, the
@@ -142,6 +150,7 @@ class StoreMachine : public Role {
  private:
   class Impl;
   std::unique_ptr<Impl> impl_;
+  std::map<std::pair<std::string, std::uint64_t>, std::uint64_t> last_batch_of_;  // fresh_batch's memory
 };
 
 // One real agent.

@@ -69,6 +69,7 @@ const char* TopicName(Topic topic);  // "tick", "shard", ... (for logs and trace
 enum class RoleKind : std::uint8_t { kReferee, kStore, kAgent, kWalker, kMonitor };
 const char* RoleName(RoleKind kind);  // "referee", "store", "agent", "walker", "monitor"
 const std::vector<Topic>& TopicsReadBy(RoleKind kind);
+const std::vector<Topic>& TopicsWrittenBy(RoleKind kind);
 
 // Who wrote a sample: one writer of one process incarnation. A restarted
 // process writes with a new id (DDS: a fresh GUID prefix, fresh_identity.hpp).
@@ -114,6 +115,7 @@ struct RunFinished {
   std::vector<std::uint8_t> nash;  // per episode: the greedy policy follows a Nash path
   std::string table_sha256;
   std::string figures_json;        // the "dds" object of summary.json
+  double wall_seconds = 0.0;       // from start() to the end, on the referee's clock
 };
 
 using Effect = std::variant<Payload, CheckpointWrite, LogLine, RunFinished>;

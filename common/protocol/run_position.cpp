@@ -3,78 +3,81 @@
 #include "common/core/error.hpp"
 
 namespace lamas::protocol {
-namespace {
 
-proto::EpisodeRecord EmptyRecord(int num_agents) {
+proto::EpisodeRecord ToRecord(const EpisodeMetrics& m, int num_agents) {
   proto::EpisodeRecord record;
-  for (int i = 0; i < num_agents; ++i) record.add_reward(0.0);
+  record.set_steps(static_cast<std::uint32_t>(m.steps));
+  for (int i = 0; i < num_agents; ++i) record.add_reward(m.reward[i]);
+  record.set_collisions(static_cast<std::uint32_t>(m.collisions));
+  record.set_start_entropy(m.start_entropy);
+  record.set_general_entropy(m.general_entropy);
+  record.set_la_updates(m.la_updates);
   return record;
 }
 
-}  // namespace
-
-RunPosition::RunPosition(const RunSpec& spec)
-    : spec_(&spec), state_(EpisodeStart(spec, 0)), current_(EmptyRecord(spec.game->num_agents())) {}
-
-void RunPosition::restore(const proto::StoreCheckpoint& checkpoint) {
-  step_ = checkpoint.step();
-  episode_ = checkpoint.episode();
-  episode_step_ = checkpoint.episode_step();
-  state_ = checkpoint.old_state() >= 0 ? checkpoint.old_state() : EpisodeStart(*spec_, step_);
-  current_ = checkpoint.has_current_episode() ? checkpoint.current_episode()
-                                              : EmptyRecord(spec_->game->num_agents());
-  finished_.assign(checkpoint.episodes().begin(), checkpoint.episodes().end());
+EpisodeMetrics FromRecord(const proto::EpisodeRecord& r, int num_agents) {
+  EpisodeMetrics m;
+  m.steps = static_cast<int>(r.steps());
+  for (int i = 0; i < r.reward_size() && i < num_agents; ++i) m.reward[i] = r.reward(i);
+  m.collisions = static_cast<int>(r.collisions());
+  m.start_entropy = r.start_entropy();
+  m.general_entropy = r.general_entropy();
+  m.la_updates = r.la_updates();
+  return m;
 }
 
-void RunPosition::on_applied(const wire::Tick& tick, const wire::Transition& transition,
-                             DummyLayout& layout, const ProbabilityTable& table) {
-  const int n = spec_->game->num_agents();
-  current_.set_steps(current_.steps() + 1);
-  for (int i = 0; i < n && i < static_cast<int>(transition.rewards().size()); ++i) {
-    current_.set_reward(i, current_.reward(i) + transition.rewards()[i]);
-  }
-  current_.set_collisions(current_.collisions() + (transition.collision() ? 1 : 0));
-  current_.set_la_updates(current_.la_updates() +
-                          static_cast<std::int64_t>(n * (1 + layout.acting(tick.old_state(), tick.dummies_act()).size())));
-  step_ = tick.step() + 1;
-  const bool ends = transition.terminal() || tick.episode_step() + 1 >= static_cast<std::uint32_t>(spec_->config.max_steps);
-  if (!ends) {
-    episode_ = tick.episode();
-    episode_step_ = tick.episode_step() + 1;
-    state_ = transition.new_state();
-    return;
-  }
-  const AutomatonId start = table.automaton(spec_->game->start_state(), 0);
-  current_.set_start_entropy(start == kNoAutomaton ? 0.0 : table.entropy(start));
-  current_.set_general_entropy(table.mean_entropy());
-  finished_.push_back(current_);
-  current_ = EmptyRecord(n);
-  episode_ = tick.episode() + 1;
-  episode_step_ = 0;
-  state_ = EpisodeStart(*spec_, step_);
+EpisodePosition PositionOf(const proto::StoreCheckpoint& c, int num_agents) {
+  EpisodePosition p;
+  p.step = c.step();
+  p.episode = static_cast<int>(c.episode());
+  p.current = FromRecord(c.current_episode(), num_agents);
+  p.current.steps = static_cast<int>(c.episode_step());
+  p.state = c.old_state() >= 0 ? c.old_state() : kNoState;
+  return p;
+}
+
+std::int64_t StepUpdates(const RunSpec& spec, DummyLayout& layout, const wire::Tick& tick) {
+  const auto n = static_cast<std::int64_t>(spec.game->num_agents());
+  return n * static_cast<std::int64_t>(1 + layout.acting(tick.old_state(), tick.dummies_act()).size());
+}
+
+RunPosition::RunPosition(const RunSpec& spec)
+    : spec_(&spec), rng_(spec.rng()), driver_(*spec.game, spec.config, rng_) {}
+
+void RunPosition::restore(const proto::StoreCheckpoint& checkpoint, std::vector<proto::EpisodeRecord> finished) {
+  driver_.restore(PositionOf(checkpoint, spec_->game->num_agents()));
+  finished_ = std::move(finished);
+}
+
+void RunPosition::on_applied(const wire::Tick& tick, const wire::Transition& transition, DummyLayout& layout,
+                             const ProbabilityTable& table) {
+  ActorMove move = FromTransition(*spec_, transition);
+  if (driver_.step() != tick.step()) skip_to(tick);
+  driver_.record_step(move, StepUpdates(*spec_, layout, tick));
+  if (driver_.episode_over()) finished_.push_back(ToRecord(driver_.finish_episode(table), spec_->game->num_agents()));
 }
 
 std::uint64_t RunPosition::skip_to(const wire::Tick& tick) {
-  LAMAS_CHECK(tick.step() >= step_, "a position only moves forward");
-  const std::uint64_t skipped = tick.step() - step_;
-  if (tick.episode() != episode_) current_ = EmptyRecord(spec_->game->num_agents());
-  step_ = tick.step();
-  episode_ = tick.episode();
-  episode_step_ = tick.episode_step();
-  state_ = tick.old_state();
+  LAMAS_CHECK(tick.step() >= driver_.step(), "a position only moves forward");
+  const std::uint64_t skipped = tick.step() - driver_.step();
+  EpisodePosition p;
+  p.step = tick.step();
+  p.episode = static_cast<int>(tick.episode());
+  if (p.episode == driver_.episode()) p.current = driver_.current();
+  p.current.steps = static_cast<int>(tick.episode_step());
+  p.state = tick.old_state();
+  driver_.restore(p);
   return skipped;
 }
 
 void RunPosition::fill(proto::StoreCheckpoint& checkpoint) const {
-  checkpoint.set_step(step_);
-  checkpoint.set_episode(episode_);
-  checkpoint.set_episode_step(episode_step_);
+  checkpoint.set_step(driver_.step());
+  checkpoint.set_episode(static_cast<std::uint64_t>(driver_.episode()));
+  checkpoint.set_episode_step(static_cast<std::uint64_t>(driver_.episode_step()));
   // The run's last step leaves no next state to stand on.
-  const bool over = episode_ >= static_cast<std::uint64_t>(spec_->config.episodes);
-  checkpoint.set_old_state(over ? -1 : state_);
-  KSchedule K(spec_->config.K, spec_->config.K_growth);
-  checkpoint.set_k(K.at(episode_));
-  *checkpoint.mutable_current_episode() = current_;
+  checkpoint.set_old_state(driver_.run_over() ? -1 : driver_.state());
+  checkpoint.set_k(driver_.K());
+  *checkpoint.mutable_current_episode() = ToRecord(driver_.current(), spec_->game->num_agents());
   // The records themselves go to the episode log (the store appends them).
   checkpoint.clear_episodes();
   checkpoint.set_episodes_in_log(finished_.size());

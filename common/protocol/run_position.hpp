@@ -1,36 +1,43 @@
 // File: run_position.hpp
-// Where a lockstep run stands after the steps the store has applied (issue 5,
-// "the run position it needs"): the next step's global counter, its episode,
-// its step within the episode, the real agents' state, the metrics of the
-// episode in progress and every finished episode's record. The store follows
-// the referee's Ticks and Transitions as it applies them and writes this into
-// its checkpoint; a restarted referee continues from it. The rules are
-// Referee::play_episode's: an episode ends on a terminal state or after
-// max_steps, the next one starts at EpisodeStart(spec, step), and the finished
-// episode's entropies are read from the table as it is after its last step.
+// Where a networked run stands, as the automata store follows it (issue 5):
+// the store applies the referee's steps and advances the same EpisodeDriver
+// the referee and `lamas train` play with (common/algorithms/episode_driver.hpp),
+// so its checkpoint holds exactly the position a restarted referee continues
+// from: the next step's global counter, its episode and step within it, the
+// real agents' state, the episode in progress and every finished episode.
 //
 //   RunPosition position(spec);
-//   position.on_applied(tick, transition, layout, table);  // after try_apply
+//   position.on_applied(tick, transition, layout, table);  // after a step is applied
 //   position.fill(checkpoint);
 #pragma once
 
 #include <cstdint>
 #include <vector>
 
+#include "common/algorithms/episode_driver.hpp"
 #include "common/automata/probability_table.hpp"
+#include "common/proto/checkpoint.pb.h"
 #include "common/protocol/run_spec.hpp"
 #include "common/protocol/step_rules.hpp"
-#include "common/proto/checkpoint.pb.h"
 #include "lamas_wire.h"
 
 namespace lamas::protocol {
+
+proto::EpisodeRecord ToRecord(const EpisodeMetrics& metrics, int num_agents);
+EpisodeMetrics FromRecord(const proto::EpisodeRecord& record, int num_agents);
+
+// The driver position a checkpoint holds (its finished episodes aside).
+EpisodePosition PositionOf(const proto::StoreCheckpoint& checkpoint, int num_agents);
+
+// The updates a step counts (design S9): n for the real agents plus n per acting group.
+std::int64_t StepUpdates(const RunSpec& spec, DummyLayout& layout, const wire::Tick& tick);
 
 class RunPosition {
  public:
   explicit RunPosition(const RunSpec& spec);
 
-  // Continues from a checkpoint's position and records.
-  void restore(const proto::StoreCheckpoint& checkpoint);
+  // Continues from a checkpoint's position, with its finished episodes.
+  void restore(const proto::StoreCheckpoint& checkpoint, std::vector<proto::EpisodeRecord> finished);
   // Step `tick.step()` ended with `transition` and is applied to `table`.
   void on_applied(const wire::Tick& tick, const wire::Transition& transition, DummyLayout& layout,
                   const ProbabilityTable& table);
@@ -44,16 +51,13 @@ class RunPosition {
   void fill(proto::StoreCheckpoint& checkpoint) const;
   const std::vector<proto::EpisodeRecord>& finished() const { return finished_; }
 
-  std::uint64_t step() const { return step_; }
-  std::uint64_t episode() const { return episode_; }
+  std::uint64_t step() const { return driver_.step(); }
+  std::uint64_t episode() const { return static_cast<std::uint64_t>(driver_.episode()); }
 
  private:
   const RunSpec* spec_;
-  std::uint64_t step_ = 0;
-  std::uint64_t episode_ = 0;
-  std::uint64_t episode_step_ = 0;
-  StateId state_;
-  proto::EpisodeRecord current_;
+  CounterRng rng_;
+  EpisodeDriver driver_;
   std::vector<proto::EpisodeRecord> finished_;
 };
 

@@ -187,13 +187,5 @@ RunMode ParseMode(const std::string& value, const std::string& flag) {
   throw UsageError(flag + " must be lockstep or async; got '" + value + "'");
 }
 
-double KSchedule::at(std::uint64_t episode) {
-  if (episode < episode_) {
-    episode_ = 0;
-    value_ = K0_;
-  }
-  for (; episode_ < episode; ++episode_) value_ += growth_;
-  return value_;
-}
 
 }  // namespace lamas::protocol

@@ -77,18 +77,5 @@ const char* ModeName(RunMode mode);
 // "lockstep" | "async"; throws UsageError naming `flag`.
 RunMode ParseMode(const std::string& value, const std::string& flag);
 
-// K of episode `episode` exactly as LaLearner computes it: K, then K_growth
-// added once per finished episode (same floating-point additions).
-class KSchedule {
- public:
-  KSchedule(double K, double growth) : K0_(K), growth_(growth), value_(K) {}
-  double at(std::uint64_t episode);
-
- private:
-  double K0_;
-  double growth_;
-  std::uint64_t episode_ = 0;
-  double value_;
-};
 
 }  // namespace lamas::protocol

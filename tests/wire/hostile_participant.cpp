@@ -25,6 +25,7 @@
 #include "common/protocol/shard_view.hpp"
 #include "common/experiments/json_writer.hpp"
 #include "common/net/net_node.hpp"
+#include "common/protocol/spec_gate.hpp"
 #include "common/protocol/store_core.hpp"
 #include "tests/wire/bad_batches.hpp"
 
@@ -99,10 +100,24 @@ class Hostile {
         [&] { return dds::Reader<wire::EpisodeReport>(node_.episode_report); }, reports_refusal_);
   }
 
+  // The GameSpec of the run under attack (the first one seen with run id 0).
+  std::optional<RunSpec> AwaitSpec(StopSource& stop) {
+    dds::Reader<wire::GameSpec> reader(node_.game_spec);
+    dds::WaitSetLoop loop;
+    StopScope scope(stop, loop);
+    loop.attach(reader);
+    for (;;) {
+      if (loop.wait(std::chrono::milliseconds(200)).stopped) return std::nullopt;
+      for (const wire::GameSpec& sample : reader.take()) {
+        if (options_.run_id == 0 || sample.run_id() == options_.run_id) return FromGameSpec(sample, "");
+      }
+    }
+  }
+
   void run(StopSource& stop) {
     started_ = Clock::now();
     if (options_.attack == "bad-input") {
-      std::optional<RunSpec> spec = AwaitRunSpec(node_, stop, "", options_.run_id);
+      std::optional<RunSpec> spec = AwaitSpec(stop);
       if (!spec) return;
       spec_ = std::move(*spec);
       flood(stop);

@@ -1,0 +1,244 @@
+#include "common/net/role_host.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cstring>
+#include <iostream>
+#include <map>
+#include <optional>
+#include <tuple>
+
+#include "common/core/error.hpp"
+#include "common/dds/waitset_loop.hpp"
+
+namespace lamas::net {
+namespace {
+
+using protocol::Delivery;
+using protocol::Effect;
+using protocol::Outbox;
+using protocol::Payload;
+using protocol::Role;
+using protocol::Time;
+using protocol::Topic;
+using eprosima::fastdds::dds::InstanceHandle_t;
+
+protocol::WriterId IdOf(const InstanceHandle_t& handle) {
+  const eprosima::fastrtps::rtps::octet* bytes = handle.value;
+  std::uint64_t a = 0, b = 0;
+  std::memcpy(&a, bytes, 8);
+  std::memcpy(&b, bytes + 8, 8);
+  return a ^ (b * 0x9e3779b97f4a7c15ull);
+}
+
+template <class T>
+constexpr Topic TopicOfType() {
+  return static_cast<Topic>(Payload(std::in_place_type<T>).index());
+}
+
+// The most samples taken from one reader per pass: a walker that sends faster
+// than the store applies would otherwise keep one take going for ever, and
+// nothing else (ticks, heartbeats) would be served.
+constexpr std::size_t kSamplesPerPass = 16;
+
+class Channel {
+ public:
+  virtual ~Channel() = default;
+  virtual const dds::ReaderBase& reader() const = 0;
+  virtual Topic topic() const = 0;
+  // Hands what is available to the role; true when more may be waiting.
+  virtual bool pump(Role& role, Time now, Outbox& out) = 0;
+};
+
+template <class T>
+class ReaderChannel : public Channel {
+ public:
+  explicit ReaderChannel(const dds::Topic<T>& topic) : reader_(topic) {}
+  const dds::ReaderBase& reader() const override { return reader_; }
+  Topic topic() const override { return TopicOfType<T>(); }
+
+  bool pump(Role& role, Time now, Outbox& out) override {
+    auto samples = reader_.take_samples(kSamplesPerPass);
+    const bool more = samples.size() == kSamplesPerPass;
+    for (auto& sample : samples) {
+      if (sample.valid) {
+        payload_.template emplace<T>(std::move(sample.data));
+        if constexpr (requires { sample.data.walker(); }) remember(sample, std::get<T>(payload_).walker().to_string());
+        role.on_input(now, Delivery{&payload_, IdOf(sample.publication)}, out);
+      } else if (!sample.alive) {
+        gone(role, now, sample, out);
+      }
+    }
+    return more;
+  }
+
+ private:
+  // Keyed by walker (heartbeats): a lost writer or disposed instance is told
+  // to the role by the walker's id.
+  void remember(const dds::Sample<T>& sample, std::string key) {
+    key_of_[IdOf(sample.instance)] = key;
+    key_of_[IdOf(sample.publication)] = std::move(key);
+  }
+  void gone(Role& role, Time now, const dds::Sample<T>& sample, Outbox& out) {
+    for (const InstanceHandle_t* handle : {&sample.instance, &sample.publication}) {
+      const auto it = key_of_.find(IdOf(*handle));
+      if (it == key_of_.end()) continue;
+      role.on_input(now, protocol::InstanceGone{TopicOfType<T>(), it->second}, out);
+      return;
+    }
+  }
+
+  dds::Reader<T> reader_;
+  Payload payload_;
+  std::map<protocol::WriterId, std::string> key_of_;
+};
+
+template <class T>
+const dds::Topic<T>& TopicFor(NetNode& node) {
+  if constexpr (std::is_same_v<T, wire::GameSpec>) return node.game_spec;
+  if constexpr (std::is_same_v<T, wire::Tick>) return node.tick;
+  if constexpr (std::is_same_v<T, wire::AgentAction>) return node.action;
+  if constexpr (std::is_same_v<T, wire::Transition>) return node.transition;
+  if constexpr (std::is_same_v<T, wire::ReinforcementBatch>) return node.reinforcement;
+  if constexpr (std::is_same_v<T, wire::AutomatonShard>) return node.shard;
+  if constexpr (std::is_same_v<T, wire::StoreStats>) return node.store_stats;
+  if constexpr (std::is_same_v<T, wire::WalkerHeartbeat>) return node.heartbeat;
+  if constexpr (std::is_same_v<T, wire::WalkerAssignment>) return node.assignment;
+  if constexpr (std::is_same_v<T, wire::EpisodeReport>) return node.episode_report;
+}
+
+template <class Variant>
+struct WriterSet;
+template <class... T>
+struct WriterSet<std::variant<T...>> {
+  std::tuple<std::unique_ptr<dds::Writer<T>>...> writers;
+
+  void open(NetNode& node, const std::vector<Topic>& topics) {
+    ((std::find(topics.begin(), topics.end(), TopicOfType<T>()) != topics.end()
+          ? void(std::get<std::unique_ptr<dds::Writer<T>>>(writers) = std::make_unique<dds::Writer<T>>(TopicFor<T>(node)))
+          : void()),
+     ...);
+  }
+  void write(const Payload& payload) {
+    std::visit(
+        [&](const auto& sample) {
+          using S = std::decay_t<decltype(sample)>;
+          auto& writer = std::get<std::unique_ptr<dds::Writer<S>>>(writers);
+          LAMAS_CHECK(writer != nullptr, "a role publishes only on the topics it writes");
+          writer->write(sample);
+        },
+        payload);
+  }
+  // Waits until every matched reader acknowledged the writers' samples.
+  void flush(std::chrono::milliseconds timeout) {
+    const auto deadline = std::chrono::steady_clock::now() + timeout;
+    std::apply(
+        [&](auto&... w) {
+          (((w != nullptr)
+                ? void(w->native().wait_for_acknowledgments(dds::ToDuration(std::max(
+                      std::chrono::milliseconds(0), std::chrono::duration_cast<std::chrono::milliseconds>(
+                                                        deadline - std::chrono::steady_clock::now())))))
+                : void()),
+           ...);
+        },
+        writers);
+  }
+};
+
+template <class Variant>
+struct ChannelMaker;
+template <class... T>
+struct ChannelMaker<std::variant<T...>> {
+  static void open(NetNode& node, const std::vector<Topic>& topics, std::vector<std::unique_ptr<Channel>>& out) {
+    ((std::find(topics.begin(), topics.end(), TopicOfType<T>()) != topics.end()
+          ? void(out.push_back(std::make_unique<ReaderChannel<T>>(TopicFor<T>(node))))
+          : void()),
+     ...);
+  }
+};
+
+}  // namespace
+
+Time SteadyNow() { return std::chrono::steady_clock::now().time_since_epoch(); }
+
+class RoleHost::Impl {
+ public:
+  Impl(NetNode& node, protocol::RoleKind kind, std::string prefix) : prefix_(std::move(prefix)) {
+    writers_.open(node, protocol::TopicsWrittenBy(kind));
+    ChannelMaker<Payload>::open(node, protocol::TopicsReadBy(kind), channels_);
+    for (const auto& c : channels_) {
+      loop_.attach(c->reader());
+      if (c->topic() == Topic::kAction) actions_ = &c->reader();
+    }
+  }
+
+  RunEnd run(Role& role, StopSource& stop, const Handlers& handlers) {
+    StopScope scope(stop, loop_);
+    Outbox out;
+    role.start(SteadyNow(), out);
+    execute(out, handlers);
+    bool more = false;
+    while (!role.finished()) {
+      const Time now = SteadyNow();
+      const Time next = role.next_timer();
+      Time wait = next == protocol::kNever ? std::chrono::milliseconds(200) : std::max(Time(0), next - now);
+      wait = std::min<Time>(wait, std::chrono::milliseconds(200));
+      if (more) wait = Time(0);
+      if (loop_.wait(std::chrono::duration_cast<std::chrono::milliseconds>(wait)).stopped) return RunEnd::kStopped;
+      more = false;
+      for (const auto& channel : channels_) {
+        more |= channel->pump(role, SteadyNow(), out);
+        execute(out, handlers);
+        if (role.finished()) break;
+      }
+      report_matches(role, out);
+      if (!role.finished() && role.next_timer() <= SteadyNow()) role.on_timer(SteadyNow(), out);
+      execute(out, handlers);
+    }
+    writers_.flush(std::chrono::milliseconds(3000));
+    return RunEnd::kFinished;
+  }
+
+ private:
+  void report_matches(Role& role, Outbox& out) {
+    if (actions_ == nullptr) return;
+    eprosima::fastdds::dds::SubscriptionMatchedStatus status;
+    actions_->native().get_subscription_matched_status(status);
+    if (status.current_count == matched_) return;
+    matched_ = status.current_count;
+    role.on_input(SteadyNow(), protocol::WritersMatched{Topic::kAction, matched_}, out);
+  }
+
+  void execute(Outbox& out, const Handlers& handlers) {
+    for (const Effect& effect : out.effects) {
+      if (const auto* payload = std::get_if<Payload>(&effect)) {
+        writers_.write(*payload);
+        if (handlers.published) handlers.published(*payload);
+      } else if (const auto* line = std::get_if<protocol::LogLine>(&effect)) {
+        std::cerr << prefix_ << ": " << line->text << std::endl;
+      } else if (const auto* write = std::get_if<protocol::CheckpointWrite>(&effect)) {
+        LAMAS_CHECK(handlers.checkpoint != nullptr, "a role that checkpoints has a checkpoint handler");
+        handlers.checkpoint(*write);
+      } else if (const auto* finished = std::get_if<protocol::RunFinished>(&effect)) {
+        if (handlers.finished) handlers.finished(*finished);
+      }
+    }
+    out.effects.clear();
+  }
+
+  std::string prefix_;
+  WriterSet<Payload> writers_;
+  std::vector<std::unique_ptr<Channel>> channels_;
+  const dds::ReaderBase* actions_ = nullptr;
+  int matched_ = -1;
+  dds::WaitSetLoop loop_;
+};
+
+RoleHost::RoleHost(NetNode& node, protocol::RoleKind kind, std::string log_prefix)
+    : impl_(std::make_unique<Impl>(node, kind, std::move(log_prefix))) {}
+RoleHost::~RoleHost() = default;
+RunEnd RoleHost::run(protocol::Role& role, StopSource& stop, const Handlers& handlers) {
+  return impl_->run(role, stop, handlers);
+}
+
+}  // namespace lamas::net

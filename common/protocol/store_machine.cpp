@@ -1,0 +1,500 @@
+// The automata store (machines.hpp): the single writer of the probability
+// table. It learns the run from GameSpec, publishes the table as keyed shards,
+// applies the reinforcement batches of agents and walkers (store_core.hpp:
+// checked, counted, never a crash), and assigns dummy groups to live walkers.
+//   lockstep  holds step t's updates until all are in, applies them in
+//             LaLearner's order, republishes every shard at version t + 1
+//   async     applies batches as they arrive (each (source, incarnation,
+//             batch) once), republishes changed shards every publish_period;
+//             after the final EpisodeReport it drains what is still in flight
+//             and publishes the whole table at kFinalVersion
+// With checkpoints on, it emits CheckpointWrite with the table, version,
+// counters and run position (run_position.hpp) on its schedule, before the
+// version it holds is published (so a restarted store is never behind what
+// anyone has seen when it checkpoints every step, the lockstep default), and,
+// configured with the checkpoint found at start, resumes that run (refusing a
+// checkpoint of another run or game: UsageError).
+#include <map>
+#include <optional>
+#include <set>
+#include <utility>
+
+#include "common/persistence/checkpoint_schedule.hpp"
+#include "common/persistence/checkpoint_table.hpp"
+#include "common/protocol/assignment.hpp"
+#include "common/core/error.hpp"
+#include "common/protocol/machines.hpp"
+#include "common/protocol/run_position.hpp"
+#include "common/protocol/spec_gate.hpp"
+#include "common/protocol/stall_notice.hpp"
+#include "common/protocol/store_core.hpp"
+#include "common/protocol/table_replica.hpp"
+
+namespace lamas::protocol {
+namespace {
+
+double Seconds(Time t) { return std::chrono::duration<double>(t).count(); }
+
+// The checkpoint's reason to be refused for this run, or "".
+std::string RefuseForRun(const proto::StoreCheckpoint& c, const RunSpec& spec, const ProbabilityTable& table) {
+  if (c.run_id() != spec.run_id) {
+    return "belongs to run " + std::to_string(c.run_id()) + ", not run " + std::to_string(spec.run_id);
+  }
+  if (std::string why = ValidateAgainst(c, table, spec.game_hash); !why.empty()) return why;
+  return ValidatePositions(c, *spec.game);
+}
+
+// Building a shard costs about this much per automaton (measured: a 1024-automaton
+// shard in about 20 us); async publication waits four times its cost on top of
+// the period, so publishing takes at most about a fifth of the store's time and
+// a large table does not starve ingest.
+constexpr Time kPublishCostPerAutomaton = std::chrono::nanoseconds(20);
+
+}  // namespace
+
+class StoreMachine::Impl {
+ public:
+  Impl(StoreMachine& self, StoreConfig config)
+      : self_(self),
+        config_(std::move(config)),
+        gate_(config_.run_id != 0 ? config_.run_id : config_.resume ? config_.resume->checkpoint.run_id() : 0,
+              config_.expect_game_hash) {}
+
+  void on_input(Time now, const Input& input, Outbox& out) {
+    if (finished_) return;
+    if (gate_.admit(input)) return begin(now, out);
+    if (!table_) return;
+    if (const auto* batch = SampleOf<wire::ReinforcementBatch>(input)) {
+      take_batch(*batch);
+      last_batch_ = now;
+    } else if (const auto* tick = SampleOf<wire::Tick>(input)) {
+      take_tick(*tick);
+    } else if (const auto* transition = SampleOf<wire::Transition>(input)) {
+      take_transition(*transition);
+    } else if (const auto* beat = SampleOf<wire::WalkerHeartbeat>(input)) {
+      take_heartbeat(now, *beat, out);
+    } else if (const auto* gone = std::get_if<InstanceGone>(&input)) {
+      if (gone->topic == Topic::kHeartbeat && roster_->lost(gone->key)) reassign(out);
+    } else if (const auto* report = SampleOf<wire::EpisodeReport>(input)) {
+      if (IsFinalReport(spec(), *report) && !final_seen_) {
+        final_seen_ = true;
+        drain_since_ = now;
+      }
+    }
+    advance(now, out);
+  }
+
+  void on_timer(Time now, Outbox& out) {
+    if (finished_ || !table_) return;
+    if (roster_->expire(AsTimePoint(now))) reassign(out);
+    advance(now, out);
+  }
+
+  Time next_timer() const {
+    if (finished_ || !table_) return kNever;
+    Time next = last_stats_ + config_.stats_period;
+    next = std::min(next, now_ + config_.walker_timeout / 4);
+    if (spec().mode == RunMode::kAsync) {
+      next = std::min(next, next_publish_);
+      if (final_seen_) next = std::min(next, drain_deadline());
+      if (schedule_) next = std::min(next, now_ + std::chrono::milliseconds(100));
+    } else if (collector_->step() == stalled_step_) {
+      next = std::min(next, stalled_since_ + kStallNotice);
+    }
+    return next;
+  }
+
+  bool finished() const { return finished_; }
+  const RunSpec* spec_or_null() const { return gate_.spec(); }
+  const ProbabilityTable* table() const { return table_ ? &*table_ : nullptr; }
+  const StoreCounters& counters() const { return counters_; }
+
+ private:
+  const RunSpec& spec() const { return *gate_.spec(); }
+  bool lockstep() const { return spec().mode == RunMode::kLockstep; }
+
+  void begin(Time now, Outbox& out) {
+    now_ = now;
+    table_.emplace(*spec().game);
+    layout_.emplace(spec());
+    collector_.emplace(spec(), *layout_, *table_);
+    position_.emplace(spec());
+    changed_.assign(NumShards(spec()), 0);
+    roster_.emplace(std::chrono::duration_cast<std::chrono::milliseconds>(config_.walker_timeout));
+    if (config_.checkpoint) {
+      const std::int64_t steps =
+          config_.checkpoint_every_steps >= 0 ? config_.checkpoint_every_steps : (lockstep() ? 1 : 0);
+      const double seconds =
+          config_.checkpoint_every_seconds >= 0 ? config_.checkpoint_every_seconds : (lockstep() ? 0.0 : 1.0);
+      schedule_.emplace(static_cast<std::uint64_t>(steps), seconds, AsTimePoint(now));
+    }
+    if (config_.resume) resume(now, config_.resume->checkpoint, out);
+    // A fresh run's first checkpoint: a referee restarted before step 0 is
+    // applied finds the run to continue.
+    if (schedule_ && !resumed_) checkpoint(now, out);
+    publish_all(version_, out);
+    reassign(out);
+    last_stats_ = now;
+    next_publish_ = now;
+  }
+
+  void resume(Time now, const proto::StoreCheckpoint& c, Outbox& out) {
+    if (std::string why = RefuseForRun(c, spec(), *table_); !why.empty()) {
+      throw UsageError("checkpoint: " + why + "; refusing to start over it");
+    }
+    RestoreTable(c, *table_);
+    counters_ = CountersFromProto(c.counters());
+    epoch_ = c.assignment_epoch();
+    position_->restore(c, self_.resumed_episodes(c));
+    logged_ = position_->finished().size();
+    version_ = c.version();
+    if (lockstep()) collector_->resume_at(c.version());
+    if (schedule_) schedule_->mark(position_->step(), AsTimePoint(now));
+    resumed_ = true;
+    out.log("resumed run " + std::to_string(spec().run_id) + " at version " + std::to_string(version_) +
+            " (step " + std::to_string(position_->step()) + ", episode " + std::to_string(position_->episode()) +
+            ", table " + table_->sha256().substr(0, 12) + ")");
+  }
+
+  // --- inputs -------------------------------------------------------------
+
+  void take_batch(const wire::ReinforcementBatch& batch) {
+    if (lockstep()) {
+      collector_->on_batch(batch, counters_);
+      return;
+    }
+    if (batch.run_id() == spec().run_id && batch.game_hash() == spec().game_hash && !self_.fresh_batch(batch)) {
+      ++counters_.batches;
+      counters_.duplicates += batch.reinforcements().size();
+      return;
+    }
+    if (ApplyBatch(spec(), batch, *table_, counters_, changed_) > 0) note_agent_batch(batch);
+  }
+
+  // Async: the agents' progress, for agents acting on tables that hold their
+  // own updates (real_agent's staleness bound): the lowest over the agents of
+  // (last step applied + 1). Only a batch typed as an agent's counts.
+  void note_agent_batch(const wire::ReinforcementBatch& batch) {
+    if (batch.role() != wire::SOURCE_ROLE_AGENT || batch.agent() >= static_cast<std::uint32_t>(spec().game->num_agents())) {
+      return;
+    }
+    std::uint64_t& next = agent_next_step_[batch.agent()];
+    next = std::max(next, batch.step() + 1);
+    if (agent_next_step_.size() < static_cast<std::size_t>(spec().game->num_agents())) return;
+    std::uint64_t lowest = ~0ull;
+    for (const auto& [agent, step] : agent_next_step_) lowest = std::min(lowest, step);
+    agent_steps_ = std::max(agent_steps_, lowest);
+  }
+
+  void take_tick(const wire::Tick& tick) {
+    if (tick.run_id() != spec().run_id) return;
+    if (lockstep()) {
+      // The referee announces step t + 1 before step t is applied.
+      if (tick.step() > collector_->step()) next_ticks_[tick.step()] = tick;
+      collector_->on_tick(tick);
+    }
+    if (schedule_ && tick.step() >= position_->step()) ticks_of_[tick.step()] = tick;
+  }
+
+  void take_transition(const wire::Transition& t) {
+    if (!schedule_ || t.run_id() != spec().run_id || t.step() < position_->step()) return;
+    try {
+      FromTransition(spec(), t);  // checked here: the position must never trip over it
+    } catch (const UsageError&) {
+      ++counters_.malformed_batch;
+      return;
+    }
+    transitions_of_[t.step()] = t;
+  }
+
+  void take_heartbeat(Time now, const wire::WalkerHeartbeat& beat, Outbox& out) {
+    if (beat.run_id() != spec().run_id) return;
+    bool changed = roster_->seen(beat.walker().to_string(), AsTimePoint(now));
+    // A restarted store continues the epochs above what walkers hold, or
+    // they would ignore its assignments.
+    if (beat.assignment_epoch() > epoch_) {
+      epoch_ = beat.assignment_epoch();
+      changed = true;
+    }
+    if (changed) reassign(out);
+  }
+
+  // --- progress -----------------------------------------------------------
+
+  void advance(Time now, Outbox& out) {
+    now_ = now;
+    if (lockstep()) {
+      while (apply_lockstep(now, out)) {
+      }
+      report_wait(now, out);
+    } else {
+      follow_async();
+      if (schedule_ && schedule_->due(position_->step(), AsTimePoint(now))) checkpoint(now, out);
+      if (publish_due(now)) publish_changed(now, out);
+    }
+    if (now - last_stats_ >= config_.stats_period) publish_stats(now, out);
+    if (final_seen_ && (lockstep() || now >= drain_deadline())) finish(now, out);
+  }
+
+  // Step t is applied once all its updates are in and, when checkpointing,
+  // its transition too (the position after it depends on it); the checkpoint
+  // of version t + 1 is written before anyone sees that version.
+  bool apply_lockstep(Time now, Outbox& out) {
+    if (!collector_->complete()) return false;
+    const std::uint64_t step = collector_->step();
+    const auto transition = transitions_of_.find(step);
+    if (schedule_ && transition == transitions_of_.end()) return false;
+    const wire::Tick tick = *collector_->tick();
+    if (!collector_->try_apply(*table_, counters_)) return false;
+    version_ = collector_->step();
+    if (schedule_) {
+      position_->on_applied(tick, transition->second, *layout_, *table_);
+      forget_before(collector_->step());
+      if (schedule_->due(collector_->step(), AsTimePoint(now))) checkpoint(now, out);
+    }
+    publish_all(collector_->step(), out);
+    next_ticks_.erase(next_ticks_.begin(), next_ticks_.lower_bound(collector_->step()));
+    if (const auto next = next_ticks_.find(collector_->step()); next != next_ticks_.end()) {
+      collector_->on_tick(next->second);
+    }
+    return true;
+  }
+
+  // A stalled step: what it waits for (a walker's or an agent's updates, the
+  // tick, or the transition the checkpoint needs).
+  void report_wait(Time now, Outbox& out) {
+    if (collector_->step() != stalled_step_) {
+      stalled_step_ = collector_->step();
+      stalled_since_ = now;
+    }
+    if (!stall_.due(collector_->step(), AsTimePoint(now))) return;
+    std::string what;
+    if (!collector_->has_tick()) {
+      what = "the referee's tick";
+    } else {
+      what = std::to_string(collector_->expected() - collector_->held_expected()) + " of " +
+             std::to_string(collector_->expected()) + " updates";
+      if (schedule_ && collector_->complete()) what += " (all held) and the step's transition";
+    }
+    out.log("step " + std::to_string(collector_->step()) + ": waiting for " + what + "; " +
+            std::to_string(roster_->live().size()) + " walker(s) live, assignment epoch " + std::to_string(epoch_));
+  }
+
+  // Async: the position follows the referee's steps as their transitions
+  // arrive. Both topics are delivered in order, so a held Tick or Transition
+  // past the position means the one at the position is gone for good: the
+  // position jumps to the next held Tick rather than wait for ever (and hold
+  // every later step meanwhile).
+  void follow_async() {
+    if (!schedule_) return;
+    for (;;) {
+      const auto tick = ticks_of_.find(position_->step());
+      const auto t = transitions_of_.find(position_->step());
+      if (tick != ticks_of_.end() && t != transitions_of_.end()) {
+        position_->on_applied(tick->second, t->second, *layout_, *table_);
+        forget_before(position_->step());
+        continue;
+      }
+      const bool tick_lost = tick == ticks_of_.end() && !ticks_of_.empty();
+      const bool transition_lost = t == transitions_of_.end() && !transitions_of_.empty() &&
+                                   transitions_of_.begin()->first > position_->step();
+      if (!tick_lost && !transition_lost) break;
+      const auto next = ticks_of_.upper_bound(position_->step());
+      if (next == ticks_of_.end()) break;
+      const std::uint64_t from = position_->step();
+      const std::uint64_t skipped = position_->skip_to(next->second);
+      forget_before(position_->step());
+      if (skipped_steps_ == 0) {  // said once; the summary has the total
+        log_.push_back("steps " + std::to_string(from) + ".." + std::to_string(from + skipped - 1) +
+                       " never reached the store; its run position goes on at step " +
+                       std::to_string(position_->step()));
+      }
+      skipped_steps_ += skipped;
+    }
+  }
+
+  void forget_before(std::uint64_t step) {
+    ticks_of_.erase(ticks_of_.begin(), ticks_of_.lower_bound(step));
+    transitions_of_.erase(transitions_of_.begin(), transitions_of_.lower_bound(step));
+  }
+
+  Time drain_deadline() const {
+    // Async end: apply what is still in flight (the agents' last updates, the
+    // walkers' last batches) until 300 ms pass without a batch, 10 s at most.
+    return std::min(std::max(last_batch_, drain_since_) + std::chrono::milliseconds(300),
+                    drain_since_ + std::chrono::seconds(10));
+  }
+
+  void finish(Time now, Outbox& out) {
+    if (!lockstep()) publish_all(kFinalVersion, out);
+    if (schedule_) checkpoint(now, out, /*last=*/true);
+    publish_stats(now, out);
+    for (std::string& line : log_) out.log(std::move(line));
+    log_.clear();
+    out.log("run " + std::to_string(spec().run_id) + ": applied " + std::to_string(counters_.applied) +
+            " updates in " + std::to_string(counters_.batches) + " batches, rejected " +
+            std::to_string(counters_.rejected()) + ", duplicates " + std::to_string(counters_.duplicates) +
+            ", conflicts " + std::to_string(counters_.conflicts) + ", checkpoints " + std::to_string(checkpoints_) +
+            (resumed_ ? ", resumed" : "") +
+            (skipped_steps_ > 0 ? ", position skipped " + std::to_string(skipped_steps_) + " steps" : ""));
+    finished_ = true;
+  }
+
+  // --- outputs ------------------------------------------------------------
+
+  void checkpoint(Time now, Outbox& out, bool last = false) {
+    const bool sync = last || config_.checkpoint_sync_seconds <= 0 ||
+                      !synced_once_ || Seconds(now - last_sync_) >= config_.checkpoint_sync_seconds;
+    CheckpointWrite write;
+    write.checkpoint = CheckpointFromTable(*table_, spec().game_hash);
+    proto::StoreCheckpoint& c = write.checkpoint;
+    c.set_run_id(spec().run_id);
+    c.set_algorithm(spec().config.algorithm);
+    c.set_seed(spec().seed);
+    c.set_version(lockstep() ? collector_->step() : counters_.applied);
+    position_->fill(c);
+    const auto& finished = position_->finished();
+    for (std::size_t i = logged_; i < finished.size(); ++i) write.append.push_back(finished[i]);
+    logged_ = finished.size();
+    for (int g = 0; g < layout_->num_groups(); ++g) c.add_dummy_positions(layout_->position(g));
+    *c.mutable_counters() = CountersToProto(counters_);
+    c.set_assignment_epoch(epoch_);
+    write.sync = sync;
+    out.effects.emplace_back(std::move(write));
+    if (sync) {
+      last_sync_ = now;
+      synced_once_ = true;
+    }
+    schedule_->mark(position_->step(), AsTimePoint(now));
+    ++checkpoints_;
+  }
+
+  void publish_all(std::uint64_t version, Outbox& out) {
+    version_ = version;
+    const std::uint64_t agent_steps = lockstep() ? version : agent_steps_;
+    for (std::uint32_t s = 0; s < changed_.size(); ++s) {
+      out.publish(MakeShard(spec(), *table_, s, version, agent_steps));
+      changed_[s] = 0;
+    }
+    published_agent_steps_ = agent_steps_;
+  }
+
+  // Async publication is due every publish_period, and at once when the
+  // agents' updates of a new step are in (they wait for them, with a bound)
+  // as long as the share of time publishing takes allows.
+  bool publish_due(Time now) const {
+    if (now >= next_publish_) return true;
+    return agent_steps_ > published_agent_steps_ && now >= next_prompt_publish_;
+  }
+
+  void publish_changed(Time now, Outbox& out) {
+    version_ = counters_.applied;
+    std::int64_t automata = 0;
+    for (std::uint32_t s = 0; s < changed_.size(); ++s) {
+      if (!changed_[s]) continue;
+      out.publish(MakeShard(spec(), *table_, s, version_, agent_steps_));
+      automata += spec().shard_size;
+      changed_[s] = 0;
+    }
+    published_agent_steps_ = agent_steps_;
+    const Time cost = kPublishCostPerAutomaton * automata;
+    next_publish_ = now + config_.publish_period + 4 * cost;
+    next_prompt_publish_ = now + 4 * cost;
+  }
+
+  void publish_stats(Time now, Outbox& out) {
+    const double dt = Seconds(now - last_stats_);
+    const double rate = dt > 0 ? static_cast<double>(counters_.applied - applied_at_stats_) / dt : 0;
+    out.publish(ToStoreStats(spec(), counters_, version_, rate));
+    last_stats_ = now;
+    applied_at_stats_ = counters_.applied;
+  }
+
+  void reassign(Outbox& out) {
+    ++epoch_;
+    const std::map<std::string, std::vector<int>> next = AssignGroups(spec().dummy_groups, roster_->live());
+    for (const auto& [walker, groups] : assigned_) {
+      if (next.count(walker) == 0) write_assignment(walker, {}, out);
+    }
+    for (const auto& [walker, groups] : next) write_assignment(walker, groups, out);
+    assigned_ = next;
+  }
+
+  void write_assignment(const std::string& walker, const std::vector<int>& groups, Outbox& out) {
+    wire::WalkerAssignment a;
+    a.walker(walker);
+    a.run_id(spec().run_id);
+    a.epoch(epoch_);
+    for (int g : groups) a.dummy_states().push_back(layout_->position(g));
+    out.publish(std::move(a));
+  }
+
+  StoreMachine& self_;
+  StoreConfig config_;
+  SpecGate gate_;
+  std::optional<ProbabilityTable> table_;
+  std::optional<DummyLayout> layout_;
+  std::optional<LockstepCollector> collector_;
+  std::optional<RunPosition> position_;
+  std::optional<CheckpointSchedule> schedule_;
+  std::optional<WalkerRoster> roster_;
+  StoreCounters counters_;
+  std::vector<std::uint8_t> changed_;
+  std::map<std::uint64_t, wire::Tick> ticks_of_;
+  std::map<std::uint64_t, wire::Tick> next_ticks_;  // lockstep: announced ahead of the collected step
+  std::map<std::uint64_t, wire::Transition> transitions_of_;
+  std::map<std::string, std::vector<int>> assigned_;
+  std::map<std::uint32_t, std::uint64_t> agent_next_step_;
+  std::uint64_t agent_steps_ = 0;
+  std::uint64_t published_agent_steps_ = 0;
+  std::uint64_t epoch_ = 0;
+  std::uint64_t version_ = 0;
+  std::size_t logged_ = 0;  // finished episodes already in the episode log
+  std::uint64_t checkpoints_ = 0;
+  std::uint64_t skipped_steps_ = 0;
+  std::uint64_t applied_at_stats_ = 0;
+  bool resumed_ = false;
+  bool final_seen_ = false;
+  bool finished_ = false;
+  bool synced_once_ = false;
+  Time now_{};
+  Time last_sync_{};
+  Time last_stats_{};
+  Time next_publish_{};
+  Time next_prompt_publish_{};
+  Time last_batch_{};
+  Time drain_since_{};
+  std::uint64_t stalled_step_ = ~0ull;
+  Time stalled_since_{};
+  StallNotice stall_;
+  std::vector<std::string> log_;
+};
+
+StoreMachine::StoreMachine(StoreConfig config) : impl_(std::make_unique<Impl>(*this, std::move(config))) {}
+StoreMachine::~StoreMachine() = default;
+void StoreMachine::start(Time, Outbox&) {}
+void StoreMachine::on_input(Time now, const Input& input, Outbox& out) { impl_->on_input(now, input, out); }
+void StoreMachine::on_timer(Time now, Outbox& out) { impl_->on_timer(now, out); }
+Time StoreMachine::next_timer() const { return impl_->next_timer(); }
+bool StoreMachine::finished() const { return impl_->finished(); }
+const RunSpec* StoreMachine::spec() const { return impl_->spec_or_null(); }
+const ProbabilityTable* StoreMachine::table() const { return impl_->table(); }
+std::uint64_t StoreMachine::updates_applied() const { return impl_->counters().applied; }
+std::uint64_t StoreMachine::updates_rejected() const { return impl_->counters().rejected(); }
+
+bool StoreMachine::fresh_batch(const wire::ReinforcementBatch& batch) {
+  // Batches of one source incarnation arrive in order (one reliable stream):
+  // one numbered at or below the last applied is a duplicate.
+  auto key = std::make_pair(batch.source().to_string(), batch.incarnation());
+  const auto [it, added] = last_batch_of_.try_emplace(std::move(key), batch.batch());
+  if (added) return true;
+  if (batch.batch() <= it->second) return false;
+  it->second = batch.batch();
+  return true;
+}
+
+std::vector<proto::EpisodeRecord> StoreMachine::resumed_episodes(const proto::StoreCheckpoint& checkpoint) {
+  return {checkpoint.episodes().begin(), checkpoint.episodes().end()};
+}
+
+}  // namespace lamas::protocol
