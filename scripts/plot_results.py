@@ -4,7 +4,11 @@
 Reads DIR/summary.json (its "figures" list names each PNG, its CSV, axis labels
 and the CSV columns of every curve) and writes one PNG per entry: the mean over
 runs as a line and its 95% confidence interval as a shaded band, a second metric
-(Experiment 7) on a right-hand axis. Uses only matplotlib (Debian's
+(Experiment 7) on a right-hand axis. Optional keys of an entry (the scaling
+study's figures): "x" (the x column, default "episode"), "x_ticks" (a list of
+{"value", "label"}), "smooth" (false: no moving average), "y_min"/"y_max" (the
+possible range: bands are clipped to it), "legend_outside" (legend below the
+plot), and empty cells for series without a value at that x. Uses only matplotlib (Debian's
 python3-matplotlib) with the Agg backend, so it runs without a display.
 
 Usage: scripts/plot_results.py DIR
@@ -13,6 +17,7 @@ import csv
 import json
 import os
 import sys
+import textwrap
 
 import matplotlib
 
@@ -28,7 +33,12 @@ def read_columns(path):
     with open(path, newline="") as handle:
         rows = list(csv.reader(handle))
     header, body = rows[0], rows[1:]
-    return {name: [float(row[i]) for row in body] for i, name in enumerate(header)}
+    return {name: [float(row[i]) if row[i] != "" else float("nan") for row in body]
+            for i, name in enumerate(header)}
+
+
+def clip(values, low, high):
+    return [min(max(v, low), high) for v in values]
 
 
 def smooth(values, width):
@@ -44,9 +54,12 @@ def smooth(values, width):
 
 def draw(figure, directory):
     columns = read_columns(os.path.join(directory, figure["csv"]))
-    episodes = columns["episode"]
-    width = SMOOTHING if len(episodes) >= 200 else 1
-    fig, left = plt.subplots(figsize=(7.0, 4.2), dpi=110)
+    episodes = columns[figure.get("x", "episode")]
+    width = SMOOTHING if len(episodes) >= 200 and figure.get("smooth", True) else 1
+    outside = figure.get("legend_outside", False)
+    low_limit = figure.get("y_min", float("-inf"))
+    high_limit = figure.get("y_max", float("inf"))
+    fig, left = plt.subplots(figsize=(7.0, 5.6 if outside else 4.2), dpi=110)
     axes = [left]
     if figure.get("y2_label"):
         axes.append(left.twinx())
@@ -55,22 +68,38 @@ def draw(figure, directory):
         axis = axes[min(series["axis"], len(axes) - 1)]
         prefix = series["column"]
         mean = smooth(columns[prefix + " mean"], width)
-        low = smooth(columns[prefix + " lo"], width)
-        high = smooth(columns[prefix + " hi"], width)
+        low = clip(smooth(columns[prefix + " lo"], width), low_limit, high_limit)
+        high = clip(smooth(columns[prefix + " hi"], width), low_limit, high_limit)
         label = series["label"]
         if len(axes) > 1:
             label += " (" + (figure["y_label"] if series["axis"] == 0 else figure["y2_label"]) + ")"
         style = "-" if series["axis"] == 0 else "--"
-        (line,) = axis.plot(episodes, mean, style, color="C%d" % index, linewidth=1.3, label=label)
+        marker = "o" if figure.get("x_ticks") else None
+        (line,) = axis.plot(episodes, mean, style, color="C%d" % index, linewidth=1.3, label=label,
+                            marker=marker, markersize=3)
         axis.fill_between(episodes, low, high, color=line.get_color(), alpha=0.18, linewidth=0)
         lines.append(line)
     left.set_xlabel(figure["x_label"])
     left.set_ylabel(figure["y_label"])
     if len(axes) > 1:
         axes[1].set_ylabel(figure["y2_label"])
-    left.set_title(figure["title"], fontsize=9)
+    title = figure["title"]
+    if outside:
+        title = "\n".join(textwrap.wrap(title, 90))
+    left.set_title(title, fontsize=9)
     left.grid(True, alpha=0.3)
-    left.legend(lines, [line.get_label() for line in lines], fontsize=8, loc="best")
+    if figure.get("x_ticks"):
+        left.set_xticks([t["value"] for t in figure["x_ticks"]])
+        left.set_xticklabels([t["label"] for t in figure["x_ticks"]], fontsize=8)
+    if figure.get("y_max") is not None and figure.get("y_min") is not None:
+        left.set_ylim(figure["y_min"], figure["y_max"] * 1.02)
+    elif figure.get("y_min") is not None:
+        left.set_ylim(bottom=figure["y_min"])
+    if outside:
+        left.legend(lines, [line.get_label() for line in lines], fontsize=7, loc="upper center",
+                    bbox_to_anchor=(0.5, -0.16 if figure.get("x_ticks") else -0.12), ncol=2)
+    else:
+        left.legend(lines, [line.get_label() for line in lines], fontsize=8, loc="best")
     note = "mean over runs, shaded: 95% CI"
     if width > 1:
         note += ", %d-episode moving average" % width

@@ -2,6 +2,7 @@ lamas_add_library(NAME games
   SRCS
     grid_game.cpp
     grid_games.cpp
+    scaling_games.cpp
     grid_layout.cpp
     grid_spec_check.cpp
     tabular_game.cpp

@@ -90,7 +90,7 @@ Selection ParseSelection(const std::string& text) {
       return s;
     }
   }
-  throw UsageError("unknown --experiment '" + text + "': expected 1..10, table1, table2 or all");
+  throw UsageError("unknown --experiment '" + text + "': expected 1..10, table1, table2, all or scaling");
 }
 
 GamePtr GameByName(const std::string& name) {

@@ -11,6 +11,7 @@
 #include "common/core/error.hpp"
 #include "common/experiments/reproduce/outputs.hpp"
 #include "common/experiments/reproduce/report.hpp"
+#include "common/experiments/reproduce/scaling.hpp"
 
 namespace lamas {
 namespace {
@@ -54,21 +55,42 @@ std::string DrawFigures(const std::string& dir, const std::string& script) {
   return code == 0 ? "" : "the plot script failed with exit code " + std::to_string(code);
 }
 
-Results Reproduce(const ReproduceRequest& request) {
-  const Selection selection = ParseSelection(request.experiment);
-  const Scale scale = ScaleByName(request.scale);
+namespace {
+
+// Checks --out and --threads, creates the directory; returns the thread count.
+int PrepareRun(const ReproduceRequest& request) {
   if (request.out.empty()) throw UsageError("--out is required");
   if (request.threads < 0) throw UsageError("--threads must be >= 0");
-  const int threads =
-      request.threads > 0 ? request.threads : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   std::error_code error;
   std::filesystem::create_directories(request.out, error);
   if (error) throw UsageError("cannot create --out directory " + request.out + ": " + error.message());
-  Results results = RunSelection(selection, scale, request.seed, threads, request.progress && !request.quiet);
-  WriteOutputs(request.out, results);
+  return request.threads > 0 ? request.threads : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+}
+
+std::string DrawOrWarn(const ReproduceRequest& request) {
   std::string note = DrawFigures(request.out, request.plot_script.empty() ? DefaultPlotScript() : request.plot_script);
   if (!note.empty()) std::cerr << "lamas: warning: figures skipped: " << note << "\n";
-  WriteTextFile(request.out, "report.md", ReportMarkdown(results, note));
+  return note;
+}
+
+}  // namespace
+
+ScalingResults ReproduceScaling(const ReproduceRequest& request) {
+  const ScalingScale scale = ScalingScaleByName(request.scale);
+  const int threads = PrepareRun(request);
+  ScalingResults results = RunScaling(scale, request.seed, threads, request.progress && !request.quiet);
+  WriteScalingOutputs(request.out, results);
+  WriteTextFile(request.out, "report.md", ScalingReportMarkdown(results, DrawOrWarn(request)));
+  return results;
+}
+
+Results Reproduce(const ReproduceRequest& request) {
+  const Selection selection = ParseSelection(request.experiment);
+  const Scale scale = ScaleByName(request.scale);
+  const int threads = PrepareRun(request);
+  Results results = RunSelection(selection, scale, request.seed, threads, request.progress && !request.quiet);
+  WriteOutputs(request.out, results);
+  WriteTextFile(request.out, "report.md", ReportMarkdown(results, DrawOrWarn(request)));
   return results;
 }
 

@@ -14,11 +14,12 @@
 #include <string>
 
 #include "common/experiments/reproduce/executor.hpp"
+#include "common/experiments/reproduce/scaling.hpp"
 
 namespace lamas {
 
 struct ReproduceRequest {
-  std::string experiment = "all";  // 1..10 | table1 | table2 | all
+  std::string experiment = "all";  // 1..10 | table1 | table2 | all | scaling (ReproduceScaling)
   std::string scale = "quick";     // quick | paper
   std::string out;                 // required
   int threads = 0;                 // 0: every core
@@ -30,6 +31,8 @@ struct ReproduceRequest {
 
 // Throws UsageError for a bad selection, scale, thread count or output directory.
 Results Reproduce(const ReproduceRequest& request);
+// The scaling study (scaling.hpp) into request.out; request.experiment is ignored.
+ScalingResults ReproduceScaling(const ReproduceRequest& request);
 
 // Runs the plot script on `dir`; returns "" when the figures were drawn, else a
 // one-line reason they were skipped.
