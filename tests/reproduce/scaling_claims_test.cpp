@@ -71,7 +71,7 @@ void RandomGamesCollapseOntoNonEquilibria(const ScalingResults& r) {
   EXPECT_GT(certain, 0.8);
 }
 
-// Measured: L_R-eP locks 0 runs on the grids (L_R-I: 2) and solves 34 of 36
+// Measured: L_R-eP locks 0 runs on the grids (L_R-I: 2) and solves 35 of 36
 // grid runs (L_R-I: 32).
 void LrepLocksInNoMoreThanLri(const ScalingResults& r) {
   int lrep = 0, lri = 0;

@@ -15,18 +15,6 @@ namespace {
 
 const char* const kGames[] = {"gg1", "gg2"};
 
-double CpuSeconds() {
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  auto seconds = [](const timeval& t) { return t.tv_sec + t.tv_usec / 1e6; };
-  return seconds(usage.ru_utime) + seconds(usage.ru_stime);
-}
-
-double LoadAverage() {
-  double load[1] = {-1.0};
-  return getloadavg(load, 1) == 1 ? load[0] : -1.0;
-}
-
 // The distinct jobs of a selection, in first-use order.
 class JobList {
  public:
@@ -72,6 +60,18 @@ TableData PlanTable(const OfflineTable& table, const Scale& scale, std::uint64_t
 }
 
 }  // namespace
+
+double CpuSeconds() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  auto seconds = [](const timeval& t) { return t.tv_sec + t.tv_usec / 1e6; };
+  return seconds(usage.ru_utime) + seconds(usage.ru_stime);
+}
+
+double LoadAverage() {
+  double load[1] = {-1.0};
+  return getloadavg(load, 1) == 1 ? load[0] : -1.0;
+}
 
 Selection ParseSelection(const std::string& text) {
   Selection s;

@@ -71,6 +71,11 @@ struct Results {
 
 GamePtr GameByName(const std::string& name);  // "gg1" | "gg2"
 
+// This process's CPU seconds (user + system), and the 1-minute load average (-1
+// when unknown): the cost and the machine's other work, for the reports.
+double CpuSeconds();
+double LoadAverage();
+
 Results RunSelection(const Selection& selection, const Scale& scale, std::uint64_t seed, int threads,
                      bool progress);
 

@@ -12,12 +12,6 @@
 namespace lamas {
 namespace {
 
-std::string Short(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.6g", value);
-  return text;
-}
-
 void CurveJson(JsonWriter& json, const std::string& key, const CurveResult& c) {
   const MeanCi late = MeanWithCi(c.late_rewards());
   const Speed speed = SpeedOf(c);
@@ -121,7 +115,7 @@ std::string FigureCsv(const FigureData& figure, const Results& results) {
   for (std::size_t e = 0; e < episodes; ++e) {
     text += std::to_string(e + 1);
     for (const SeriesStats* c : columns) {
-      for (double v : {c->mean[e], c->lo[e], c->hi[e]}) text.append(",").append(Short(v));
+      for (double v : {c->mean[e], c->lo[e], c->hi[e]}) text.append(",").append(ShortNumber(v));
     }
     text += "\n";
   }
@@ -151,6 +145,12 @@ std::string ReproduceSummaryJson(const Results& results) {
   for (const TableData& t : results.tables) TableJson(json, t, results);
   json.end_array().end_object();
   return json.str() + "\n";
+}
+
+std::string ShortNumber(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6g", value);
+  return text;
 }
 
 void WriteTextFile(const std::string& dir, const std::string& name, const std::string& text) {

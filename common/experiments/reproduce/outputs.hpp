@@ -27,6 +27,9 @@ std::string ReproduceSummaryJson(const Results& results);
 void WriteOutputs(const std::string& dir, const Results& results);
 
 // Writes `text` to dir/name; throws UsageError naming the file on failure.
+// "%.6g": the CSVs' number format.
+std::string ShortNumber(double value);
+
 void WriteTextFile(const std::string& dir, const std::string& name, const std::string& text);
 
 }  // namespace lamas

@@ -1,7 +1,5 @@
 #include "common/experiments/reproduce/scaling.hpp"
 
-#include <sys/resource.h>
-
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -15,6 +13,7 @@
 #include "common/eval/evaluation.hpp"
 #include "common/eval/nash_path.hpp"
 #include "common/experiments/progress.hpp"
+#include "common/experiments/reproduce/executor.hpp"
 #include "common/experiments/reproduce/lock_in.hpp"
 #include "common/experiments/reproduce/plan.hpp"
 #include "common/experiments/resource_usage.hpp"
@@ -28,18 +27,6 @@ double ThreadCpuSeconds() {
   timespec t{};
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
   return static_cast<double>(t.tv_sec) + static_cast<double>(t.tv_nsec) * 1e-9;
-}
-
-double ProcessCpuSeconds() {
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  auto seconds = [](const timeval& t) { return t.tv_sec + t.tv_usec / 1e6; };
-  return seconds(usage.ru_utime) + seconds(usage.ru_stime);
-}
-
-double LoadAverage() {
-  double load[1] = {-1.0};
-  return getloadavg(load, 1) == 1 ? load[0] : -1.0;
 }
 
 ScalingGame FixedGame(const std::string& name, const std::string& summary, int episodes, GamePtr game) {
@@ -255,7 +242,7 @@ ScalingResults RunScaling(const ScalingScale& scale, std::uint64_t seed, int thr
   });
   results.load_before = LoadAverage();
   Stopwatch clock;
-  const double cpu_before = ProcessCpuSeconds();
+  const double cpu_before = CpuSeconds();
   ProgressBar bar("runs", static_cast<long>(tasks.size()), progress);
   std::atomic<std::size_t> next{0};
   std::exception_ptr failure;
@@ -281,7 +268,7 @@ ScalingResults RunScaling(const ScalingScale& scale, std::uint64_t seed, int thr
   for (std::thread& t : pool) t.join();
   if (failure) std::rethrow_exception(failure);
   results.wall_seconds = clock.seconds();
-  results.cpu_seconds = ProcessCpuSeconds() - cpu_before;
+  results.cpu_seconds = CpuSeconds() - cpu_before;
   results.load_after = LoadAverage();
   return results;
 }

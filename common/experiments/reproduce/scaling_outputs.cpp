@@ -16,12 +16,6 @@
 namespace lamas {
 namespace {
 
-std::string Short(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.6g", value);
-  return text;
-}
-
 const ScalingGame& GameOf(const ScalingResults& r, const ScalingCell& c) { return r.scale.games[c.game]; }
 const ScalingVariant& VariantOf(const ScalingResults& r, const ScalingCell& c) { return r.scale.variants[c.variant]; }
 
@@ -97,7 +91,7 @@ FigureEntry EpisodeFigure(const ScalingResults& r, int game, const std::string& 
     csv += std::to_string(cells.front()->checkpoint_episodes[k]);
     for (const ScalingCell* c : cells) {
       const MeanCi m = AtCheckpoint(*c, trace, k);
-      csv += "," + Short(m.mean) + "," + Short(m.lo) + "," + Short(m.hi);
+      csv += "," + ShortNumber(m.mean) + "," + ShortNumber(m.lo) + "," + ShortNumber(m.hi);
     }
     csv += "\n";
   }
@@ -132,7 +126,7 @@ FigureEntry LadderFigure(const ScalingResults& r, const std::string& what, const
           states = c.runs.front().states;
         }
       }
-      csv += m ? "," + Short(m->mean) + "," + Short(m->lo) + "," + Short(m->hi) : std::string(",,,");
+      csv += m ? "," + ShortNumber(m->mean) + "," + ShortNumber(m->lo) + "," + ShortNumber(m->hi) : std::string(",,,");
     }
     csv += "\n";
     f.ticks.emplace_back(static_cast<int>(g), r.scale.games[g].name + "\n(" + std::to_string(states) + ")");
