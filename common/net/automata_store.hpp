@@ -1,18 +1,11 @@
 // File: automata_store.hpp
-// The automata-store process (design section 2): the single writer of the
-// probability table. It learns the run from GameSpec, publishes the table as
-// keyed, durable shards, applies the reinforcement batches of agents and
-// walkers (store_core.hpp: checked, counted, never a crash), and is the
-// assigner of dummy groups to live walkers.
-//   lockstep  holds step t's updates until all are in, applies them in
-//             LaLearner's order, republishes every shard at version t + 1
-//   async     applies batches as they arrive, republishes changed shards
-//             every `publish_ms`; after the final EpisodeReport it drains and
-//             publishes the whole table at kFinalVersion
-// With --checkpoint FILE it writes table, version, counters and the run
-// position (run_position.hpp) on its schedule and, started again after a
-// crash, resumes the run of its last checkpoint (refusing a checkpoint of
-// another game, or one it cannot read, with exit code 2).
+// The lamas-store process: the store role (common/protocol/machines.hpp,
+// StoreMachine: the probability table's single writer) on a DDS participant
+// (role_host.hpp). This file adds what is process-level: flags, the
+// checkpoint file found at start (a corrupted or truncated one is refused
+// with one line and exit code 2 unless its .prev is good), and the files the
+// role's CheckpointWrite effects go to (the checkpoint, atomically replaced,
+// and the append-only episode log beside it).
 //
 //   AutomataStore store(options, stop);
 //   RunEnd end = store.run();

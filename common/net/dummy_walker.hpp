@@ -20,6 +20,8 @@
 //
 //   DummyWalker walker(options, stop);
 //   RunEnd end = walker.run();   // until the final EpisodeReport
+// The logic is WalkerMachine's (common/protocol/machines.hpp); this process hosts it
+// on a DDS participant (role_host.hpp).
 #pragma once
 
 #include <CLI/CLI.hpp>

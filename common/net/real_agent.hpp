@@ -15,6 +15,8 @@
 //
 //   RealAgent agent(options, stop);   // options.agent = 0
 //   RunEnd end = agent.run();         // until the final EpisodeReport
+// The logic is AgentMachine's (common/protocol/machines.hpp); this process hosts it
+// on a DDS participant (role_host.hpp).
 #pragma once
 
 #include <CLI/CLI.hpp>

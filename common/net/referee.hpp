@@ -1,26 +1,12 @@
 // File: referee.hpp
-// The referee process (design section 2): owns the game and the run. It
-// publishes GameSpec (durable) and then plays the episodes exactly like
-// LaLearner::run_episode: the episode's start state is drawn on the global
-// step counter, a step is a Tick to everyone, the real agents' actions back,
-// the transition sampled with u(step, kTransition, actor 0), an episode ends on
-// a terminal state or after max_steps, and K grows after each episode (every
-// process derives K from Tick.episode, see KSchedule).
-//   lockstep  step t + 1 is played only on the whole table at version t + 1,
-//             i.e. after every update of step t; its Tick goes out with
-//             Transition(t), ahead of that table (agents and walkers hold it
-//             until the table arrives), except after an episode's last step,
-//             whose table the episode is judged on
-//   async     steps follow one another as soon as the actions are in
-// Restarted with --resume-from (the store's checkpoint), a lockstep referee
-// continues that run at the checkpoint's position: same run id, same episode
-// and state, the finished episodes' metrics from the checkpoint; anything it
-// cannot resume (an async run, another game or seed, an unreadable file)
-// stops it with one line and exit code 2, the checkpoint left as it is.
-// A real agent that stops answering is reported by name after
-// agent_timeout_s and waited for; the step goes on when it is back.
-// At the end it builds the same TrainReport as `lamas train --runs 1` from the
-// store's final table and writes the same outputs, plus DDS figures under "dds".
+// The lamas-referee process: the referee role (common/protocol/machines.hpp,
+// RefereeMachine: the episode loop of `lamas train` played over the wire) on
+// a DDS participant (role_host.hpp). This file adds what is process-level:
+// flags, the store's checkpoint to resume from (--resume-from: a lockstep run
+// continues at the store's position; one it cannot continue is refused with
+// one line and exit code 2, the file left as it is), a fresh run id, the
+// progress bar and the outputs (the same as `lamas train --runs 1`, plus the
+// DDS figures under "dds").
 //
 //   RefereeOptions options;  // game, config, seed from the run flags
 //   Referee referee(options, stop);

@@ -21,8 +21,12 @@ class AgentMachine::Impl {
 
   void on_input(Time now, const Input& input, Outbox& out) {
     if (finished_) return;
-    if (gate_.admit(input)) return begin(*gate_.spec());
-    if (!replica_) return;
+    if (!gate_.spec()) {
+      if (!gate_.admit(input)) return;
+      begin(*gate_.spec());
+      gate_.replay([&](const Input& held) { on_input(now, held, out); });
+      return;
+    }
     if (const auto* shard = SampleOf<wire::AutomatonShard>(input)) {
       replica_->apply(*shard);
     } else if (const auto* tick = SampleOf<wire::Tick>(input)) {

@@ -16,6 +16,7 @@
 // after agent_give_up. With no walker for walker_grace, steps go on without
 // dummies (entropy only). Configured with the store's checkpoint (`resume`),
 // a lockstep referee continues that run at its position.
+#include <cstdio>
 #include <map>
 #include <optional>
 #include <set>
@@ -37,7 +38,12 @@ namespace {
 
 double Micros(Time t) { return std::chrono::duration<double, std::micro>(t).count(); }
 double Secs(Time t) { return std::chrono::duration<double>(t).count(); }
-std::string SecondsText(Time t) { return std::to_string(static_cast<long long>(Secs(t))); }
+// "0.5", "2", "120": seconds as a person writes them.
+std::string SecondsText(Time t) {
+  char text[32];
+  std::snprintf(text, sizeof(text), "%g", Secs(t));
+  return text;
+}
 
 // Walkers that hold groups, as the assigner (the store) last published them.
 // Only the newest store's assignments count: a restarted store numbers its

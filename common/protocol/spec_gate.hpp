@@ -3,13 +3,20 @@
 // for the run's GameSpec (design section 2: they need nothing but the domain).
 // The first GameSpec of the configured run (run_id 0: of any run) is checked
 // and turned into the RunSpec (FromGameSpec: a wrong protocol version or game
-// hash throws UsageError, a refusal); later ones are ignored.
+// hash throws UsageError, a refusal); later ones are ignored. Samples that
+// arrive before it (DDS orders nothing across topics: a durable shard often
+// comes first) are held, the newest kMaxHeld of them, and handed back once
+// the run is known.
 //
 //   SpecGate gate(config.run_id, config.expect_game_hash);
-//   if (gate.admit(input)) begin(*gate.spec());
+//   if (!gate.spec()) {
+//     if (gate.admit(input)) { begin(*gate.spec()); gate.replay([&](const Input& in) { take(in); }); }
+//     return;
+//   }
 #pragma once
 
 #include <cstdint>
+#include <deque>
 #include <optional>
 #include <string>
 
@@ -23,22 +30,43 @@ class SpecGate {
   SpecGate(std::uint64_t run_id, std::string expect_game_hash)
       : run_id_(run_id), expect_(std::move(expect_game_hash)) {}
 
-  // True when `input` is the awaited GameSpec (spec() is then set).
+  static constexpr std::size_t kMaxHeld = 4096;
+
+  // True when `input` is the awaited GameSpec (spec() is then set); any other
+  // delivered sample is held until then.
   bool admit(const Input& input) {
     if (spec_) return false;
     const auto* delivery = std::get_if<Delivery>(&input);
     if (delivery == nullptr) return false;
     const auto* sample = std::get_if<wire::GameSpec>(delivery->payload);
-    if (sample == nullptr || (run_id_ != 0 && sample->run_id() != run_id_)) return false;
+    if (sample == nullptr) {
+      if (held_.size() == kMaxHeld) held_.pop_front();
+      held_.push_back({*delivery->payload, delivery->writer});
+      return false;
+    }
+    if (run_id_ != 0 && sample->run_id() != run_id_) return false;
     spec_.emplace(FromGameSpec(*sample, expect_));
     return true;
   }
   const RunSpec* spec() const { return spec_ ? &*spec_ : nullptr; }
 
+  // Hands the held samples to `take`, oldest first, and forgets them.
+  template <class Take>
+  void replay(Take take) {
+    std::deque<Held> held = std::move(held_);
+    held_.clear();
+    for (const Held& h : held) take(Input(Delivery{&h.payload, h.writer}));
+  }
+
  private:
+  struct Held {
+    Payload payload;
+    WriterId writer;
+  };
   std::uint64_t run_id_;
   std::string expect_;
   std::optional<RunSpec> spec_;
+  std::deque<Held> held_;
 };
 
 // The payload of `input` when it is a delivered sample of type T, else null.

@@ -62,8 +62,12 @@ class StoreMachine::Impl {
 
   void on_input(Time now, const Input& input, Outbox& out) {
     if (finished_) return;
-    if (gate_.admit(input)) return begin(now, out);
-    if (!table_) return;
+    if (!gate_.spec()) {
+      if (!gate_.admit(input)) return;
+      begin(now, out);
+      gate_.replay([&](const Input& held) { on_input(now, held, out); });
+      return;
+    }
     if (const auto* batch = SampleOf<wire::ReinforcementBatch>(input)) {
       take_batch(*batch);
       last_batch_ = now;

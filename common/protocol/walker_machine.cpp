@@ -32,8 +32,12 @@ class WalkerMachine::Impl {
   void on_input(Time now, const Input& input, Outbox& out) {
     now_ = now;
     if (finished_) return;
-    if (gate_.admit(input)) return begin(now, out);
-    if (!replica_) return;
+    if (!gate_.spec()) {
+      if (!gate_.admit(input)) return;
+      begin(now, out);
+      gate_.replay([&](const Input& held) { on_input(now, held, out); });
+      return;
+    }
     if (const auto* shard = SampleOf<wire::AutomatonShard>(input)) {
       replica_->apply(*shard);
     } else if (const auto* tick = SampleOf<wire::Tick>(input)) {

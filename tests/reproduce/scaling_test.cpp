@@ -60,7 +60,9 @@ TEST(ScalingRunner, MilestonesAgreeWithTheCheckpointTraces) {
     // From the milestone on, every checkpoint is solved; the one before is not.
     for (std::size_t k = 0; k < cell.checkpoint_episodes.size(); ++k) {
       const bool after = cell.checkpoint_episodes[k] >= run.episodes_to_solved;
-      if (after) EXPECT_LE(run.nash_conv[k], kSolvedNashConv);
+      if (after) {
+        EXPECT_LE(run.nash_conv[k], kSolvedNashConv);
+      }
     }
     if (run.episodes_to_solved > 0) {
       const std::size_t k = std::find(cell.checkpoint_episodes.begin(), cell.checkpoint_episodes.end(),

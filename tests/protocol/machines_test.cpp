@@ -1,0 +1,235 @@
+// The four role machines in one process, without DDS and without the
+// simulator: exact single-step checks of the store's ingest rules, and a whole
+// run over an instant, lossless in-process wire that must end with exactly the
+// in-process engine's table.
+#include <gtest/gtest.h>
+
+#include <deque>
+#include <memory>
+
+#include "common/experiments/train_runner.hpp"
+#include "common/games/registry.hpp"
+#include "common/protocol/machines.hpp"
+#include "common/protocol/table_replica.hpp"
+
+namespace lamas::protocol {
+namespace {
+
+using std::chrono::milliseconds;
+
+RunConfig Proposed(int episodes) {
+  RunConfig config;
+  config.episodes = episodes;
+  return config;
+}
+
+// Every published sample goes at once to every role that reads its topic (the
+// writer excluded), in publication order; time stands still unless advanced.
+class InstantWire {
+ public:
+  void add(RoleKind kind, std::unique_ptr<Role> role) {
+    nodes_.push_back({kind, std::move(role), next_writer_++});
+    Outbox out;
+    nodes_.back().role->start(now_, out);
+    collect(nodes_.size() - 1, out);
+  }
+
+  // Delivers until nothing is in flight; fires due timers when idle.
+  void run_until(const std::function<bool()>& done, Time limit) {
+    while (!done()) {
+      if (!queue_.empty()) {
+        deliver_one();
+        continue;
+      }
+      Time next = kNever;
+      for (const Node& n : nodes_) next = std::min(next, n.role->next_timer());
+      ASSERT_LT(next, limit) << "the run stalled at " << now_.count() << " ns";
+      now_ = std::max(now_, next);
+      for (std::size_t i = 0; i < nodes_.size(); ++i) {
+        if (nodes_[i].role->next_timer() > now_) continue;
+        Outbox out;
+        nodes_[i].role->on_timer(now_, out);
+        collect(i, out);
+      }
+    }
+  }
+
+  void matched(std::size_t node, Topic topic, int writers) {
+    Outbox out;
+    nodes_[node].role->on_input(now_, WritersMatched{topic, writers}, out);
+    collect(node, out);
+  }
+
+  std::vector<RunFinished> finished;
+
+ private:
+  struct Node {
+    RoleKind kind;
+    std::unique_ptr<Role> role;
+    WriterId writer;
+  };
+  struct InFlight {
+    std::size_t from;
+    Payload payload;
+  };
+
+  void collect(std::size_t from, Outbox& out) {
+    for (Effect& e : out.effects) {
+      if (auto* p = std::get_if<Payload>(&e)) queue_.push_back({from, std::move(*p)});
+      if (auto* f = std::get_if<RunFinished>(&e)) finished.push_back(std::move(*f));
+    }
+  }
+
+  void deliver_one() {
+    InFlight m = std::move(queue_.front());
+    queue_.pop_front();
+    for (std::size_t i = 0; i < nodes_.size(); ++i) {
+      const auto& reads = TopicsReadBy(nodes_[i].kind);
+      if (i == m.from || std::find(reads.begin(), reads.end(), TopicOf(m.payload)) == reads.end()) continue;
+      Outbox out;
+      nodes_[i].role->on_input(now_, Delivery{&m.payload, nodes_[m.from].writer}, out);
+      collect(i, out);
+    }
+  }
+
+  std::vector<Node> nodes_;
+  std::deque<InFlight> queue_;
+  Time now_{0};
+  WriterId next_writer_ = 1;
+};
+
+std::string InProcessTableHash(const GamePtr& game, const RunConfig& config, std::uint64_t seed) {
+  TrainRequest request;
+  request.game = game;
+  request.config = config;
+  request.seed = seed;
+  request.runs = 1;
+  request.threads = 1;
+  request.track_nash = false;
+  return RunTraining(request).runs.at(0).table_sha256;
+}
+
+void ExpectLockstepRunMatchesTrain(int walkers) {
+  const GamePtr game = LoadGame("gg1");
+  const RunConfig config = Proposed(30);
+  RefereeConfig referee;
+  referee.spec = MakeRunSpec(game, config, /*seed=*/4, RunMode::kLockstep, /*run_id=*/99);
+  referee.wait_walkers = walkers;
+  referee.track_nash = false;
+  InstantWire wire;
+  wire.add(RoleKind::kReferee, std::make_unique<RefereeMachine>(referee));
+  wire.add(RoleKind::kStore, std::make_unique<StoreMachine>(StoreConfig{}));
+  for (int i = 0; i < 2; ++i) {
+    AgentConfig agent;
+    agent.agent = i;
+    wire.add(RoleKind::kAgent, std::make_unique<AgentMachine>(agent));
+  }
+  for (int w = 0; w < walkers; ++w) {
+    WalkerConfig walker;
+    walker.id = "walker-" + std::to_string(w);
+    wire.add(RoleKind::kWalker, std::make_unique<WalkerMachine>(walker));
+  }
+  wire.matched(0, Topic::kAction, 2);
+  wire.run_until([&] { return !wire.finished.empty(); }, std::chrono::seconds(600));
+  ASSERT_EQ(wire.finished.size(), 1u);
+  EXPECT_EQ(wire.finished[0].episodes.size(), 30u);
+  EXPECT_EQ(wire.finished[0].table_sha256, InProcessTableHash(game, config, 4)) << walkers << " walker(s)";
+}
+
+TEST(RoleMachines, LockstepRunOverAnInstantWireWithTwoWalkersEndsWithTheInProcessTable) {
+  ExpectLockstepRunMatchesTrain(2);
+}
+
+TEST(RoleMachines, LockstepRunWithThreeWalkersEndsWithTheSameTable) { ExpectLockstepRunMatchesTrain(3); }
+
+// --- the store, one input at a time ------------------------------------------
+
+class AsyncStore : public ::testing::Test {
+ protected:
+  AsyncStore() : spec_(MakeRunSpec(LoadGame("gg1"), Proposed(10), 1, RunMode::kAsync, /*run_id=*/5)) {
+    const Payload game_spec = ToGameSpec(spec_);
+    feed(game_spec);
+  }
+
+  void feed(const Payload& p) {
+    Outbox out;
+    store_.on_input(now_, Delivery{&p, 1}, out);
+    keep(out);
+  }
+  // Runs the store's timers up to `ms` later (publication is due every 20 ms).
+  void advance(int ms) {
+    now_ += milliseconds(ms);
+    Outbox out;
+    store_.on_timer(now_, out);
+    keep(out);
+  }
+  void keep(Outbox& out) {
+    for (Effect& e : out.effects) {
+      if (auto* shard = std::get_if<wire::AutomatonShard>(std::get_if<Payload>(&e))) last_agent_steps_ = shard->agent_steps();
+    }
+  }
+
+  wire::ReinforcementBatch batch(const std::string& source, wire::SourceRole role, std::uint32_t agent,
+                                 std::uint64_t incarnation, std::uint64_t number, std::uint64_t step) const {
+    wire::ReinforcementBatch b;
+    b.source(source);
+    b.role(role);
+    b.agent(agent);
+    b.incarnation(incarnation);
+    b.run_id(spec_.run_id);
+    b.game_hash(spec_.game_hash);
+    b.step(step);
+    b.batch(number);
+    wire::Reinforcement r;
+    r.automaton(3);
+    r.action(0);
+    r.beta(0.25);
+    b.reinforcements().push_back(r);
+    return b;
+  }
+
+  RunSpec spec_;
+  StoreMachine store_{StoreConfig{}};
+  Time now_{0};
+  std::uint64_t last_agent_steps_ = ~0ull;
+};
+
+TEST_F(AsyncStore, AWalkerNamedLikeAnAgentDoesNotAdvanceTheAgentsProgress) {
+  feed(batch("agent-7", wire::SOURCE_ROLE_WALKER, 7, 1, 0, 40));
+  feed(batch("agent-0", wire::SOURCE_ROLE_WALKER, 0, 1, 0, 40));
+  feed(batch("agent-1", wire::SOURCE_ROLE_WALKER, 1, 1, 0, 40));
+  advance(30);
+  EXPECT_EQ(store_.updates_applied(), 3u);
+  EXPECT_EQ(last_agent_steps_, 0u) << "walker batches named agent-* counted as the agents' progress";
+  feed(batch("agent-0", wire::SOURCE_ROLE_AGENT, 0, 2, 0, 6));
+  feed(batch("agent-1", wire::SOURCE_ROLE_AGENT, 1, 2, 0, 8));
+  advance(30);
+  EXPECT_EQ(last_agent_steps_, 7u) << "the lowest over the agents of (last step + 1)";
+}
+
+TEST_F(AsyncStore, ADuplicatedBatchIsAppliedOnceAndCountedAsDuplicates) {
+  const Payload b = batch("walker-a", wire::SOURCE_ROLE_WALKER, 0, 11, 0, 0);
+  feed(b);
+  feed(b);
+  EXPECT_EQ(store_.updates_applied(), 1u);
+  feed(batch("walker-a", wire::SOURCE_ROLE_WALKER, 0, 11, 1, 0));
+  EXPECT_EQ(store_.updates_applied(), 2u);
+}
+
+TEST_F(AsyncStore, ARestartedWalkersBatchesAreAppliedFromNumberZeroAgain) {
+  feed(batch("walker-a", wire::SOURCE_ROLE_WALKER, 0, 11, 0, 0));
+  feed(batch("walker-a", wire::SOURCE_ROLE_WALKER, 0, 11, 1, 0));
+  feed(batch("walker-a", wire::SOURCE_ROLE_WALKER, 0, 12, 0, 0));  // the same id, a new process
+  EXPECT_EQ(store_.updates_applied(), 3u);
+}
+
+TEST_F(AsyncStore, ABatchOfAnotherRunIsRejectedAndNeverApplied) {
+  wire::ReinforcementBatch b = batch("walker-a", wire::SOURCE_ROLE_WALKER, 0, 11, 0, 0);
+  b.run_id(spec_.run_id + 1);
+  feed(b);
+  EXPECT_EQ(store_.updates_applied(), 0u);
+  EXPECT_EQ(store_.updates_rejected(), 1u);
+}
+
+}  // namespace
+}  // namespace lamas::protocol
