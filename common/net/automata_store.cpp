@@ -109,6 +109,7 @@ RunEnd AutomataStore::run() {
   config.checkpoint_every_steps = options_.checkpoint_every_steps;
   config.checkpoint_every_seconds = options_.checkpoint_every_seconds;
   config.checkpoint_sync_seconds = options_.checkpoint_sync_seconds;
+  config.verbose = options_.verbose;
   const std::uint64_t logged = config.resume ? config.resume->checkpoint.episodes_in_log() : 0;
   NetNode node(options_.node);
   StoreMachine store(std::move(config));

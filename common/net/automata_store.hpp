@@ -17,9 +17,7 @@
 
 #include "common/net/service.hpp"
 
-namespace lamas::protocol {}
 namespace lamas::net {
-using namespace lamas::protocol;  // NOLINT: the roles are built on the protocol core
 
 struct StoreOptions {
   NodeOptions node;

@@ -42,6 +42,7 @@ RunEnd DummyWalker::run() {
   config.batch = options_.batch;
   config.sweeps_per_step = options_.sweeps_per_step;
   config.incarnation = FreshIncarnation();
+  config.verbose = options_.verbose;
   WalkerMachine walker(config);
   const std::string name = "lamas-walker " + options_.id;
   const RunEnd end = RoleHost(node, RoleKind::kWalker, name).run(walker, stop_);

@@ -20,9 +20,7 @@
 
 #include "lamas_wire.h"
 
-namespace lamas::protocol {}
 namespace lamas::net {
-using namespace lamas::protocol;  // NOLINT: the roles are built on the protocol core
 
 // One character per bucket of `values` (at most `width`), from U+2581 to U+2588.
 std::string Sparkline(std::span<const double> values, std::size_t width);

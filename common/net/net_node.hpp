@@ -18,9 +18,7 @@
 #include "common/protocol/run_spec.hpp"
 #include "common/net/service.hpp"
 
-namespace lamas::protocol {}
 namespace lamas::net {
-using namespace lamas::protocol;  // NOLINT: the roles are built on the protocol core
 
 class NetNode {
  public:

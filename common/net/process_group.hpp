@@ -20,9 +20,7 @@
 #include <string>
 #include <vector>
 
-namespace lamas::protocol {}
 namespace lamas::net {
-using namespace lamas::protocol;  // NOLINT: the roles are built on the protocol core
 
 struct ChildExit {
   std::string name;

@@ -21,16 +21,14 @@
 #include "common/protocol/run_spec.hpp"
 #include "common/net/service.hpp"
 
-namespace lamas::protocol {}
 namespace lamas::net {
-using namespace lamas::protocol;  // NOLINT: the roles are built on the protocol core
 
 struct RefereeOptions {
   NodeOptions node;
   GamePtr game;
   RunConfig config;
   std::uint64_t seed = 1;
-  RunMode mode = RunMode::kLockstep;
+  protocol::RunMode mode = protocol::RunMode::kLockstep;
   std::uint64_t run_id = 0;   // 0: FreshRunId()
   int wait_walkers = 0;       // walkers that must hold groups before step 0
   double walker_grace_s = 5;  // no walker this long: the step goes on entropy-only

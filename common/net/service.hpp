@@ -24,9 +24,7 @@
 #include "common/dds/profile.hpp"
 #include "common/dds/waitset_loop.hpp"
 
-namespace lamas::protocol {}
 namespace lamas::net {
-using namespace lamas::protocol;  // NOLINT: the roles are built on the protocol core
 
 // A stop request shared by a process's loops; thread-safe.
 class StopSource {

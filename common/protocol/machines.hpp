@@ -63,6 +63,7 @@ struct StoreConfig {
   std::int64_t checkpoint_every_steps = -1;  // -1: lockstep 1, async 0
   double checkpoint_every_seconds = -1;      // -1: lockstep 0, async 1
   double checkpoint_sync_seconds = 1.0;      // sync at most this often (0: every one)
+  bool verbose = false;               // log every reassignment of the walkers
   std::optional<Resumed> resume;      // the checkpoint found at start, if any
 };
 
@@ -83,6 +84,7 @@ struct WalkerConfig {
   int batch = 2048;                   // async: reinforcements per batch
   double sweeps_per_step = 1.0;       // async: pace cap (0: none)
   std::uint64_t incarnation = 0;      // fresh per process start (batches are deduplicated by it)
+  bool verbose = false;               // log every assignment taken
 };
 
 // Why the referee of `spec` cannot continue the run of the store's checkpoint

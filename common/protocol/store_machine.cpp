@@ -422,6 +422,7 @@ class StoreMachine::Impl {
     }
     for (const auto& [walker, groups] : next) write_assignment(walker, groups, out);
     assigned_ = next;
+    if (config_.verbose) out.log("epoch " + std::to_string(epoch_) + ": " + std::to_string(next.size()) + " walker(s)");
   }
 
   void write_assignment(const std::string& walker, const std::vector<int>& groups, Outbox& out) {

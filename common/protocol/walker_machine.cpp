@@ -43,7 +43,7 @@ class WalkerMachine::Impl {
     } else if (const auto* tick = SampleOf<wire::Tick>(input)) {
       take_tick(*tick);
     } else if (const auto* assignment = SampleOf<wire::WalkerAssignment>(input)) {
-      take_assignment(*assignment);
+      take_assignment(*assignment, out);
     } else if (const auto* report = SampleOf<wire::EpisodeReport>(input)) {
       finished_ = IsFinalReport(spec(), *report);
       return;
@@ -96,7 +96,7 @@ class WalkerMachine::Impl {
     tick_ = tick;
   }
 
-  void take_assignment(const wire::WalkerAssignment& a) {
+  void take_assignment(const wire::WalkerAssignment& a, Outbox& out) {
     if (a.walker() != config_.id || a.run_id() != spec().run_id || a.epoch() <= epoch_) return;
     epoch_ = a.epoch();
     assigned_.clear();
@@ -109,6 +109,7 @@ class WalkerMachine::Impl {
     cursor_ = 0;
     // Lockstep: the current step is computed again for the new groups.
     if (tick_ && lockstep()) due_[tick_->step()] = *tick_;
+    if (config_.verbose) out.log("epoch " + std::to_string(epoch_) + ", " + std::to_string(groups_.size()) + " group(s)");
   }
 
   void heartbeat(Time now, Outbox& out) {

@@ -251,7 +251,7 @@ int Supervise(const LaunchOptions& o, const std::vector<ChildCommand>& plan, con
 void RunLaunch(LaunchOptions o) {
   const TrainRequest request = ToTrainRequest(o.run);
   if (o.walkers < 0) throw UsageError("--walkers must be >= 0");
-  net::MakeRunSpec(request.game, request.config, request.seed, net::ParseMode(o.mode, "--mode"), 1);
+  protocol::MakeRunSpec(request.game, request.config, request.seed, protocol::ParseMode(o.mode, "--mode"), 1);
   TempDir temp;
   if (o.out.empty() && !o.dry_run) {
     char pattern[] = "/tmp/lamas-launch-XXXXXX";

@@ -19,7 +19,7 @@ int main(int argc, char** argv) {
     options.game = request.game;
     options.config = request.config;
     options.seed = request.seed;
-    options.mode = lamas::net::ParseMode(mode, "--mode");
+    options.mode = lamas::protocol::ParseMode(mode, "--mode");
     options.progress = !quiet && lamas::ProgressBar::StderrIsTerminal();
     return lamas::net::Referee(options, stop).run();
   });

@@ -25,9 +25,7 @@
 #include "common/net/process_group.hpp"
 #include "tests/support/command_runner.hpp"
 
-namespace lamas::protocol {}
 namespace lamas::net::testing {
-using namespace lamas::protocol;  // NOLINT: the roles are built on the protocol core
 
 std::string Bin(const std::string& program);  // an executable of the build
 int Domain();                                  // this process's DDS domain id

@@ -7,7 +7,7 @@
 //
 //   const Keys& keys = TestKeys();
 //   SecureObserver observer(domain, keys.lamas);
-//   RunSpec spec = observer.await_spec();
+//   protocol::RunSpec spec = observer.await_spec();
 #pragma once
 
 #include <chrono>
@@ -20,9 +20,7 @@
 #include "common/protocol/table_replica.hpp"
 #include "tests/support/command_runner.hpp"
 
-namespace lamas::protocol {}
 namespace lamas::net::testing {
-using namespace lamas::protocol;  // NOLINT: the roles are built on the protocol core
 
 struct Keys {
   std::string lamas;  // the run's keys
@@ -37,7 +35,7 @@ class SecureObserver {
  public:
   SecureObserver(int domain, const std::string& keys);
 
-  RunSpec await_spec(std::chrono::milliseconds timeout);
+  protocol::RunSpec await_spec(std::chrono::milliseconds timeout);
   // Takes what arrived; true once every shard of `spec` is held.
   bool poll_table();
   std::vector<double> table() const;  // the latest probabilities, automaton order
@@ -50,8 +48,8 @@ class SecureObserver {
   dds::Reader<wire::GameSpec> specs_;
   dds::Reader<wire::AutomatonShard> shards_;
   dds::Reader<wire::StoreStats> stats_;
-  std::optional<RunSpec> spec_;
-  std::optional<TableReplica> replica_;
+  std::optional<protocol::RunSpec> spec_;
+  std::optional<protocol::TableReplica> replica_;
   std::optional<wire::StoreStats> last_stats_;
 };
 

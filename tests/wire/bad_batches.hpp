@@ -17,9 +17,7 @@
 #include "common/protocol/run_spec.hpp"
 #include "lamas_wire.h"
 
-namespace lamas::protocol {}
 namespace lamas::net::testing {
-using namespace lamas::protocol;  // NOLINT: the roles are built on the protocol core
 
 enum class BadKind {
   kUnknownAutomaton,   // automaton index past the table
@@ -47,13 +45,13 @@ std::uint64_t RejectionsCounted(BadKind kind, const wire::ReinforcementBatch& ba
 
 class BadBatchMaker {
  public:
-  BadBatchMaker(const RunSpec& spec, std::string source);
+  BadBatchMaker(const protocol::RunSpec& spec, std::string source);
   wire::ReinforcementBatch make(BadKind kind, std::uint64_t n);
 
  private:
   wire::Reinforcement valid(std::uint64_t n) const;
 
-  const RunSpec* spec_;
+  const protocol::RunSpec* spec_;
   std::string source_;
   ProbabilityTable table_;  // only its layout (action counts) is used
   std::uint64_t batches_ = 0;
