@@ -55,7 +55,7 @@ struct RunSpec {
 // Throws UsageError for what the networked system does not run: algorithms
 // other than the four LA ones, cumulative reward normalisation (its reward
 // history is state shared by every actor) and walking dummies (their positions
-// would have to travel on the wire: see protocol.md, "Limits").
+// would have to travel on the wire: see docs/protocol.md, "Limits").
 RunSpec MakeRunSpec(GamePtr game, const RunConfig& config, std::uint64_t seed, RunMode mode,
                     std::uint64_t run_id);
 
