@@ -15,8 +15,8 @@ int ResolveDummyStates(const MarkovGame& game, int requested) {
   const int max = MaxDummyStates(game);
   if (requested == -1) return max;
   if (requested < 0 || requested > max) {
-    throw UsageError("--dummies must be between 0 and " + std::to_string(max) +
-                     " (m - 1) for this game, or 'max'; got " + std::to_string(requested));
+    throw ParameterError("dummy_states", "must be between 0 and " + std::to_string(max) +
+                                             " (m - 1) for this game, or 'max'; got " + std::to_string(requested));
   }
   return requested;
 }

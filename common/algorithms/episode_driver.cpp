@@ -12,10 +12,10 @@ double KOfEpisode(const RunConfig& config, int episode) {
 
 EpisodeDriver::EpisodeDriver(const MarkovGame& game, const RunConfig& config, const CounterRng& rng)
     : game_(&game), config_(&config), rng_(&rng), K_(config.K) {
-  if (config.max_steps < 1) throw UsageError("max_steps must be >= 1, got " + std::to_string(config.max_steps));
+  if (config.max_steps < 1) throw ParameterError("max_steps", "must be >= 1, got " + std::to_string(config.max_steps));
   if (config.start == StartMode::kRandom) {
     random_starts_ = game.random_start_states();
-    if (random_starts_.empty()) throw UsageError("start: the game has no random start states");
+    if (random_starts_.empty()) throw ParameterError("start", "random: the game has no random start states");
   }
   position_.state = start_state();
 }

@@ -2,6 +2,7 @@
 
 #include "common/automata/reinforcement.hpp"
 #include "common/core/error.hpp"
+#include "common/core/number_text.hpp"
 
 namespace lamas {
 
@@ -9,7 +10,7 @@ LaParams LaParamsFromConfig(const RunConfig& config, LaVariant variant, const Ma
   LaParams params;
   params.scheme = LinearScheme{config.a, config.b};
   ValidateScheme(params.scheme);
-  if (!(config.K >= 0.0)) throw UsageError("--K must be >= 0, got " + std::to_string(config.K));
+  if (!(config.K >= 0.0)) throw ParameterError("K", "must be >= 0, got " + ShortestText(config.K));
   params.K = config.K;
   params.variant = variant;
   params.normalization = config.normalization;

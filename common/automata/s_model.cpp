@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "common/core/error.hpp"
+#include "common/core/number_text.hpp"
 
 namespace lamas {
 
@@ -18,10 +19,10 @@ std::string LinearScheme::name() const {
 
 void ValidateScheme(const LinearScheme& scheme) {
   if (!(scheme.a > 0.0 && scheme.a <= 1.0)) {
-    throw UsageError("--a must be in (0, 1], got " + std::to_string(scheme.a));
+    throw ParameterError("a", "must be in (0, 1], got " + ShortestText(scheme.a));
   }
   if (!(scheme.b >= 0.0 && scheme.b <= 1.0)) {
-    throw UsageError("--b must be in [0, 1], got " + std::to_string(scheme.b));
+    throw ParameterError("b", "must be in [0, 1], got " + ShortestText(scheme.b));
   }
 }
 

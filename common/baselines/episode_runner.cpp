@@ -10,7 +10,7 @@ EpisodeRunner::EpisodeRunner(GamePtr game, const RunConfig& config, std::uint64_
       random_start_(config.start == StartMode::kRandom),
       rng_(seed, static_cast<std::uint64_t>(run)) {
   LAMAS_CHECK(game_ != nullptr, "no game");
-  if (max_steps_ < 1) throw UsageError("--max-steps must be >= 1");
+  if (max_steps_ < 1) throw ParameterError("max_steps", "must be >= 1, got " + std::to_string(max_steps_));
   if (random_start_) {
     random_starts_ = game_->random_start_states();
     if (random_starts_.empty())

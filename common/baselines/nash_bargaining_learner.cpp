@@ -15,7 +15,7 @@ NashBargainingAgent::NashBargainingAgent(const MarkovGame& game, const RunConfig
       q_(game, /*joint=*/true, /*layers=*/game.num_agents()),
       explorer_(game, config, seed, run, agent) {
   ValidateQConfig(config);
-  if (!std::isfinite(config.disagreement)) throw UsageError("--disagreement must be finite");
+  if (!std::isfinite(config.disagreement)) throw ParameterError("disagreement", "must be finite");
 }
 
 int NashBargainingAgent::bargain(StateId s) const {

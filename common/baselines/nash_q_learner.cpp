@@ -21,7 +21,7 @@ NashSelection ParseNashSelection(const std::string& name) {
   if (name == "first") return NashSelection::kFirst;
   if (name == "second") return NashSelection::kSecond;
   if (name == "best-expected") return NashSelection::kBestExpected;
-  throw UsageError("--nash-selection must be first, second or best-expected, not '" + name + "'");
+  throw ParameterError("nash_selection", "must be first, second or best-expected, not '" + name + "'");
 }
 
 BimatrixEquilibrium SelectEquilibrium(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,

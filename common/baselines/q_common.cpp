@@ -4,18 +4,19 @@
 #include <cmath>
 
 #include "common/core/error.hpp"
+#include "common/core/number_text.hpp"
 
 namespace lamas {
 
 void ValidateQConfig(const RunConfig& config) {
   if (!std::isfinite(config.alpha) || config.alpha > 1.0) {
-    throw UsageError("--alpha must be in (0, 1], or <= 0 for 1/n(s, a)");
+    throw ParameterError("alpha", "must be in (0, 1], or <= 0 for 1/n(s, a); got " + ShortestText(config.alpha));
   }
-  if (!(config.gamma >= 0.0 && config.gamma <= 1.0)) throw UsageError("--gamma must be in [0, 1]");
+  if (!(config.gamma >= 0.0 && config.gamma <= 1.0)) throw ParameterError("gamma", "must be in [0, 1], got " + ShortestText(config.gamma));
   if (!std::isfinite(config.epsilon) || config.epsilon > 1.0) {
-    throw UsageError("--epsilon must be in [0, 1], or < 0 for 1/(1 + n(s))");
+    throw ParameterError("epsilon", "must be in [0, 1], or < 0 for 1/(1 + n(s)); got " + ShortestText(config.epsilon));
   }
-  if (config.max_steps < 1) throw UsageError("--max-steps must be >= 1");
+  if (config.max_steps < 1) throw ParameterError("max_steps", "must be >= 1, got " + std::to_string(config.max_steps));
 }
 
 double LearningRate(const RunConfig& config, int visits) {

@@ -1,8 +1,11 @@
 // File: dds_error.hpp
-// Failures of the DDS layer. Creating a DDS entity fails for reasons a user can
-// fix (a missing or broken XML profile, a domain id out of range, incompatible
-// QoS), so it throws DdsError, a UsageError: `main` prints the one-line message
-// and exits with code 2.
+// Failures of the DDS layer at run time: an entity that could not be created
+// or a call that failed although its configuration was accepted. DdsError is a
+// RuntimeFailure: `main` prints the one-line message and exits with code 3,
+// and a supervisor restarts the process. What a user can fix before anything
+// is created - a missing or unparsable XML profile (--dds-profile), missing
+// security files (--security), a domain id out of range - is checked first
+// and refused as a UsageError (exit 2; common/dds/profile.hpp).
 //
 //   auto* topic = RequireEntity(participant->create_topic(...), "topic 'lamas/tick'");
 #pragma once
@@ -18,9 +21,9 @@ namespace lamas::dds {
 
 using ReturnCode = eprosima::fastrtps::types::ReturnCode_t;
 
-class DdsError : public UsageError {
+class DdsError : public RuntimeFailure {
  public:
-  using UsageError::UsageError;
+  using RuntimeFailure::RuntimeFailure;
 };
 
 // "RETCODE_TIMEOUT" etc.

@@ -16,7 +16,7 @@ namespace fdds = eprosima::fastdds::dds;
 
 void CheckDomain(int domain) {
   if (domain < 0 || domain > kMaxDomainId) {
-    throw DdsError("DDS domain id " + std::to_string(domain) + " is outside 0.." +
+    throw UsageError("DDS domain id " + std::to_string(domain) + " is outside 0.." +
                    std::to_string(kMaxDomainId));
   }
 }
@@ -35,7 +35,7 @@ void ApplyLogLevelFromEnvironment() {
   } else if (value == "info") {
     fdds::Log::SetVerbosity(fdds::Log::Kind::Info);
   } else {
-    throw DdsError("LAMAS_DDS_LOG='" + value + "': expected error, warning or info");
+    throw UsageError("LAMAS_DDS_LOG='" + value + "': expected error, warning or info");
   }
 }
 

@@ -61,7 +61,8 @@ struct TopicCore {
 
 class Participant {
  public:
-  // From the XML participant profile `profile` (throws DdsError).
+  // From the XML participant profile `profile` (throws UsageError when the
+  // profile cannot be loaded, DdsError when the participant cannot be created).
   Participant(int domain, const ProfileSelection& profile);
   // The same with DDS Security for one role (nothing more when security.dir
   // is empty); throws DdsError, e.g. when the certificate or permissions are

@@ -42,10 +42,12 @@ ProfileSelection Absolute(ProfileSelection selection, std::string_view origin) {
   std::error_code error;
   const fs::path path = fs::canonical(selection.file, error);
   if (error || !fs::is_regular_file(path)) {
-    throw DdsError("DDS profile file '" + selection.file + "' (from " + std::string(origin) +
-                   ") does not exist");
+    std::string message(origin);  // built with +=: GCC 12 warns falsely (-Wrestrict) on origin + "..."
+    message += ": DDS profile file '" + selection.file + "' does not exist";
+    throw UsageError(message);
   }
   selection.file = path.string();
+  selection.origin = std::string(origin);
   return selection;
 }
 
@@ -61,7 +63,7 @@ ProfileSelection ParseProfileSpec(std::string_view spec) {
     selection.file = std::string(spec.substr(at + 1));
   }
   if (selection.file.empty() || selection.name.empty()) {
-    throw DdsError("DDS profile '" + std::string(spec) + "': expected FILE or NAME@FILE");
+    throw UsageError("--dds-profile '" + std::string(spec) + "': expected FILE or NAME@FILE");
   }
   return selection;
 }
@@ -81,7 +83,7 @@ ProfileSelection ResolveProfile(std::string_view spec) {
     tried += ' ';  // not " " + path: GCC 12 warns falsely (-Wrestrict) on that temporary
     tried += candidate.lexically_normal().string();
   }
-  throw DdsError("no DDS profile found: set --dds-profile or " + env_var + "; tried" + tried);
+  throw UsageError("no DDS profile found: set --dds-profile or " + env_var + "; tried" + tried);
 }
 
 void LoadProfile(const ProfileSelection& selection) {
@@ -91,22 +93,22 @@ void LoadProfile(const ProfileSelection& selection) {
   const std::lock_guard lock(mutex);
   auto* factory = fdds::DomainParticipantFactory::get_instance();
   if (factory->load_XML_profiles_file(selection.file) != ReturnCode::RETCODE_OK) {
-    throw DdsError("DDS profile file '" + selection.file +
-                   "' does not parse (or redefines a profile already loaded from another file)");
+    throw UsageError(selection.origin + ": DDS profile file '" + selection.file +
+                     "' does not parse (or redefines a profile already loaded from another file)");
   }
   fdds::DomainParticipantQos qos;
   if (factory->get_participant_qos_from_profile(selection.name, qos) !=
       ReturnCode::RETCODE_OK) {
-    throw DdsError("DDS profile file '" + selection.file + "' has no participant profile '" +
-                   selection.name + "'");
+    throw UsageError(selection.origin + ": DDS profile file '" + selection.file + "' has no participant profile '" +
+                     selection.name + "'");
   }
   const std::string* required = eprosima::fastrtps::rtps::PropertyPolicyHelper::find_property(
       qos.properties(), std::string(kRequireEnvProperty));
   if (required != nullptr && !required->empty()) {
     const char* value = std::getenv(required->c_str());
     if (value == nullptr || *value == '\0') {
-      throw DdsError("DDS profile '" + selection.name + "' in " + selection.file + " needs " +
-                     *required + " (e.g. " + *required + "=127.0.0.1:11811)");
+      throw UsageError(selection.origin + ": DDS profile '" + selection.name + "' in " + selection.file + " needs " +
+                       *required + " (e.g. " + *required + "=127.0.0.1:11811)");
     }
   }
 }
@@ -121,7 +123,7 @@ std::string MakeCertsScript() {
     std::error_code error;
     if (fs::is_regular_file(candidate, error)) return candidate.lexically_normal().string();
   }
-  throw DdsError("scripts/make_certs.sh not found; make the keys yourself and pass --secure DIR");
+  throw UsageError("scripts/make_certs.sh not found; make the keys yourself and pass --security DIR");
 }
 
 void AddSecurityProperties(const SecurityFiles& security, fdds::DomainParticipantQos& qos) {
@@ -131,7 +133,7 @@ void AddSecurityProperties(const SecurityFiles& security, fdds::DomainParticipan
     const fs::path path = (dir / relative).lexically_normal();
     std::error_code error;
     if (!fs::is_regular_file(path, error)) {
-      throw DdsError("DDS security: " + path.string() + " does not exist (make it with scripts/make_certs.sh " +
+      throw UsageError("--security: " + path.string() + " does not exist (make it with scripts/make_certs.sh " +
                      dir.string() + "; role '" + security.role + "')");
     }
     return "file://" + path.string();  // the only URI form the built-in plugins read

@@ -39,18 +39,20 @@ inline constexpr std::string_view kRequireEnvProperty = "lamas.require_env";
 struct ProfileSelection {
   std::string file;  // an XML profiles file; absolute after ResolveProfile
   std::string name = std::string(kProfileName);
+  std::string origin = "--dds-profile";  // where `file` came from, for messages
 };
 
-// Parses "FILE" or "NAME@FILE"; throws DdsError on an empty part.
+// Parses "FILE" or "NAME@FILE"; throws UsageError on an empty part.
 ProfileSelection ParseProfileSpec(std::string_view spec);
 
-// Applies the resolution order above; throws DdsError naming every place it
+// Applies the resolution order above; throws UsageError naming every place it
 // looked when no file exists.
 ProfileSelection ResolveProfile(std::string_view spec = {});
 
 // Loads `selection.file` into the process-wide Fast DDS profile registry (once
 // per process), checks that it defines `selection.name` and that the
-// variable named by its lamas.require_env property is set. Throws DdsError.
+// variable named by its lamas.require_env property is set, before any entity
+// is created. Throws UsageError naming where the file came from (--dds-profile).
 void LoadProfile(const ProfileSelection& selection);
 
 // DDS Security with Fast DDS's built-in plugins (deploy/security/README.md):
@@ -67,11 +69,11 @@ struct SecurityFiles {
 inline constexpr std::string_view kSecurityRoles[] = {"referee", "store", "agent", "walker", "monitor"};
 
 // scripts/make_certs.sh: <exe dir>/../share/lamas/make_certs.sh, else the
-// source tree's. Throws DdsError when neither exists.
+// source tree's. Throws UsageError when neither exists.
 std::string MakeCertsScript();
 
 // Adds the plugins' properties for `security` to `qos` (nothing when its dir
-// is empty). Throws DdsError naming the first file that does not exist.
+// is empty). Throws UsageError (--security) naming the first file that does not exist.
 void AddSecurityProperties(const SecurityFiles& security,
                            eprosima::fastdds::dds::DomainParticipantQos& qos);
 

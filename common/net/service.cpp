@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "common/algorithms/run_config.hpp"
 #include "common/core/error.hpp"
 #include "common/dds/participant.hpp"
 #include "common/dds/signal_stop.hpp"
@@ -46,8 +47,11 @@ int ServiceMain(const std::string& name, CLI::App& app, int argc, char** argv,
     if (body(stop) == RunEnd::kFinished) return 0;
     return 128 + (signals.received() != 0 ? signals.received() : SIGTERM);
   } catch (const UsageError& e) {
-    std::cerr << name << ": " << e.what() << "\n";
+    std::cerr << name << ": " << FlagMessage(e) << "\n";
     return kUsageExitCode;
+  } catch (const RuntimeFailure& e) {
+    std::cerr << name << ": " << e.what() << "\n";
+    return kRuntimeFailureExitCode;
   } catch (const std::exception& e) {
     std::cerr << name << ": internal error: " << e.what() << "\n";
     return 1;

@@ -2,8 +2,9 @@
 // What every lamas service main shares (services/*/main.cpp): parse the CLI11
 // flags, stop cleanly on SIGINT/SIGTERM (SignalStop, created before any DDS
 // entity), and map the outcome to the exit code:
-//   0  the run finished          2  a UsageError (one line: "lamas-walker: ...")
-//   1  an internal error         128 + signal  stopped by SIGINT/SIGTERM
+//   0  the run finished          2  a UsageError, a refusal (one line: "lamas-walker: ...";
+//   1  an internal error            a ParameterError names its flag)
+//   3  a RuntimeFailure          128 + signal  stopped by SIGINT/SIGTERM
 //
 //   int main(int argc, char** argv) {
 //     CLI::App app{"lamas-walker: ..."};

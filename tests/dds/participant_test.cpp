@@ -1,6 +1,7 @@
-// Entity construction: profile resolution, bad input as DdsError (a
-// UsageError) with a message naming the culprit, and ownership that does not
-// depend on destruction order.
+// Entity construction: profile resolution, bad input as a UsageError (a
+// refusal, exit 2) with a message naming the culprit and its flag, an entity
+// that cannot be created as a DdsError (a RuntimeFailure, exit 3), and
+// ownership that does not depend on destruction order.
 #include <gtest/gtest.h>
 
 #include <stdlib.h>
@@ -21,16 +22,18 @@ namespace fs = std::filesystem;
 
 const std::string kLoopback = fs::canonical(LAMAS_SOURCE_DIR "/deploy/profiles/loopback.xml");
 
-// Runs `body` and returns the DdsError message it threw ("" if none).
-template <class Body>
-std::string DdsErrorOf(Body body) {
+// Runs `body` and returns the message of the `Error` it threw ("" if none).
+template <class Error, class Body>
+std::string ErrorOf(Body body) {
   try {
     body();
-  } catch (const DdsError& error) {
+  } catch (const Error& error) {
     return error.what();
   }
   return "";
 }
+template <class Body>
+std::string UsageErrorOf(Body body) { return ErrorOf<UsageError>(body); }
 
 class ProfileTest : public ::testing::Test {
  protected:
@@ -59,19 +62,19 @@ TEST_F(ProfileTest, TheEnvironmentVariableOverridesTheDefaultAndTheFlagOverrides
 }
 
 TEST_F(ProfileTest, AMissingProfileFileIsAUsageErrorNamingTheFileAndItsSource) {
-  const std::string message = DdsErrorOf([] { ResolveProfile("/nonexistent/x.xml"); });
+  const std::string message = UsageErrorOf([] { ResolveProfile("/nonexistent/x.xml"); });
   EXPECT_NE(message.find("/nonexistent/x.xml"), std::string::npos) << message;
   EXPECT_NE(message.find("--dds-profile"), std::string::npos) << message;
 }
 
 TEST_F(ProfileTest, AnEmptyNameBeforeTheAtSignIsAUsageError) {
-  EXPECT_NE(DdsErrorOf([] { ParseProfileSpec("@file.xml"); }), "");
-  EXPECT_NE(DdsErrorOf([] { ParseProfileSpec("name@"); }), "");
+  EXPECT_NE(UsageErrorOf([] { ParseProfileSpec("@file.xml"); }), "");
+  EXPECT_NE(UsageErrorOf([] { ParseProfileSpec("name@"); }), "");
 }
 
 TEST_F(ProfileTest, AnUnknownProfileNameIsAUsageErrorNamingIt) {
   const std::string message =
-      DdsErrorOf([] { Participant p(testing::ProcessDomain(), ProfileSelection{kLoopback, "nope"}); });
+      UsageErrorOf([] { Participant p(testing::ProcessDomain(), ProfileSelection{kLoopback, "nope"}); });
   EXPECT_NE(message.find("'nope'"), std::string::npos) << message;
 }
 
@@ -79,24 +82,24 @@ TEST_F(ProfileTest, AnUnknownProfileNameIsAUsageErrorNamingIt) {
 // refused by name, and a known one gives a working participant.
 TEST(Participant, AnUnknownLamasDdsLogLevelIsAUsageErrorNamingTheVariableAndValue) {
   ::setenv("LAMAS_DDS_LOG", "loud", 1);
-  const std::string message = DdsErrorOf([] { Participant p(testing::ProcessDomain()); });
+  const std::string message = UsageErrorOf([] { Participant p(testing::ProcessDomain()); });
   ::setenv("LAMAS_DDS_LOG", "error", 1);
-  const std::string accepted = DdsErrorOf([] { Participant p(testing::ProcessDomain()); });
+  const std::string accepted = UsageErrorOf([] { Participant p(testing::ProcessDomain()); });
   ::unsetenv("LAMAS_DDS_LOG");
   EXPECT_NE(message.find("LAMAS_DDS_LOG='loud'"), std::string::npos) << message;
   EXPECT_EQ(accepted, "");
 }
 
 TEST(Participant, ADomainIdOutsideTheUdpPortRangeIsAUsageError) {
-  const std::string message = DdsErrorOf([] { Participant p(kMaxDomainId + 1); });
+  const std::string message = UsageErrorOf([] { Participant p(kMaxDomainId + 1); });
   EXPECT_NE(message.find(std::to_string(kMaxDomainId + 1)), std::string::npos) << message;
-  EXPECT_NE(DdsErrorOf([] { Participant p(-1); }), "");
+  EXPECT_NE(UsageErrorOf([] { Participant p(-1); }), "");
 }
 
-TEST(Participant, ASecondTopicOfTheSameNameIsAUsageError) {
+TEST(Participant, ASecondTopicOfTheSameNameIsARuntimeDdsError) {
   Participant participant(testing::ProcessDomain());
   Topic<wire::Tick> first(participant);
-  EXPECT_NE(DdsErrorOf([&] { Topic<wire::Tick> second(participant); }), "");
+  EXPECT_NE(ErrorOf<DdsError>([&] { Topic<wire::Tick> second(participant); }), "");
 }
 
 TEST(Participant, AKeyedTypeUnderAnUnkeyedQosKindIsAContractViolation) {
