@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "common/algorithms/run_config.hpp"
 #include "common/core/markov_game.hpp"
 #include "common/core/sha256.hpp"
 #include "common/eval/policy.hpp"
@@ -27,33 +28,6 @@ struct EpisodeMetrics {
   double start_entropy = 0.0;    // bits, agent 1's automaton at the start state, episode end
   double general_entropy = 0.0;  // bits, mean local entropy over all automata, episode end
   std::int64_t la_updates = 0;   // automaton (or table) updates in this episode
-};
-
-enum class Normalization { kImmediate, kCumulative };
-enum class DummyMode { kAnchored, kWalking };
-enum class StartMode { kFixed, kRandom };
-
-// Every parameter of a run; each algorithm reads the ones it uses.
-struct RunConfig {
-  std::string algorithm = "proposed";
-  int episodes = 1000;
-  int max_steps = 100;
-  // Learning automata (design S1-S6).
-  double a = 0.05;
-  double b = 0.0;
-  double K = 1.0;
-  double K_growth = 0.0;  // Experiment 9: K += K_growth after every episode
-  int dummy_states = -1;  // -1 = maximum (m - 1)
-  DummyMode dummy_mode = DummyMode::kAnchored;
-  Normalization normalization = Normalization::kImmediate;
-  StartMode start = StartMode::kFixed;
-  // Q-learning baselines (issue 3).
-  double alpha = 0.1;        // <= 0 means 1 / n(s, a)
-  double gamma = 0.99;
-  double epsilon = 0.1;      // online epsilon-greedy; < 0 means 1 / (1 + n(s))
-  bool explore_uniform = false;  // offline protocol: uniform random actions
-  std::string nash_selection = "first";  // first | second | best-expected
-  double disagreement = 0.0;             // Nash bargaining disagreement point
 };
 
 class Learner {

@@ -63,8 +63,6 @@ class AbtahiLearner : public Learner {
   void hash_table(Sha256& sha) const override { table_.hash_into(sha); }
 
   const ProbabilityTable& table() const { return table_; }
-  // T(j): the running mean of agent j's path costs.
-  double average_cost(int agent) const { return costs_[agent].average; }
 
  private:
   GamePtr game_;

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "common/core/number_text.hpp"
+
 namespace lamas {
 
 std::string JsonEscape(const std::string& text) {
@@ -28,9 +30,75 @@ std::string JsonEscape(const std::string& text) {
 
 std::string JsonNumber(double value) {
   if (!std::isfinite(value)) return "null";
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.17g", value);
-  return buffer;
+  return ShortestText(value);
+}
+
+std::string JsonNumber(double value, int significant) {
+  if (!std::isfinite(value)) return "null";
+  return RoundedText(value, significant);
+}
+
+std::string IndentJson(const std::string& json) {
+  std::string out;
+  int depth = 0;
+  bool in_string = false;
+  const auto newline = [&] { out += "\n" + std::string(2 * static_cast<std::size_t>(depth), ' '); };
+  for (std::size_t i = 0; i < json.size(); ++i) {
+    const char c = json[i];
+    if (in_string) {
+      out += c;
+      if (c == '\\' && i + 1 < json.size()) {
+        out += json[++i];
+      } else if (c == '"') {
+        in_string = false;
+      }
+      continue;
+    }
+    switch (c) {
+      case '"': in_string = true; out += c; break;
+      case '{':
+      case '[':
+        out += c;
+        if (i + 1 < json.size() && (json[i + 1] == '}' || json[i + 1] == ']')) break;
+        ++depth;
+        newline();
+        break;
+      case '}':
+      case ']':
+        if (i > 0 && json[i - 1] != '{' && json[i - 1] != '[') {
+          --depth;
+          newline();
+        }
+        out += c;
+        break;
+      case ',': out += c; newline(); break;
+      case ':': out += ": "; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+std::string CompactJson(const std::string& json) {
+  std::string out;
+  bool in_string = false;
+  for (std::size_t i = 0; i < json.size(); ++i) {
+    const char c = json[i];
+    if (in_string) {
+      out += c;
+      if (c == '\\' && i + 1 < json.size()) {
+        out += json[++i];
+      } else if (c == '"') {
+        in_string = false;
+      }
+    } else if (c == '"') {
+      in_string = true;
+      out += c;
+    } else if (c != ' ' && c != '\n' && c != '\t' && c != '\r') {
+      out += c;
+    }
+  }
+  return out;
 }
 
 void JsonWriter::separator() {
@@ -86,6 +154,12 @@ JsonWriter& JsonWriter::field(const std::string& k, const std::string& v) {
 JsonWriter& JsonWriter::field(const std::string& k, double v) {
   write_key(k);
   out_ += JsonNumber(v);
+  return *this;
+}
+
+JsonWriter& JsonWriter::field(const std::string& k, double v, int significant) {
+  write_key(k);
+  out_ += JsonNumber(v, significant);
   return *this;
 }
 

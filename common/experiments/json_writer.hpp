@@ -1,7 +1,9 @@
 // File: json_writer.hpp
 // A small streaming JSON writer for summaries and --json output: keys in insertion
-// order, doubles printed with 17 significant digits (round-trippable), NaN and
-// infinities as null.
+// order, doubles printed as their shortest round-trip text (a parameter reads
+// as given: 0.05, not 0.050000000000000003) or, for measured figures, to a
+// given number of significant digits; NaN and infinities as null.
+// IndentJson lays a compact object out one key per line (summary.json).
 //
 // Example:
 //   JsonWriter json;
@@ -25,6 +27,8 @@ class JsonWriter {
   JsonWriter& field(const std::string& key, const std::string& value);
   JsonWriter& field(const std::string& key, const char* value) { return field(key, std::string(value)); }
   JsonWriter& field(const std::string& key, double value);
+  // A measured figure: `significant` digits.
+  JsonWriter& field(const std::string& key, double value, int significant);
   JsonWriter& field(const std::string& key, std::int64_t value);
   JsonWriter& field(const std::string& key, int value) { return field(key, static_cast<std::int64_t>(value)); }
   JsonWriter& field(const std::string& key, bool value);
@@ -46,5 +50,11 @@ class JsonWriter {
 
 std::string JsonEscape(const std::string& text);
 std::string JsonNumber(double value);
+std::string JsonNumber(double value, int significant);
+
+// `json` (compact, as JsonWriter writes it) indented by two spaces per level.
+std::string IndentJson(const std::string& json);
+// `json` without whitespace outside strings.
+std::string CompactJson(const std::string& json);
 
 }  // namespace lamas

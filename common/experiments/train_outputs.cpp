@@ -13,10 +13,6 @@
 namespace lamas {
 namespace {
 
-const char* NormalizationName(Normalization n) {
-  return n == Normalization::kImmediate ? "immediate" : "cumulative";
-}
-
 double Quantile(std::vector<double> values, double q) {
   if (values.empty()) return 0.0;
   std::sort(values.begin(), values.end());
@@ -34,55 +30,93 @@ void WriteFile(const std::filesystem::path& path, const std::string& text) {
 
 }  // namespace
 
+TrainFigures ComputeFigures(const TrainReport& report) {
+  TrainFigures f;
+  f.runs = static_cast<int>(report.runs.size());
+  double nash_conv_sum = 0.0;
+  for (const RunOutcome& run : report.runs) {
+    f.nash_runs += run.nash_path ? 1 : 0;
+    nash_conv_sum += run.nash_conv;
+    f.la_updates += run.la_updates;
+    if (run.episodes_to_nash >= 0) f.to_nash.push_back(run.episodes_to_nash);
+  }
+  if (f.runs > 0) f.mean_nashconv = nash_conv_sum / f.runs;
+  if (!f.to_nash.empty()) {
+    double sum = 0.0;
+    for (double v : f.to_nash) sum += v;
+    f.mean_to_nash = sum / static_cast<double>(f.to_nash.size());
+    f.median_to_nash = Quantile(f.to_nash, 0.5);
+    f.p10_to_nash = Quantile(f.to_nash, 0.1);
+    f.p90_to_nash = Quantile(f.to_nash, 0.9);
+  }
+  f.la_updates_per_second = report.wall_seconds > 0 ? f.la_updates / report.wall_seconds : 0.0;
+  return f;
+}
+
+std::string ConfigJson(const RunConfig& config) {
+  JsonWriter json;
+  json.begin_object();
+  for (const ConfigField& field : ConfigFields()) {
+    const std::string key(field.name);
+    const std::string text = field.get(config);
+    const bool number = field.kind == FieldKind::kInt || field.kind == FieldKind::kDouble;
+    if (number && text != "max") {
+      json.raw_field(key, text);
+    } else if (field.kind == FieldKind::kSwitch) {
+      json.field(key, text == "true");
+    } else {
+      json.field(key, text);
+    }
+  }
+  json.end_object();
+  return json.str();
+}
+
+void ProveWritable(const std::string& dir, const std::string& flag) {
+  std::error_code error;
+  std::filesystem::create_directories(dir, error);
+  if (error) throw UsageError(flag + " " + dir + ": cannot create the directory: " + error.message());
+  const std::filesystem::path probe = std::filesystem::path(dir) / ".lamas-write-test";
+  {
+    std::ofstream out(probe, std::ios::binary | std::ios::trunc);
+    out << "lamas\n";
+    out.flush();
+    if (!out) throw UsageError(flag + " " + dir + ": the directory is not writable");
+  }
+  std::filesystem::remove(probe, error);
+}
+
+// Measured rates and times keep this many significant digits.
+constexpr int kMeasured = 4;
+
 std::string SummaryJson(const TrainReport& report, const std::string& extra_json) {
   const TrainRequest& request = report.request;
-  const RunConfig& config = request.config;
-  int nash_runs = 0;
-  double nash_conv_sum = 0.0;
-  std::int64_t la_updates = 0;
-  std::vector<double> to_nash;
-  for (const RunOutcome& run : report.runs) {
-    nash_runs += run.nash_path ? 1 : 0;
-    nash_conv_sum += run.nash_conv;
-    la_updates += run.la_updates;
-    if (run.episodes_to_nash >= 0) to_nash.push_back(run.episodes_to_nash);
-  }
-  const double runs = static_cast<double>(report.runs.size());
+  const TrainFigures f = ComputeFigures(report);
+  const double runs = f.runs > 0 ? static_cast<double>(f.runs) : 1.0;
   JsonWriter json;
   json.begin_object()
       .field("game", request.game->name())
-      .field("algorithm", config.algorithm)
-      .field("runs", static_cast<int>(report.runs.size()))
-      .field("episodes", config.episodes)
-      .field("seed", static_cast<std::int64_t>(request.seed))
+      .field("runs", f.runs)
+      .raw_field("seed", std::to_string(request.seed))
       .field("threads", request.threads)
-      .field("a", config.a)
-      .field("b", config.b)
-      .field("K", config.K)
-      .field("K_growth", config.K_growth)
-      .field("dummy_states", config.dummy_states)
-      .field("dummy_mode", config.dummy_mode == DummyMode::kAnchored ? "anchored" : "walking")
-      .field("reward_normalization", NormalizationName(config.normalization))
-      .field("start", config.start == StartMode::kFixed ? "fixed" : "random")
-      .field("max_steps", config.max_steps)
-      .field("nash_path_rate", nash_runs / runs)
-      .field("runs_on_nash_path", nash_runs)
-      .field("mean_nashconv", nash_conv_sum / runs);
-  if (to_nash.empty()) {
+      .raw_field("config", ConfigJson(request.config));
+  if (report.interrupted) json.field("interrupted", true).field("runs_requested", request.runs);
+  json.field("nash_path_rate", f.nash_runs / runs, kMeasured)
+      .field("runs_on_nash_path", f.nash_runs)
+      .field("mean_nashconv", f.mean_nashconv, kMeasured);
+  if (f.to_nash.empty()) {
     json.null_field("mean_episodes_to_nash");
   } else {
-    double sum = 0.0;
-    for (double v : to_nash) sum += v;
-    json.field("mean_episodes_to_nash", sum / static_cast<double>(to_nash.size()))
-        .field("median_episodes_to_nash", Quantile(to_nash, 0.5))
-        .field("p10_episodes_to_nash", Quantile(to_nash, 0.1))
-        .field("p90_episodes_to_nash", Quantile(to_nash, 0.9));
+    json.field("mean_episodes_to_nash", f.mean_to_nash, kMeasured)
+        .field("median_episodes_to_nash", f.median_to_nash, kMeasured)
+        .field("p10_episodes_to_nash", f.p10_to_nash, kMeasured)
+        .field("p90_episodes_to_nash", f.p90_to_nash, kMeasured);
   }
-  json.field("runs_reaching_nash", static_cast<int>(to_nash.size()))
-      .field("la_updates", la_updates)
-      .field("la_updates_per_second", report.wall_seconds > 0 ? la_updates / report.wall_seconds : 0.0)
+  json.field("runs_reaching_nash", static_cast<int>(f.to_nash.size()))
+      .field("la_updates", f.la_updates)
+      .field("la_updates_per_second", f.la_updates_per_second, kMeasured)
       .field("peak_rss_bytes", report.peak_rss_bytes)
-      .field("wall_seconds", report.wall_seconds)
+      .field("wall_seconds", report.wall_seconds, kMeasured)
       .field("table_sha256", report.runs.empty() ? std::string() : report.runs[0].table_sha256);
   std::string text = json.str();
   if (!extra_json.empty()) text += "," + extra_json;
@@ -119,7 +153,7 @@ void WriteTrainOutputs(const std::string& dir, const TrainReport& report, const 
   const MarkovGame& game = *report.request.game;
   const JointPolicy& policy = report.runs.at(0).final_policy;
   WriteFile(base / "episodes.csv", EpisodesCsv(report));
-  WriteFile(base / "summary.json", SummaryJson(report, extra_json) + "\n");
+  WriteFile(base / "summary.json", IndentJson(SummaryJson(report, extra_json)) + "\n");
   WriteFile(base / "policy.tsv", PolicyToTsv(game, policy));
   WriteFile(base / "policy.txt", "Greedy joint policy of run 0 on " + game.name() + "\n\n" +
                                      RenderPolicy(game, policy) + "\n\nEvery state:\n\n" +

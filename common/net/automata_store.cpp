@@ -32,6 +32,7 @@ std::string RefuseForRun(const proto::StoreCheckpoint& c, const RunSpec& spec, c
     return "belongs to run " + std::to_string(c.run_id()) + ", not run " + std::to_string(spec.run_id);
   }
   if (std::string why = ValidateAgainst(c, table, spec.game_hash); !why.empty()) return why;
+  if (std::string why = RefuseRunConfig(c, spec.config); !why.empty()) return why;
   return ValidatePositions(c, *spec.game);
 }
 
@@ -229,6 +230,7 @@ class StoreSession {
     c.set_run_id(spec_.run_id);
     c.set_algorithm(spec_.config.algorithm);
     c.set_seed(spec_.seed);
+    WriteRunConfig(spec_.config, c);
     c.set_version(spec_.mode == RunMode::kLockstep ? collector_.step() : counters_.applied);
     position_.fill(c);
     // A fresh run starts the log afresh; a resumed one continues it (resume()).

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "common/core/error.hpp"
 #include "common/protocol/store_core.hpp"
 
 namespace lamas::protocol {}
@@ -46,6 +47,11 @@ std::string Sparkline(std::span<const double> values, std::size_t width) {
 void MonitorView::on_game_spec(const wire::GameSpec& spec) {
   if (spec_ && spec_->run_id() == spec.run_id()) return;
   spec_ = spec;
+  try {
+    config_ = ConfigOfGameSpec(spec);
+  } catch (const UsageError&) {
+    config_.reset();  // another build's parameters: the run is still shown
+  }
   stats_.reset();
   last_episode_ = -1;
   rewards_.clear();
@@ -89,13 +95,13 @@ std::string MonitorView::render(double now_s) const {
   std::ostringstream out;
   if (spec_) {
     out << "run " << spec_->run_id() << "  game " << spec_->game_name() << "  "
-        << spec_->algorithm() << "  " << (spec_->mode() == wire::RUN_MODE_LOCKSTEP ? "lockstep" : "async")
+        << (config_ ? config_->algorithm : std::string("?")) << "  " << (spec_->mode() == wire::RUN_MODE_LOCKSTEP ? "lockstep" : "async")
         << "\n";
   } else {
     out << "run (waiting for a GameSpec)\n";
   }
   out << "episode      " << last_episode_ + 1;
-  if (spec_) out << " / " << spec_->episodes();
+  if (config_) out << " / " << config_->episodes;
   const std::optional<double> rate = steps_per_second();
   out << "\nsteps/s      " << (rate ? Fixed(*rate, 0) : std::string("-")) << "\n";
   out << "reward (a1)  " << Sparkline(rewards_, 60);

@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "common/algorithms/run_config.hpp"
 #include "lamas_wire.h"
 
 namespace lamas::protocol {}
@@ -42,6 +43,7 @@ class MonitorView {
 
  private:
   std::optional<wire::GameSpec> spec_;
+  std::optional<RunConfig> config_;  // spec_'s, when this build can read it
   std::optional<wire::StoreStats> stats_;
   std::int64_t last_episode_ = -1;
   std::vector<double> rewards_;                   // agent 1's reward per episode

@@ -533,8 +533,7 @@ std::optional<proto::StoreCheckpoint> FindResumable(const RefereeOptions& o, con
       LoadLatestCheckpoint(o.resume_from, &why, [&](const proto::StoreCheckpoint& c) -> std::string {
         if (c.game_hash() != spec.game_hash) return "it holds another game (" + c.game_hash().substr(0, 12) + ")";
         if (c.seed() != spec.seed) return "it holds seed " + std::to_string(c.seed());
-        if (c.algorithm() != spec.config.algorithm) return "it holds algorithm " + c.algorithm();
-        return "";
+        return RefuseRunConfig(c, spec.config);
       });
   if (!found) throw UsageError("cannot resume: " + why + leave);
   if (!why.empty()) std::cerr << "lamas-referee: " << why << std::endl;

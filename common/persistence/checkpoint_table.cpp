@@ -114,17 +114,6 @@ std::string ValidateAgainst(const proto::StoreCheckpoint& checkpoint, const Prob
   if (checkpoint.table_sha256() != ProbabilityHash(checkpoint)) {
     return "table_sha256 does not match its probabilities";
   }
-  const int history = checkpoint.reward_sums_size();
-  if (history != checkpoint.reward_visits_size() || (history != 0 && history != table.num_automata())) {
-    return "reward history has " + std::to_string(history) + " sums and " +
-           std::to_string(checkpoint.reward_visits_size()) + " visit counts, expected 0 or " +
-           std::to_string(table.num_automata()) + " of each";
-  }
-  for (int id = 0; id < history; ++id) {
-    if (!std::isfinite(checkpoint.reward_sums(id))) {
-      return "reward history of automaton " + std::to_string(id) + " is not finite";
-    }
-  }
   if (!std::isfinite(checkpoint.k())) return "K is not finite";
   return "";
 }

@@ -87,9 +87,10 @@ std::string NetFiguresJson(const RunSpec& spec, const NetFigures& f) {
       .field("agent_round_trip_us_p99", Percentile(f.round_trip_us, 0.99))
       .field("step_us_p50", Percentile(f.step_us, 0.5))
       .field("step_us_p99", Percentile(f.step_us, 0.99))
-      .field("store_batches", count(s.batches()))
-      .field("store_applied", count(s.applied()))
-      .field("store_rejected", count(rejected))
+      .field("store_rejected", count(rejected));
+  const StoreCounters counters = CountersFromStats(s);
+  for (const CounterField& c : CounterFields()) json.field("store_" + std::string(c.name), count(counters.*c.member));
+  json
       .field("store_updates_per_second_mean",
              f.loop_seconds > 0 ? static_cast<double>(s.applied()) / f.loop_seconds : 0.0)
       .field("store_updates_per_second_peak", f.store_peak_updates_per_second)

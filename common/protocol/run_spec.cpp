@@ -90,8 +90,8 @@ RunSpec MakeRunSpec(GamePtr game, const RunConfig& config, std::uint64_t seed, R
     throw UsageError("--dummy-mode walking is not supported by the networked system "
                      "(dummy positions do not travel on the wire); use 'anchored' or lamas train");
   }
-  if (config.max_steps < 1) throw UsageError("--max-steps must be >= 1");
-  if (config.episodes < 1) throw UsageError("--episodes must be >= 1");
+  if (config.max_steps < 1) throw ParameterError("max_steps", "must be >= 1, got " + std::to_string(config.max_steps));
+  if (config.episodes < 1) throw ParameterError("episodes", "must be >= 1, got " + std::to_string(config.episodes));
   LaParamsFromConfig(config, spec.variant, *game);  // validates a, b and K
   spec.game = std::move(game);
   spec.config = config;
@@ -105,7 +105,6 @@ RunSpec MakeRunSpec(GamePtr game, const RunConfig& config, std::uint64_t seed, R
 }
 
 wire::GameSpec ToGameSpec(const RunSpec& spec) {
-  const RunConfig& c = spec.config;
   wire::GameSpec out;
   out.protocol_version(wire::WIRE_PROTOCOL_VERSION);
   out.run_id(spec.run_id);
@@ -113,23 +112,23 @@ wire::GameSpec ToGameSpec(const RunSpec& spec) {
   out.game_name(spec.game->name().substr(0, 128));
   out.num_agents(static_cast<std::uint32_t>(spec.game->num_agents()));
   out.game_definition(spec.game_bytes);
-  out.algorithm(c.algorithm);
-  out.a(c.a);
-  out.b(c.b);
-  out.K(c.K);
-  out.K_growth(c.K_growth);
-  out.episodes(c.episodes);
-  out.max_steps(c.max_steps);
-  out.dummy_states(c.dummy_states);
-  out.dummy_mode(static_cast<std::uint8_t>(c.dummy_mode));
-  out.normalization(static_cast<std::uint8_t>(c.normalization));
-  out.start_mode(static_cast<std::uint8_t>(c.start));
+  for (const auto& [name, value] : ToParameters(spec.config)) {
+    wire::RunParameter p;
+    p.name(name);
+    p.value(value);
+    out.parameters().push_back(std::move(p));
+  }
   out.seed(spec.seed);
-  out.runs(1);
   out.mode(spec.mode == RunMode::kLockstep ? wire::RUN_MODE_LOCKSTEP : wire::RUN_MODE_ASYNC);
   out.total_automata(spec.total_automata);
   out.shard_size(spec.shard_size);
   return out;
+}
+
+RunConfig ConfigOfGameSpec(const wire::GameSpec& in) {
+  ConfigParameters parameters;
+  for (const wire::RunParameter& p : in.parameters()) parameters.emplace_back(p.name(), p.value());
+  return FromParameters(parameters, "GameSpec of run " + std::to_string(in.run_id()));
 }
 
 RunSpec FromGameSpec(const wire::GameSpec& in, const std::string& expect_game_hash) {
@@ -148,28 +147,38 @@ RunSpec FromGameSpec(const wire::GameSpec& in, const std::string& expect_game_ha
                      in.game_name().to_string() + "' with hash " + hash + ", not the expected " +
                      expect_game_hash);
   }
-  RunConfig c;
-  c.algorithm = in.algorithm();
-  c.a = in.a();
-  c.b = in.b();
-  c.K = in.K();
-  c.K_growth = in.K_growth();
-  c.episodes = in.episodes();
-  c.max_steps = in.max_steps();
-  c.dummy_states = in.dummy_states();
-  if (in.dummy_mode() > 1 || in.normalization() > 1 || in.start_mode() > 1) {
-    throw UsageError("GameSpec: dummy_mode, normalization or start_mode out of range");
-  }
-  c.dummy_mode = static_cast<DummyMode>(in.dummy_mode());
-  c.normalization = static_cast<Normalization>(in.normalization());
-  c.start = static_cast<StartMode>(in.start_mode());
+  const RunConfig config = ConfigOfGameSpec(in);
   const RunMode mode = in.mode() == wire::RUN_MODE_LOCKSTEP ? RunMode::kLockstep : RunMode::kAsync;
-  RunSpec spec = MakeRunSpec(DecodeGame(in.game_definition()), c, in.seed(), mode, in.run_id());
+  RunSpec spec = MakeRunSpec(DecodeGame(in.game_definition()), config, in.seed(), mode, in.run_id());
   if (spec.total_automata != in.total_automata() || spec.shard_size != in.shard_size() ||
       static_cast<std::uint32_t>(spec.game->num_agents()) != in.num_agents()) {
     throw UsageError("GameSpec: total_automata, shard_size or num_agents disagree with the game");
   }
   return spec;
+}
+
+void WriteRunConfig(const RunConfig& config, proto::StoreCheckpoint& checkpoint) {
+  checkpoint.clear_config();
+  for (const auto& [name, value] : ToParameters(config)) {
+    proto::RunParameter* p = checkpoint.add_config();
+    p->set_name(name);
+    p->set_value(value);
+  }
+}
+
+std::string RefuseRunConfig(const proto::StoreCheckpoint& checkpoint, const RunConfig& config) {
+  ConfigParameters parameters;
+  for (const proto::RunParameter& p : checkpoint.config()) parameters.emplace_back(p.name(), p.value());
+  RunConfig held;
+  try {
+    held = FromParameters(parameters, "its run configuration");
+  } catch (const UsageError& e) {
+    return e.what();
+  }
+  const std::string field = FirstDifference(held, config);
+  if (field.empty()) return "";
+  return "it holds another run configuration: --" + field + " " + FindConfigField(field)->get(held) +
+         ", not " + FindConfigField(field)->get(config);
 }
 
 std::uint64_t FreshRunId() {

@@ -23,6 +23,7 @@
 
 #include "common/algorithms/la_step.hpp"
 #include "common/algorithms/learner.hpp"
+#include "common/proto/checkpoint.pb.h"
 #include "lamas_wire.h"
 
 namespace lamas::protocol {
@@ -64,6 +65,15 @@ wire::GameSpec ToGameSpec(const RunSpec& spec);
 // Checks the protocol version, that the hash matches the bytes and, when not
 // empty, `expect_game_hash`; rebuilds the game. Throws UsageError naming the field.
 RunSpec FromGameSpec(const wire::GameSpec& sample, const std::string& expect_game_hash);
+// Only the run configuration of a GameSpec (no game decoded): for the monitor.
+RunConfig ConfigOfGameSpec(const wire::GameSpec& sample);
+
+// The run configuration in the store's checkpoint (StoreCheckpoint.config, the
+// same (name, text) list as GameSpec.parameters), and the reason a checkpoint
+// of another configuration must not be resumed: "" when it holds `config`,
+// else one phrase naming the first field that differs.
+void WriteRunConfig(const RunConfig& config, proto::StoreCheckpoint& checkpoint);
+std::string RefuseRunConfig(const proto::StoreCheckpoint& checkpoint, const RunConfig& config);
 
 // The game payload and its decoding (exposed for tests and `lamas launch`).
 std::vector<std::uint8_t> EncodeGame(const MarkovGame& game);

@@ -7,64 +7,76 @@
 
 namespace lamas::protocol {
 
+const std::vector<CounterField>& CounterFields() {
+  using C = StoreCounters;
+  static const std::vector<CounterField> fields = {
+      {"batches", &C::batches, false},
+      {"applied", &C::applied, false},
+      {"unknown_automaton", &C::unknown_automaton, true},
+      {"action_out_of_range", &C::action_out_of_range, true},
+      {"non_finite_beta", &C::non_finite_beta, true},
+      {"beta_out_of_range", &C::beta_out_of_range, true},
+      {"wrong_run", &C::wrong_run, true},
+      {"wrong_game", &C::wrong_game, true},
+      {"malformed_batch", &C::malformed_batch, true},
+      {"empty_batch", &C::empty_batch, true},
+      {"oversized_batch", &C::oversized_batch, true},
+      {"duplicates", &C::duplicates, false},
+      {"conflicts", &C::conflicts, false},
+  };
+  return fields;
+}
+
+namespace {
+
+// StoreStats carries these two as fixed fields; the others go in its list.
+bool FixedInStats(const CounterField& f) { return f.member == &StoreCounters::batches || f.member == &StoreCounters::applied; }
+
+}  // namespace
+
 proto::StoreCounters CountersToProto(const StoreCounters& c) {
   proto::StoreCounters out;
-  out.set_batches(c.batches);
-  out.set_applied(c.applied);
-  out.set_unknown_automaton(c.unknown_automaton);
-  out.set_action_out_of_range(c.action_out_of_range);
-  out.set_non_finite_beta(c.non_finite_beta);
-  out.set_beta_out_of_range(c.beta_out_of_range);
-  out.set_wrong_run(c.wrong_run);
-  out.set_wrong_game(c.wrong_game);
-  out.set_malformed_batch(c.malformed_batch);
-  out.set_empty_batch(c.empty_batch);
-  out.set_oversized_batch(c.oversized_batch);
-  out.set_duplicates(c.duplicates);
-  out.set_conflicts(c.conflicts);
+  for (const CounterField& f : CounterFields()) (*out.mutable_values())[f.name] = c.*f.member;
   return out;
 }
 
 StoreCounters CountersFromProto(const proto::StoreCounters& c) {
   StoreCounters out;
-  out.batches = c.batches();
-  out.applied = c.applied();
-  out.unknown_automaton = c.unknown_automaton();
-  out.action_out_of_range = c.action_out_of_range();
-  out.non_finite_beta = c.non_finite_beta();
-  out.beta_out_of_range = c.beta_out_of_range();
-  out.wrong_run = c.wrong_run();
-  out.wrong_game = c.wrong_game();
-  out.malformed_batch = c.malformed_batch();
-  out.empty_batch = c.empty_batch();
-  out.oversized_batch = c.oversized_batch();
-  out.duplicates = c.duplicates();
-  out.conflicts = c.conflicts();
+  for (const CounterField& f : CounterFields()) {
+    const auto it = c.values().find(f.name);
+    if (it != c.values().end()) out.*f.member = it->second;
+  }
+  return out;
+}
+
+StoreCounters CountersFromStats(const wire::StoreStats& s) {
+  StoreCounters out;
+  out.batches = s.batches();
+  out.applied = s.applied();
+  for (const wire::StoreCounter& counter : s.counters()) {
+    for (const CounterField& f : CounterFields()) {
+      if (counter.name() == f.name && !FixedInStats(f)) out.*f.member = counter.value();
+    }
+  }
   return out;
 }
 
 std::uint64_t StoreCounters::rejected() const {
-  return unknown_automaton + action_out_of_range + non_finite_beta + beta_out_of_range +
-         wrong_run + wrong_game + malformed_batch + empty_batch + oversized_batch;
+  std::uint64_t total = 0;
+  for (const CounterField& f : CounterFields()) total += f.rejection ? this->*f.member : 0;
+  return total;
 }
 
 std::vector<std::pair<const char*, std::uint64_t>> RejectedByKind(const wire::StoreStats& s) {
-  return {{"unknown_automaton", s.rejected_unknown_automaton()},
-          {"action_out_of_range", s.rejected_action_out_of_range()},
-          {"non_finite_beta", s.rejected_non_finite_beta()},
-          {"beta_out_of_range", s.rejected_beta_out_of_range()},
-          {"wrong_run", s.rejected_wrong_run()},
-          {"wrong_game", s.rejected_wrong_game()},
-          {"malformed_batch", s.rejected_malformed_batch()},
-          {"empty_batch", s.rejected_empty_batch()},
-          {"oversized_batch", s.rejected_oversized_batch()}};
+  const StoreCounters counters = CountersFromStats(s);
+  std::vector<std::pair<const char*, std::uint64_t>> out;
+  for (const CounterField& f : CounterFields()) {
+    if (f.rejection) out.emplace_back(f.name, counters.*f.member);
+  }
+  return out;
 }
 
-std::uint64_t RejectedTotal(const wire::StoreStats& stats) {
-  std::uint64_t total = 0;
-  for (const auto& [kind, count] : RejectedByKind(stats)) total += count;
-  return total;
-}
+std::uint64_t RejectedTotal(const wire::StoreStats& stats) { return CountersFromStats(stats).rejected(); }
 
 wire::StoreStats ToStoreStats(const RunSpec& spec, const StoreCounters& c, std::uint64_t version,
                               double updates_per_second) {
@@ -73,15 +85,13 @@ wire::StoreStats ToStoreStats(const RunSpec& spec, const StoreCounters& c, std::
   out.version(version);
   out.batches(c.batches);
   out.applied(c.applied);
-  out.rejected_unknown_automaton(c.unknown_automaton);
-  out.rejected_action_out_of_range(c.action_out_of_range);
-  out.rejected_non_finite_beta(c.non_finite_beta);
-  out.rejected_beta_out_of_range(c.beta_out_of_range);
-  out.rejected_wrong_run(c.wrong_run);
-  out.rejected_wrong_game(c.wrong_game);
-  out.rejected_malformed_batch(c.malformed_batch);
-  out.rejected_empty_batch(c.empty_batch);
-  out.rejected_oversized_batch(c.oversized_batch);
+  for (const CounterField& f : CounterFields()) {
+    if (FixedInStats(f)) continue;
+    wire::StoreCounter counter;
+    counter.name(f.name);
+    counter.value(c.*f.member);
+    out.counters().push_back(std::move(counter));
+  }
   out.updates_per_second(updates_per_second);
   return out;
 }

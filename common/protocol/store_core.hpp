@@ -49,12 +49,25 @@ struct StoreCounters {
   std::uint64_t rejected() const;
 };
 
+// The one declaration of StoreCounters' members: every converter below, the
+// checkpoint, StoreStats, the summary and the monitor derive from it.
+struct CounterField {
+  const char* name;                   // the member's name; its key in proto and StoreStats
+  std::uint64_t StoreCounters::*member;
+  bool rejection;                     // an update or batch refused (design section 4)
+};
+// In declaration order.
+const std::vector<CounterField>& CounterFields();
+
 // The counters a checkpoint carries (every field, so a resumed store's
-// StoreStats go on where they were).
+// StoreStats go on where they were). An unknown name in the proto is ignored
+// (a newer store's counter), a missing one is 0.
 proto::StoreCounters CountersToProto(const StoreCounters& counters);
 StoreCounters CountersFromProto(const proto::StoreCounters& counters);
+// Every counter of a StoreStats sample (batches and applied included).
+StoreCounters CountersFromStats(const wire::StoreStats& stats);
 
-// Rejections by kind, as (name, count) in StoreStats' field order; and their sum.
+// Rejections by kind, as (name, count) in CounterFields' order; and their sum.
 std::vector<std::pair<const char*, std::uint64_t>> RejectedByKind(const wire::StoreStats& stats);
 std::uint64_t RejectedTotal(const wire::StoreStats& stats);
 

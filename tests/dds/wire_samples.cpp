@@ -1,4 +1,5 @@
 #include "tests/dds/wire_samples.hpp"
+#include "common/algorithms/run_config.hpp"
 #include "common/protocol/shard_view.hpp"
 
 namespace lamas::dds::testing {
@@ -30,10 +31,12 @@ wire::GameSpec MakeGameSpec(std::uint64_t run_id) {
   spec.game_name("grid_game_1");
   spec.num_agents(2);
   spec.game_definition(std::vector<std::uint8_t>(200000, 0x5a));  // > 64 kB: fragmented
-  spec.algorithm("proposed");
-  spec.a(0.05);
-  spec.episodes(1000);
-  spec.max_steps(100);
+  for (const auto& [name, value] : ToParameters(RunConfig{})) {
+    wire::RunParameter p;
+    p.name(name);
+    p.value(value);
+    spec.parameters().push_back(p);
+  }
   spec.mode(wire::RUN_MODE_LOCKSTEP);
   spec.total_automata(142);
   spec.shard_size(protocol::kDefaultShardSize);

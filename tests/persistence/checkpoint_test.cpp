@@ -213,8 +213,6 @@ TEST_F(CheckpointTest, BrokenProbabilityVectorsAreRefusedNamingTheAutomaton) {
                 std::to_string(table_.num_probabilities()));
   EXPECT_EQ(refused([&](auto& c) { c.set_table_sha256("00"); }),
             "table_sha256 does not match its probabilities");
-  EXPECT_NE(refused([&](auto& c) { c.add_reward_sums(1.0); }).find("reward history"),
-            std::string::npos);
   EXPECT_EQ(refused([&](auto& c) { c.set_k(INFINITY); }), "K is not finite");
   EXPECT_EQ(refused([](auto&) {}), "");
 }

@@ -71,7 +71,7 @@ inline proto::StoreCheckpoint SampleCheckpoint(const ProbabilityTable& table,
   ckpt.set_old_state(0);
   ckpt.set_k(1.0);
   ckpt.add_dummy_positions(1);
-  ckpt.mutable_counters()->set_applied(2 * step);
+  (*ckpt.mutable_counters()->mutable_values())["applied"] = 2 * step;
   proto::EpisodeRecord* episode = ckpt.add_episodes();
   episode->set_steps(10);
   episode->add_reward(100.0);

@@ -15,6 +15,7 @@
 #include "common/games/grid_games.hpp"
 #include "common/persistence/checkpoint.hpp"
 #include "common/persistence/checkpoint_table.hpp"
+#include "common/protocol/store_core.hpp"
 #include "tests/recovery/recovery_support.hpp"
 
 namespace lamas::testing {
@@ -109,7 +110,7 @@ TEST(Recovery, AsyncRunWithKilledStoreCompletesAndResumesTheLearnedTable) {
   const pid_t launch = Launch(run, kEpisodes, {"--mode", "async", "--checkpoint-every-steps", "50"});
   ASSERT_TRUE(WaitUntil([&] {
     const auto c = ReadCheckpoint(run.checkpoint());
-    return c && c->step() >= 300 && c->counters().applied() > 0;
+    return c && c->step() >= 300 && protocol::CountersFromProto(c->counters()).applied > 0;
   }, seconds(120))) << Diagnostics(run);
 
   const pid_t store = ChildOf(launch, "lamas-store");
@@ -125,13 +126,13 @@ TEST(Recovery, AsyncRunWithKilledStoreCompletesAndResumesTheLearnedTable) {
   // and its counters went on from the checkpoint's.
   const std::string store_log = ReadText(run.out() + "/logs/store.log");
   EXPECT_NE(store_log.find("table " + last->table_sha256().substr(0, 12) + ")"), std::string::npos) << store_log;
-  EXPECT_GE(std::stoull(JsonField(Summary(run), "store_applied")), last->counters().applied());
+  EXPECT_GE(std::stoull(JsonField(Summary(run), "store_applied")), protocol::CountersFromProto(last->counters()).applied);
   EXPECT_EQ(EpisodeRows(run), kEpisodes);
   // The final table went on learning from the killed store's: more updates on
   // top of the checkpoint's, and less uncertainty than when it was taken.
   const std::optional<proto::StoreCheckpoint> final_checkpoint = ReadCheckpoint(run.checkpoint());
   ASSERT_TRUE(final_checkpoint.has_value());
-  EXPECT_GT(final_checkpoint->counters().applied(), last->counters().applied());
+  EXPECT_GT(protocol::CountersFromProto(final_checkpoint->counters()).applied, protocol::CountersFromProto(last->counters()).applied);
   const auto game = MakeGG1();
   ProbabilityTable at_kill(*game);
   ProbabilityTable at_end(*game);

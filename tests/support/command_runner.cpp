@@ -53,12 +53,13 @@ std::string JsonField(const std::string& json, const std::string& key) {
   const std::size_t at = json.find(needle);
   if (at == std::string::npos) return "";
   std::size_t begin = at + needle.size();
+  while (begin < json.size() && (json[begin] == ' ' || json[begin] == '\n')) ++begin;  // indented JSON
   if (json[begin] == '"') {
     const std::size_t end = json.find('"', begin + 1);
     return json.substr(begin + 1, end - begin - 1);
   }
   std::size_t end = begin;
-  while (end < json.size() && json[end] != ',' && json[end] != '}') ++end;
+  while (end < json.size() && json[end] != ',' && json[end] != '}' && json[end] != '\n') ++end;
   return json.substr(begin, end - begin);
 }
 

@@ -37,7 +37,7 @@ enum class BadKind {
 inline constexpr int kBadKindCount = 10;
 inline constexpr int kReinforcementsPerBadBatch = 32;
 
-// The kind's name, which is also the StoreStats counter (rejected_<name>)
+// The kind's name, which is also the StoreStats counter (CounterFields())
 // that counts it, except NaN/inf (non_finite_beta) and future steps (malformed_batch).
 std::string KindName(BadKind kind);
 std::string CounterName(BadKind kind);

@@ -6,7 +6,6 @@
 #include <mutex>
 #include <thread>
 
-#include "common/baselines/baseline_registry.hpp"
 #include "common/baselines/paired_learner.hpp"
 #include "common/core/error.hpp"
 #include "common/eval/evaluation.hpp"
@@ -19,22 +18,6 @@
 
 namespace lamas {
 namespace {
-
-// The baselines, until AllAlgorithms() registers them itself.
-const AlgorithmEntry* FindBaseline(const std::string& name) {
-  static const AlgorithmRegistry registry = [] {
-    AlgorithmRegistry r;
-    RegisterBaselines(r);
-    return r;
-  }();
-  return registry.find(name);
-}
-
-std::string Number(double value) {
-  char text[40];
-  std::snprintf(text, sizeof text, "%.17g", value);
-  return text;
-}
 
 // One run's per-episode values of every metric, and its scalars.
 struct RunTrace {
@@ -119,14 +102,9 @@ std::vector<double> Collect(const std::vector<RunRecord>& runs, F&& f) {
 std::string SpecKey(const std::string& game_name, const LearnerSpec& spec) {
   const RunConfig& c = spec.config;
   std::string key = game_name + "|" + spec.algorithm + "|" + spec.agent2;
-  for (double v : {static_cast<double>(c.episodes), static_cast<double>(c.max_steps), c.a, c.b, c.K,
-                   c.K_growth, static_cast<double>(c.dummy_states), c.alpha, c.gamma, c.epsilon,
-                   c.disagreement}) {
-    key += "|" + Number(v);
+  for (const ConfigField& field : ConfigFields()) {
+    if (field.name != "algorithm") key += "|" + field.get(c);  // spec.algorithm is the one that runs
   }
-  key += "|" + std::to_string(static_cast<int>(c.dummy_mode)) +
-         std::to_string(static_cast<int>(c.normalization)) + std::to_string(static_cast<int>(c.start)) +
-         (c.explore_uniform ? "u" : "g") + "|" + c.nash_selection;
   return key;
 }
 
@@ -137,10 +115,7 @@ std::unique_ptr<Learner> MakeSpecLearner(GamePtr game, const LearnerSpec& spec, 
   }
   RunConfig config = spec.config;
   config.algorithm = spec.algorithm;
-  const AlgorithmEntry* entry = AllAlgorithms().find(spec.algorithm);
-  if (entry == nullptr) entry = FindBaseline(spec.algorithm);
-  if (entry == nullptr) return FindAlgorithm(spec.algorithm).make(game, config, seed, run);  // throws
-  return entry->make(std::move(game), config, seed, run);
+  return FindAlgorithm(spec.algorithm).make(std::move(game), config, seed, run);
 }
 
 const char* MetricName(Metric metric) {
