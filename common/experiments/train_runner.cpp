@@ -27,8 +27,8 @@ void ValidateRequest(const TrainRequest& request) {
   LAMAS_CHECK(request.game != nullptr, "a request needs a game");
   if (request.runs < 1) throw UsageError("--runs must be >= 1");
   if (request.threads < 1) throw UsageError("--threads must be >= 1");
-  if (request.config.episodes < 1) throw UsageError("--episodes must be >= 1");
-  if (request.config.max_steps < 1) throw UsageError("--max-steps must be >= 1");
+  if (request.config.episodes < 1) throw ParameterError("episodes", "must be >= 1, got " + std::to_string(request.config.episodes));
+  if (request.config.max_steps < 1) throw ParameterError("max_steps", "must be >= 1, got " + std::to_string(request.config.max_steps));
 }
 
 void JudgeFinalPolicy(const MarkovGame& game, RunOutcome& outcome) {
@@ -42,6 +42,7 @@ RunOutcome RunOne(const TrainRequest& request, int run) {
   RunOutcome outcome;
   outcome.episodes.reserve(request.config.episodes);
   for (int e = 0; e < request.config.episodes; ++e) {
+    if (request.stop != nullptr && request.stop->load()) return {};  // unfinished: no table hash
     outcome.episodes.push_back(learner->run_episode(e));
     outcome.la_updates += outcome.episodes.back().la_updates;
     if (request.track_nash) {
@@ -86,6 +87,12 @@ TrainReport RunTraining(const TrainRequest& request) {
   worker();
   for (std::thread& t : pool) t.join();
   if (failure) std::rethrow_exception(failure);
+  if (request.stop != nullptr && request.stop->load()) {
+    std::size_t finished = 0;
+    while (finished < report.runs.size() && !report.runs[finished].table_sha256.empty()) ++finished;
+    report.interrupted = finished < report.runs.size();
+    report.runs.resize(finished);
+  }
   report.wall_seconds = clock.seconds();
   report.peak_rss_bytes = PeakRssBytes();
   return report;

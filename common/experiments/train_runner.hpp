@@ -13,6 +13,7 @@
 //   TrainReport report = RunTraining(request);
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -30,6 +31,9 @@ struct TrainRequest {
   int threads = 1;
   bool track_nash = true;  // judge the greedy policy after every episode
   bool progress = false;   // draw a progress bar on stderr
+  // When set and true, runs stop between episodes; the report keeps the runs
+  // 0..k-1 that had finished (a prefix, so `--runs k` reproduces them).
+  const std::atomic<bool>* stop = nullptr;
 };
 
 struct RunOutcome {
@@ -48,6 +52,7 @@ struct TrainReport {
   std::vector<RunOutcome> runs;
   double wall_seconds = 0.0;
   std::int64_t peak_rss_bytes = 0;
+  bool interrupted = false;  // request.stop ended it: runs holds the finished prefix
 };
 
 // Throws UsageError for out-of-range request parameters.

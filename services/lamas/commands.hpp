@@ -8,6 +8,12 @@
 
 namespace lamas {
 
+// Thrown by a command stopped by SIGINT or SIGTERM once it has said what it
+// kept; `main` exits with 128 + signal.
+struct Interrupted {
+  int signal;
+};
+
 void AddTrainCommand(CLI::App& app);
 void AddEvaluateCommand(CLI::App& app);
 void AddGamesCommands(CLI::App& app);

@@ -12,6 +12,8 @@
 #include <thread>
 
 #include "common/core/error.hpp"
+#include "common/core/number_text.hpp"
+#include "common/experiments/train_outputs.hpp"
 #include "common/dds/reader.hpp"
 #include "common/dds/signal_stop.hpp"
 #include "common/dds/waitset_loop.hpp"
@@ -20,6 +22,8 @@
 #include "common/net/net_node.hpp"
 #include "common/net/process_group.hpp"
 #include "common/protocol/run_spec.hpp"
+#include "services/lamas/cli_words.hpp"
+#include "services/lamas/commands.hpp"
 
 namespace lamas {
 namespace {
@@ -27,27 +31,7 @@ namespace {
 namespace fs = std::filesystem;
 using std::chrono::milliseconds;
 
-std::string Number(double value) {
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);
-  return std::string(buffer, result.ptr);
-}
-
-// The run flags that shape a learning-automata run, as the referee takes them.
-std::vector<std::string> RunFlagArgs(const RunFlags& f) {
-  std::vector<std::string> args = {
-      "--game", f.game, "--algorithm", f.algorithm, "--episodes", std::to_string(f.episodes),
-      "--seed", std::to_string(f.seed), "--a", Number(f.a), "--b", Number(f.b),
-      "--K", Number(f.K), "--K-growth", Number(f.K_growth), "--dummies", f.dummies,
-      "--dummy-mode", f.dummy_mode, "--reward-normalization", f.normalization,
-      "--start", f.start, "--max-steps", std::to_string(f.max_steps)};
-  if (!f.scheme.empty()) {
-    for (const std::string& a : {std::string("--scheme"), f.scheme, std::string("--epsilon"), Number(f.epsilon)}) {
-      args.push_back(a);
-    }
-  }
-  return args;
-}
+std::string Number(double value) { return ShortestText(value); }
 
 }  // namespace
 
@@ -58,6 +42,12 @@ std::string ChildCommand::line() const {
 }
 
 std::string LaunchCheckpointPath(const std::string& out) { return (fs::path(out) / "store.ckpt").string(); }
+
+ChildFate DecideChildFate(const net::ChildExit& e, int restarts_so_far, int max_restarts) {
+  if (!e.signaled && e.code == 0) return ChildFate::kDone;
+  if (!e.signaled && e.code == kUsageExitCode) return ChildFate::kRefused;
+  return restarts_so_far < max_restarts ? ChildFate::kRestart : ChildFate::kFailed;
+}
 
 std::vector<ChildCommand> LaunchPlan(const LaunchOptions& o, int num_agents) {
   std::vector<std::string> node = {"--domain", std::to_string(o.domain)};
@@ -83,7 +73,8 @@ std::vector<ChildCommand> LaunchPlan(const LaunchOptions& o, int num_agents) {
   }
   plan.push_back({"store", "lamas-store", store});
   std::vector<std::string> referee = {"--mode", o.mode, "--wait-walkers", std::to_string(o.walkers)};
-  const std::vector<std::string> run = RunFlagArgs(o.run);
+  const TrainRequest request = ToTrainRequest(o.run);
+  const std::vector<std::string> run = RunConfigArgs(o.run.game, request.seed, request.config);
   referee.insert(referee.end(), run.begin(), run.end());
   if (!o.out.empty()) referee.insert(referee.end(), {"--out", o.out});
   referee.insert(referee.end(), {"--resume-from", checkpoint, "--quiet"});
@@ -161,8 +152,8 @@ std::string AmendSummary(const std::string& out, const net::ProcessGroup& group,
   std::string summary = text.str();
   const auto close = summary.find_last_of('}');
   if (close == std::string::npos) throw UsageError("the referee wrote no summary in " + path.string());
-  summary = summary.substr(0, close) + ",\"processes\":" + ProcessesJson(group, restarts) + "}";
-  std::ofstream(path, std::ios::trunc) << summary << "\n";
+  summary = CompactJson(summary.substr(0, close)) + ",\"processes\":" + ProcessesJson(group, restarts) + "}";
+  std::ofstream(path, std::ios::trunc) << IndentJson(summary) << "\n";
   return summary;
 }
 
@@ -187,11 +178,6 @@ struct PendingRestart {
   const ChildCommand* command;
   std::chrono::steady_clock::time_point due;
 };
-
-bool Restartable(const LaunchOptions& o, const net::ChildExit& e, const RestartCounts& restarts) {
-  const auto it = restarts.find(e.name);
-  return e.code != 0 && (e.signaled || e.code != 2) && (it == restarts.end() ? 0 : it->second) < o.max_restarts;
-}
 
 // restart: on-failure, for every pending restart that is due.
 void RestartDue(const LaunchOptions& o, std::vector<PendingRestart>& pending, const std::string& logs,
@@ -231,16 +217,23 @@ int Supervise(const LaunchOptions& o, const std::vector<ChildCommand>& plan, con
     if (signals.received() != 0) return 128 + signals.received();
     RestartDue(o, pending, logs, group, restarts);
     for (const net::ChildExit& e : group.reap()) {
-      if (Restartable(o, e, restarts)) {
-        const auto delay = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-            std::chrono::duration<double>(o.restart_delay_s));
-        pending.push_back({e, by_name.at(e.name), std::chrono::steady_clock::now() + delay});
-        continue;
-      }
-      if (e.name == "referee") return e.code;
-      if (e.code != 0) {
-        const std::string why = LastLine(logs + "/" + e.name + ".log");
-        throw UsageError(e.name + " " + HowItEnded(e) + (why.empty() ? "" : ": " + why));
+      const auto done = restarts.find(e.name);
+      const ChildFate fate = DecideChildFate(e, done == restarts.end() ? 0 : done->second, o.max_restarts);
+      const std::string why = LastLine(logs + "/" + e.name + ".log");
+      const std::string what = e.name + " " + HowItEnded(e) + (why.empty() ? "" : ": " + why);
+      switch (fate) {
+        case ChildFate::kRestart: {
+          const auto delay = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+              std::chrono::duration<double>(o.restart_delay_s));
+          pending.push_back({e, by_name.at(e.name), std::chrono::steady_clock::now() + delay});
+          break;
+        }
+        case ChildFate::kRefused: throw UsageError(what + " (a refusal: not restarted)");
+        case ChildFate::kFailed:
+          throw RuntimeFailure(what + " (after " + std::to_string(o.max_restarts) + " restarts)");
+        case ChildFate::kDone:
+          if (e.name == "referee") return 0;
+          break;
       }
     }
     if (progress) progress->poll();
@@ -250,8 +243,17 @@ int Supervise(const LaunchOptions& o, const std::vector<ChildCommand>& plan, con
 
 void RunLaunch(LaunchOptions o) {
   const TrainRequest request = ToTrainRequest(o.run);
-  if (o.walkers < 0) throw UsageError("--walkers must be >= 0");
-  net::MakeRunSpec(request.game, request.config, request.seed, net::ParseMode(o.mode, "--mode"), 1);
+  const net::RunMode mode = net::ParseMode(o.mode, "--mode");
+  net::MakeRunSpec(request.game, request.config, request.seed, mode, 1);
+  std::vector<std::string> warnings = IgnoredFlagWarnings(o.run, request.config);
+  if (mode == net::RunMode::kLockstep && o.max_staleness >= 0) {
+    warnings.push_back("--max-staleness has no effect with --mode lockstep");
+  }
+  if (mode == net::RunMode::kLockstep && o.walker_pace != 1.0) {
+    warnings.push_back("--walker-pace has no effect with --mode lockstep");
+  }
+  for (const std::string& warning : warnings) std::cerr << "lamas launch: warning: " << warning << "\n";
+  if (!o.out.empty() && !o.dry_run) ProveWritable(o.out);
   TempDir temp;
   if (o.out.empty() && !o.dry_run) {
     char pattern[] = "/tmp/lamas-launch-XXXXXX";
@@ -295,7 +297,10 @@ void RunLaunch(LaunchOptions o) {
   }();
   if (!group.stop_all(milliseconds(5000)) || !clean) net::CleanZombieShm();
   if (code != 0) {
-    if (code > 128) throw UsageError("interrupted; stopped every process");
+    if (code > 128) {
+      std::cerr << "lamas launch: interrupted; stopped every process\n";
+      throw Interrupted{code - 128};
+    }
     throw UsageError("lamas-referee exited with code " + std::to_string(code) + ": " +
                      LastLine(logs + "/referee.log"));
   }
@@ -311,18 +316,19 @@ void AddLaunchCommand(CLI::App& app) {
   CLI::App* launch = app.add_subcommand("launch", "run the networked system (store, referee, agents, walkers) here");
   AddRunFlags(*launch, o->run, /*with_runs=*/false);
   launch->add_option("--mode", o->mode, "lockstep (bit-identical to lamas train) | async")->capture_default_str();
-  launch->add_option("--walkers", o->walkers, "dummy-walker processes")->capture_default_str()->check(CLI::NonNegativeNumber);
+  launch->add_option("--walkers", o->walkers, "dummy-walker processes")->capture_default_str()->check(AtLeast(0));
   launch->add_option("--max-staleness", o->max_staleness,
                      "async: steps the agents' own updates may lag in the table they act on (default 0)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(AtLeast(0));
   launch->add_option("--walker-pace", o->walker_pace,
                      "async: sweeps over its groups each walker may make per real step (0: no cap)")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
-  launch->add_option("--domain", o->domain, "DDS domain id")->capture_default_str()->check(CLI::Range(0, 232));
-  launch->add_option("--profile", o->profile, "Fast DDS XML profile for every process (default: loopback)");
+      ->check(AtLeast(0));
+  launch->add_option("--domain", o->domain, "DDS domain id")->capture_default_str()->check(InRange(0, 232));
+  launch->add_option("--dds-profile,--profile", o->profile,
+                     "Fast DDS XML profile for every process (default: loopback)");
   CLI::Option* secure = launch->add_option(
-      "--secure", o->security,
+      "--security,--secure", o->security,
       "DDS Security for every process with the keys in DIR (scripts/make_certs.sh DIR); without DIR, "
       "fresh keys in OUT/security");
   secure->expected(0, 1)->type_name("[DIR]");
@@ -333,21 +339,21 @@ void AddLaunchCommand(CLI::App& app) {
   launch->add_option("--max-restarts", o->max_restarts,
                      "restart a child that dies (signal or non-zero exit other than 2) at most this often")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(AtLeast(0));
   launch->add_option("--restart-delay", o->restart_delay_s,
                      "seconds before a dead child is restarted (a little over the DDS lease, so its peers "
                      "have dropped the dead participant)")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(AtLeast(0));
   launch->add_option("--checkpoint-every-steps", o->checkpoint_every_steps,
                      "the store's checkpoint interval in steps (default: lockstep 1, async 0)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(AtLeast(0));
   launch->add_option("--checkpoint-every-seconds", o->checkpoint_every_seconds,
                      "the store's checkpoint interval in seconds (default: lockstep 0, async 1)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(AtLeast(0));
   launch->add_option("--checkpoint-sync-seconds", o->checkpoint_sync_seconds,
                      "fsync the store's checkpoint at most this often (default 1; 0: every one)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(AtLeast(0));
   launch->callback([o, secure] {
     o->secure = secure->count() > 0;
     RunLaunch(*o);

@@ -11,11 +11,14 @@
 //   lamas-walker   --domain D [--sweeps-per-step R] (W of them; R only when not 1)
 // plus `--dds-profile FILE` on each when a profile is given, and `--security DIR`
 // with --secure (deploy/security/).
-// Supervision is compose's `restart: on-failure` (issue 5): a child that dies
-// from a signal or exits non-zero is started again with the same command line
-// (at most --max-restarts times each) after --restart-delay seconds, the
-// restart logged with its role and pids; exit code 2 (a refusal, e.g. a checkpoint of another game) is not
-// retried, since the same arguments would be refused again.
+// Supervision is compose's `restart: on-failure` (issue 5) with the error kinds
+// of common/core/error.hpp (DecideChildFate): a child that dies from a signal
+// or exits non-zero - 3, a RuntimeFailure, or 1 - is started again with the
+// same command line (at most --max-restarts times each) after --restart-delay
+// seconds, the restart logged with its role and pids; exit code 2 (a refusal,
+// e.g. a checkpoint of another game) is never retried, since the same
+// arguments would be refused again: the launch reports it and exits 2. A child
+// still failing after its restarts ends the launch with exit 3.
 //
 //   LaunchOptions options;  // --game gg1 --walkers 4 ...
 //   for (const ChildCommand& c : LaunchPlan(options, /*num_agents=*/2)) std::cout << c.line() << "\n";
@@ -26,6 +29,7 @@
 #include <string>
 #include <vector>
 
+#include "common/net/process_group.hpp"
 #include "services/lamas/run_flags.hpp"
 
 namespace lamas {
@@ -60,6 +64,14 @@ struct ChildCommand {
 };
 
 std::vector<ChildCommand> LaunchPlan(const LaunchOptions& options, int num_agents);
+
+enum class ChildFate {
+  kDone,     // exited 0
+  kRestart,  // a runtime failure or a signal, restarts left
+  kRefused,  // exited 2: its configuration was refused
+  kFailed,   // a runtime failure with no restart left
+};
+ChildFate DecideChildFate(const net::ChildExit& exit, int restarts_so_far, int max_restarts);
 
 // The store's checkpoint in a launch's output directory.
 std::string LaunchCheckpointPath(const std::string& out);

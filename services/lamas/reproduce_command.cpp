@@ -6,11 +6,14 @@
 
 #include "common/experiments/progress.hpp"
 #include "common/experiments/reproduce/reproduce.hpp"
+#include "services/lamas/cli_words.hpp"
+#include "services/lamas/run_flags.hpp"
 
 namespace lamas {
 namespace {
 
-void RunReproduce(ReproduceRequest request) {
+void RunReproduce(ReproduceRequest request, const std::string& seed) {
+  request.seed = ParseSeed(seed);
   request.progress = !request.quiet && ProgressBar::StderrIsTerminal();
   const Results results = Reproduce(request);
   if (!request.quiet) {
@@ -31,11 +34,12 @@ void AddReproduceCommand(CLI::App& app) {
       ->capture_default_str();
   command->add_option("--out", request->out, "output directory")->required();
   command->add_option("--threads", request->threads, "worker threads (0: every core)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(AtLeast(0))
       ->capture_default_str();
-  command->add_option("--seed", request->seed, "randomness seed")->capture_default_str();
+  auto seed = std::make_shared<std::string>(std::to_string(request->seed));
+  command->add_option("--seed", *seed, "randomness seed, 0 .. 2^64-1")->capture_default_str();
   command->add_flag("--quiet", request->quiet, "no progress bar or messages");
-  command->callback([request] { RunReproduce(*request); });
+  command->callback([request, seed] { RunReproduce(*request, *seed); });
 }
 
 }  // namespace lamas

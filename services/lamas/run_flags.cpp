@@ -1,114 +1,114 @@
 #include "services/lamas/run_flags.hpp"
 
+#include <charconv>
 #include <thread>
 
 #include "common/algorithms/dummy_agents.hpp"
 #include "common/automata/s_model.hpp"
 #include "common/core/error.hpp"
+#include "common/core/number_text.hpp"
 #include "common/games/registry.hpp"
 
 namespace lamas {
 namespace {
 
-template <typename T>
-T Pick(const std::string& flag, const std::string& value,
-       std::initializer_list<std::pair<const char*, T>> choices) {
-  std::string names;
-  for (const auto& [name, result] : choices) {
-    if (value == name) return result;
-    names += (names.empty() ? "" : ", ") + std::string(name);
+int ParseCount(const std::string& flag, const std::string& text, int min) {
+  const std::optional<long long> v = ParseInteger(text);
+  if (!v || *v < min || *v > std::numeric_limits<int>::max()) {
+    throw UsageError(flag + " must be an integer >= " + std::to_string(min) + ", got " + text);
   }
-  throw UsageError(flag + " must be one of " + names + "; got '" + value + "'");
+  return static_cast<int>(*v);
 }
 
-int ParseDummies(const std::string& value, const MarkovGame& game) {
-  if (value == "max") return ResolveDummyStates(game, -1);
-  try {
-    std::size_t used = 0;
-    const int count = std::stoi(value, &used);
-    if (used == value.size()) return ResolveDummyStates(game, count);
-  } catch (const std::logic_error&) {
-  }
-  throw UsageError("--dummies must be a count or 'max'; got '" + value + "'");
+double SchemeB(const RunFlags& f, double a) {
+  if (f.scheme == "lri") return 0.0;
+  if (f.scheme == "lrp") return a;
+  if (f.scheme == "lrep") return f.epsilon * a;
+  throw UsageError("--scheme must be one of lri, lrp, lrep; got '" + f.scheme + "'");
 }
 
 }  // namespace
 
 void AddRunFlags(CLI::App& command, RunFlags& f, bool with_runs) {
+  const RunConfig defaults;
   command.add_option("--game", f.game, "built-in game, .textproto or .grid file")->capture_default_str();
-  command.add_option("--algorithm", f.algorithm, "basic|stigmergy|entropy|proposed or a baseline")
-      ->capture_default_str();
-  command.add_option("--episodes", f.episodes, "episodes per run")->capture_default_str()
-      ->check(CLI::PositiveNumber);
-  command.add_option("--seed", f.seed, "randomness seed")->capture_default_str();
-  command.add_option("--a", f.a, "reward parameter of the S-model scheme, (0, 1]")->capture_default_str();
-  command.add_option("--b", f.b, "penalty parameter, [0, 1] (0: L_R-I)")->capture_default_str();
+  for (const ConfigField& field : ConfigFields()) {
+    const std::string flag = "--" + std::string(field.name);
+    const std::string name(field.name);
+    if (field.kind == FieldKind::kSwitch) {
+      command.add_flag_callback(flag, [&f, name] { f.given[name] = "true"; }, std::string(field.help));
+      continue;
+    }
+    command.add_option_function<std::string>(flag, [&f, name](const std::string& v) { f.given[name] = v; },
+                                             std::string(field.help))
+        ->default_str(field.get(defaults));
+  }
+  command.add_option("--seed", f.seed, "randomness seed, 0 .. 2^64-1")->capture_default_str();
   command.add_option("--scheme", f.scheme, "lri|lrp|lrep: set --b from --a (lrep: b = epsilon a)");
   command.add_option("--epsilon", f.epsilon, "L_R-eP factor: b = epsilon a")->capture_default_str();
-  command.add_option("--K", f.K, "entropy exponent of Eq. (13), >= 0")->capture_default_str();
-  command.add_option("--K-growth", f.K_growth, "added to K after every episode (Experiment 9)")
-      ->capture_default_str();
-  command.add_option("--dummies", f.dummies, "dummy states: a count in 0..m-1 or 'max'")->capture_default_str();
-  command.add_option("--dummy-mode", f.dummy_mode, "anchored|walking")->capture_default_str();
-  command.add_option("--reward-normalization", f.normalization, "immediate|cumulative")->capture_default_str();
-  command.add_option("--start", f.start, "fixed (the game's start state) | random")->capture_default_str();
-  command.add_option("--max-steps", f.max_steps, "steps per episode at most")->capture_default_str()
-      ->check(CLI::PositiveNumber);
-  command.add_option("--alpha", f.alpha, "Q-learning rate; <= 0 means 1/n(s,a)")->capture_default_str();
-  command.add_option("--gamma", f.gamma, "Q-learning discount")->capture_default_str()->check(CLI::Range(0.0, 1.0));
-  command.add_option("--q-epsilon", f.q_epsilon, "epsilon-greedy exploration; < 0 means 1/(1+n(s))")
-      ->capture_default_str();
-  command.add_flag("--explore-uniform", f.explore_uniform, "baselines act uniformly at random (offline)");
-  command.add_option("--nash-selection", f.nash_selection, "first|second|best-expected")->capture_default_str();
-  command.add_option("--disagreement", f.disagreement, "Nash bargaining disagreement point")->capture_default_str();
   if (with_runs) {
-    command.add_option("--runs", f.runs, "independent runs")->capture_default_str()->check(CLI::PositiveNumber);
-    command.add_option("--threads", f.threads, "worker threads (0: every core)")->capture_default_str()
-        ->check(CLI::NonNegativeNumber);
+    command.add_option("--runs", f.runs, "independent runs, >= 1")->capture_default_str();
+    command.add_option("--threads", f.threads, "worker threads (0: every core)")->capture_default_str();
   }
 }
 
 RunConfig ToRunConfig(const RunFlags& f, const MarkovGame& game) {
   RunConfig c;
-  c.algorithm = f.algorithm;
-  c.episodes = f.episodes;
-  c.max_steps = f.max_steps;
-  c.a = f.a;
-  c.b = f.b;
-  if (!f.scheme.empty()) {
-    c.b = Pick<double>("--scheme", f.scheme, {{"lri", 0.0}, {"lrp", f.a}, {"lrep", f.epsilon * f.a}});
+  for (const auto& [name, text] : f.given) {
+    const ConfigField* field = FindConfigField(name);
+    LAMAS_CHECK(field != nullptr, "a run flag without a field: " + name);
+    field->set(c, text);
   }
-  if (!(f.K >= 0.0)) throw UsageError("--K must be >= 0; got " + std::to_string(f.K));
-  c.K = f.K;
-  c.K_growth = f.K_growth;
-  c.dummy_states = ParseDummies(f.dummies, game);
-  c.dummy_mode = Pick<DummyMode>("--dummy-mode", f.dummy_mode,
-                                 {{"anchored", DummyMode::kAnchored}, {"walking", DummyMode::kWalking}});
-  c.normalization = Pick<Normalization>(
-      "--reward-normalization", f.normalization,
-      {{"immediate", Normalization::kImmediate}, {"cumulative", Normalization::kCumulative}});
-  c.start = Pick<StartMode>("--start", f.start, {{"fixed", StartMode::kFixed}, {"random", StartMode::kRandom}});
-  c.alpha = f.alpha;
-  c.gamma = f.gamma;
-  c.epsilon = f.q_epsilon;
-  c.explore_uniform = f.explore_uniform;
-  c.nash_selection = Pick<std::string>("--nash-selection", f.nash_selection,
-                                       {{"first", "first"}, {"second", "second"}, {"best-expected", "best-expected"}});
-  c.disagreement = f.disagreement;
-  LinearScheme scheme{c.a, c.b};
-  ValidateScheme(scheme);
+  if (!f.scheme.empty()) c.b = SchemeB(f, c.a);
+  c.dummy_states = ResolveDummyStates(game, c.dummy_states);
+  ValidateScheme(LinearScheme{c.a, c.b});
   return c;
+}
+
+std::uint64_t ParseSeed(const std::string& text, const std::string& flag) {
+  std::uint64_t value = 0;
+  const auto result = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (text.empty() || result.ec != std::errc() || result.ptr != text.data() + text.size()) {
+    throw UsageError(flag + " must be an integer in 0..18446744073709551615, got " + text);
+  }
+  return value;
 }
 
 TrainRequest ToTrainRequest(const RunFlags& f) {
   TrainRequest request;
+  request.seed = ParseSeed(f.seed);
+  request.runs = ParseCount("--runs", f.runs, 1);
+  const int threads = ParseCount("--threads", f.threads, 0);
   request.game = LoadGame(f.game);
   request.config = ToRunConfig(f, *request.game);
-  request.seed = f.seed;
-  request.runs = f.runs;
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  request.threads = f.threads == 0 ? cores : f.threads;
+  request.threads = threads == 0 ? cores : threads;
   return request;
+}
+
+std::vector<std::string> IgnoredFlagWarnings(const RunFlags& f, const RunConfig& config) {
+  std::vector<std::string> warnings;
+  for (const ConfigField& field : ConfigFields()) {
+    if (f.given.count(std::string(field.name)) == 0 || field.used_by_algorithm(config.algorithm)) continue;
+    warnings.push_back("--" + std::string(field.name) + " has no effect with --algorithm " + config.algorithm +
+                       " (used by: " + std::string(field.used_by) + ")");
+  }
+  if (!f.scheme.empty() && !FindConfigField("b")->used_by_algorithm(config.algorithm)) {
+    warnings.push_back("--scheme has no effect with --algorithm " + config.algorithm);
+  }
+  return warnings;
+}
+
+std::vector<std::string> RunConfigArgs(const std::string& game, std::uint64_t seed, const RunConfig& config) {
+  std::vector<std::string> args = {"--game", game, "--seed", std::to_string(seed)};
+  const RunConfig defaults;
+  for (const ConfigField& field : ConfigFields()) {
+    const std::string value = field.get(config);
+    if (value == field.get(defaults)) continue;
+    args.push_back("--" + std::string(field.name));
+    if (field.kind != FieldKind::kSwitch) args.push_back(value);
+  }
+  return args;
 }
 
 }  // namespace lamas

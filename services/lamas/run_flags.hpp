@@ -1,9 +1,14 @@
 // File: run_flags.hpp
 // The flags that describe a training run, shared by `lamas train`, `lamas launch`
 // and the networked services so that the same words mean the same run everywhere.
+// The RunConfig flags come from its field table (common/algorithms/run_config.hpp):
+// one flag per ConfigField, named after it, checked by it. RunFlags adds only
+// what is not a RunConfig field: the game, the runs and threads, the seed, and
+// --scheme/--epsilon, which set b from a.
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <map>
 #include <string>
 
 #include "common/experiments/train_runner.hpp"
@@ -12,36 +17,33 @@ namespace lamas {
 
 struct RunFlags {
   std::string game = "gg1";
-  std::string algorithm = "proposed";
-  int episodes = 1000;
-  int runs = 1;
-  std::uint64_t seed = 1;
-  double a = 0.05;
-  double b = 0.0;
+  // The text of each RunConfig flag given on the command line, by field name;
+  // the others keep RunConfig's defaults.
+  std::map<std::string, std::string> given;
+  std::string runs = "1";
+  std::string threads = "0";  // 0: every core
+  std::string seed = "1";
   std::string scheme;  // lri | lrp | lrep: sets b from a
   double epsilon = 0.1;
-  double K = 1.0;
-  double K_growth = 0.0;
-  std::string dummies = "max";
-  std::string dummy_mode = "anchored";
-  std::string normalization = "immediate";
-  std::string start = "fixed";
-  int max_steps = 100;
-  int threads = 0;  // 0: every core
-  // Baselines.
-  double alpha = 0.1;
-  double gamma = 0.99;
-  double q_epsilon = 0.1;
-  bool explore_uniform = false;
-  std::string nash_selection = "first";
-  double disagreement = 0.0;
 };
 
 // Adds the flags to `command`; `with_runs` adds --runs and --threads.
 void AddRunFlags(CLI::App& command, RunFlags& flags, bool with_runs);
 
-// Resolves names and ranges; throws UsageError naming the flag.
+// Resolves names and ranges; throws UsageError naming the flag (ParameterErrors
+// of the engine name the parameter: FlagMessage gives the flag).
 TrainRequest ToTrainRequest(const RunFlags& flags);
 RunConfig ToRunConfig(const RunFlags& flags, const MarkovGame& game);
+
+// The flags given that the chosen algorithm does not read, one warning line
+// each ("--dummies has no effect with --algorithm nash-q (used by: stigmergy proposed)").
+std::vector<std::string> IgnoredFlagWarnings(const RunFlags& flags, const RunConfig& config);
+
+// The command line that gives `config` (every field, so it is the whole run)
+// plus the game and seed: what `lamas launch` hands the referee.
+std::vector<std::string> RunConfigArgs(const std::string& game, std::uint64_t seed, const RunConfig& config);
+
+// --seed: 0 .. 2^64-1, nothing else. Throws UsageError naming `flag`.
+std::uint64_t ParseSeed(const std::string& text, const std::string& flag = "--seed");
 
 }  // namespace lamas

@@ -1,4 +1,6 @@
 // `lamas train`: R runs of one algorithm on one game, in process.
+#include <atomic>
+#include <csignal>
 #include <iostream>
 #include <memory>
 
@@ -6,6 +8,7 @@
 #include "common/experiments/train_outputs.hpp"
 #include "services/lamas/commands.hpp"
 #include "services/lamas/run_flags.hpp"
+#include "services/lamas/train_summary.hpp"
 
 namespace lamas {
 namespace {
@@ -18,18 +21,65 @@ struct TrainOptions {
   bool no_track = false;
 };
 
+// SIGINT and SIGTERM during the computation: the runs stop between episodes.
+std::atomic<bool> g_stop{false};
+std::atomic<int> g_signal{0};
+static_assert(std::atomic<bool>::is_always_lock_free && std::atomic<int>::is_always_lock_free);
+
+extern "C" void OnStopSignal(int signal) {
+  g_signal.store(signal);
+  g_stop.store(true);
+}
+
+class StopSignals {
+ public:
+  StopSignals() {
+    previous_int_ = std::signal(SIGINT, OnStopSignal);
+    previous_term_ = std::signal(SIGTERM, OnStopSignal);
+  }
+  ~StopSignals() {
+    std::signal(SIGINT, previous_int_);
+    std::signal(SIGTERM, previous_term_);
+  }
+
+ private:
+  void (*previous_int_)(int);
+  void (*previous_term_)(int);
+};
+
 void RunTrain(const TrainOptions& options) {
   TrainRequest request = ToTrainRequest(options.run);
+  for (const std::string& warning : IgnoredFlagWarnings(options.run, request.config)) {
+    std::cerr << "lamas train: warning: " << warning << "\n";
+  }
+  if (!options.out.empty()) ProveWritable(options.out);  // before any compute
   request.track_nash = !options.no_track;
   request.progress = !options.quiet && ProgressBar::StderrIsTerminal();
-  const TrainReport report = RunTraining(request);
-  if (!options.out.empty()) WriteTrainOutputs(options.out, report);
+  request.stop = &g_stop;
+  TrainReport report;
+  {
+    const StopSignals signals;
+    report = RunTraining(request);
+  }
+  const bool interrupted = g_stop.load();
+  const bool written = !options.out.empty() && !report.runs.empty();
+  if (written) WriteTrainOutputs(options.out, report);
+  if (interrupted) {
+    const int signal = g_signal.load();
+    std::cerr << "lamas train: interrupted by " << (signal == SIGINT ? "SIGINT" : "SIGTERM") << "; ";
+    if (report.runs.empty()) {
+      std::cerr << "no run had finished, nothing written\n";
+    } else {
+      std::cerr << "the " << report.runs.size() << " finished runs (0-" << report.runs.size() - 1 << " of "
+                << request.runs << ")" << (written ? " are written to " + options.out : " are not written (no --out)")
+                << "\n";
+    }
+    throw Interrupted{signal};
+  }
   if (options.json) {
     std::cout << SummaryJson(report) << std::endl;
   } else if (!options.quiet) {
-    std::cerr << "done: " << report.runs.size() << " runs in " << report.wall_seconds << " s";
-    if (!options.out.empty()) std::cerr << "; outputs in " << options.out;
-    std::cerr << "\n";
+    std::cout << HumanSummary(report, options.out);
   }
 }
 

@@ -1,6 +1,7 @@
 // Tests of the real `lamas` executable: flags, outputs, exit codes.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 
 #include "tests/support/command_runner.hpp"
@@ -20,6 +21,18 @@ int LineCount(const std::string& text) {
   return static_cast<int>(std::count(text.begin(), text.end(), '\n'));
 }
 
+std::string WithoutWhitespace(std::string text) {
+  text.erase(std::remove_if(text.begin(), text.end(), [](char c) { return c == ' ' || c == '\n'; }), text.end());
+  return text;
+}
+
+// Runs `lamas ARGS` and expects exit code 2 and exactly `message` on stderr.
+void ExpectRefusal(const std::string& args, const std::string& message) {
+  const auto r = RunCommand(kLamas + " " + args);
+  EXPECT_EQ(r.exit_code, 2) << args;
+  EXPECT_EQ(r.err, message + "\n") << args;
+}
+
 TEST(LamasCli, UnknownFlagIsOneLineAndExitCodeTwo) {
   const auto r = RunCommand(kLamas + " train --no-such-flag 3");
   EXPECT_EQ(r.exit_code, 2);
@@ -34,6 +47,127 @@ TEST(LamasCli, OutOfRangeParametersAreOneLineAndExitCodeTwo) {
     EXPECT_EQ(r.exit_code, 2) << flags << ": " << r.err;
     EXPECT_EQ(LineCount(r.err), 1) << flags << ": " << r.err;
   }
+}
+
+TEST(LamasCli, RangeErrorsAreInWordsNamingTheFlag) {
+  ExpectRefusal("train --episodes 0", "lamas: --episodes must be >= 1, got 0");
+  ExpectRefusal("train --runs 0", "lamas: --runs must be an integer >= 1, got 0");
+  ExpectRefusal("train --threads -3", "lamas: --threads must be an integer >= 0, got -3");
+  ExpectRefusal("train --a 0", "lamas: --a must be in (0, 1], got 0");
+  ExpectRefusal("train --max-steps 0", "lamas: --max-steps must be >= 1, got 0");
+  ExpectRefusal("train --episodes ten", "lamas: --episodes must be an integer, got 'ten'");
+}
+
+// The engine names its parameters; the CLI says which flag that is.
+TEST(LamasCli, EngineParameterErrorsNameTheFlag) {
+  ExpectRefusal("train --dummies 57",
+                "lamas: --dummies must be between 0 and 56 (m - 1) for this game, or 'max'; got 57");
+  ExpectRefusal("train --a 0.5 --epsilon 3 --scheme lrep", "lamas: --b must be in [0, 1], got 1.5");
+}
+
+TEST(LamasCli, SeedIsAnyUnsigned64BitIntegerAndNothingElse) {
+  ExpectRefusal("train --seed -1", "lamas: --seed must be an integer in 0..18446744073709551615, got -1");
+  ExpectRefusal("train --seed 99999999999999999999999",
+                "lamas: --seed must be an integer in 0..18446744073709551615, got 99999999999999999999999");
+  const auto r = RunCommand(kLamas + " train --episodes 1 --seed 18446744073709551615 --json --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(JsonField(r.out, "seed"), "18446744073709551615");
+}
+
+TEST(LamasCli, UnknownFlagsAndCommandsGetTheNearestSuggestion) {
+  ExpectRefusal("train --episdoes 10",
+                "lamas train: unknown flag --episdoes (did you mean --episodes?) (see lamas train --help)");
+  ExpectRefusal("trian --episodes 3", "lamas: unknown command 'trian' (did you mean train?) (see lamas help)");
+}
+
+TEST(LamasCli, VersionAndHelpWork) {
+  const auto version = RunCommand(kLamas + " --version");
+  EXPECT_EQ(version.exit_code, 0);
+  EXPECT_EQ(version.out.rfind("lamas ", 0), 0u) << version.out;
+  const auto help = RunCommand(kLamas + " help");
+  EXPECT_EQ(help.exit_code, 0);
+  EXPECT_NE(help.out.find("train"), std::string::npos) << help.out;
+  const auto train_help = RunCommand(kLamas + " help train");
+  EXPECT_EQ(train_help.exit_code, 0);
+  EXPECT_NE(train_help.out.find("--episodes"), std::string::npos) << train_help.out;
+}
+
+TEST(LamasCli, AFlagTheAlgorithmDoesNotReadGetsOneWarningLine) {
+  const auto r = RunCommand(kLamas + " train --algorithm nash-q --dummies 3 --episodes 1 --quiet");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err, "lamas train: warning: --dummies has no effect with --algorithm nash-q (used by: stigmergy proposed)\n");
+  const auto quiet = RunCommand(kLamas + " train --algorithm proposed --dummies 3 --episodes 1 --quiet");
+  EXPECT_EQ(quiet.err, "");
+}
+
+TEST(LamasCli, AnOutDirectoryThatCannotBeWrittenIsRefusedBeforeAnyCompute) {
+  TempDir dir;
+  const std::string file = dir.path() + "/a-file";
+  testing::WriteText(file, "x");
+  // 10^8 episodes would take hours: the refusal must come first.
+  const auto r = RunCommand(kLamas + " train --episodes 100000000 --quiet --out " + file + "/out");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(LineCount(r.err), 1) << r.err;
+  EXPECT_EQ(r.err.rfind("lamas: --out " + file + "/out: cannot create the directory", 0), 0u) << r.err;
+}
+
+TEST(LamasCli, TrainEndsWithAHumanSummary) {
+  TempDir dir;
+  const auto r = RunCommand(kLamas + " train --game gg1 --episodes 30 --runs 4 --seed 2 --out " + dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out.rfind("gg1, proposed: 4 runs x 30 episodes, seed 2", 0), 0u) << r.out;
+  for (const char* line : {"\nNash path    ", "95% CI", "\nto Nash      ", "\nNashConv     mean ", "\nspeed        ",
+                           "\nmemory       peak ", "\noutputs      " }) {
+    EXPECT_NE(r.out.find(line), std::string::npos) << line << " in\n" << r.out;
+  }
+  EXPECT_NE(r.out.find(dir.path()), std::string::npos) << r.out;
+}
+
+TEST(LamasCli, JsonWritesParametersAsGivenAndSummaryJsonIsIndented) {
+  TempDir dir;
+  const auto r = RunCommand(kLamas + " train --episodes 5 --a 0.05 --K 0.3 --quiet --json --out " + dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("\"a\":0.05,"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\"K\":0.3,"), std::string::npos) << r.out;
+  EXPECT_EQ(LineCount(r.out), 1);
+  const std::string file = ReadText(dir.path() + "/summary.json");
+  EXPECT_NE(file.find("\n  \"runs\": 1,\n"), std::string::npos) << file;
+  EXPECT_NE(file.find("\n    \"a\": 0.05,\n"), std::string::npos) << file;
+}
+
+// SIGINT and SIGTERM stop the runs between episodes; the finished runs 0..k-1
+// are written and the message says how many. The signal is sent once the
+// process has its handler (SigCgt in /proc), so it cannot kill it outright.
+void ExpectInterruptKeepsFinishedRuns(const std::string& signal, int code) {
+  TempDir dir;
+  const std::string out = dir.path() + "/out";
+  const auto r = RunCommand(
+      "( " + kLamas + " train --game gg1 --episodes 1 --runs 1000000 --threads 1 --quiet --out " + out +
+      " & pid=$!; while kill -0 $pid 2>/dev/null && "
+      "[ $(( 0x$(awk '/^SigCgt/ {print $2}' /proc/$pid/status) & 0x4002 )) -ne 16386 ]; do :; done; "
+      "kill -" + signal + " $pid; wait $pid )");
+  EXPECT_EQ(r.exit_code, code) << r.err;
+  EXPECT_EQ(LineCount(r.err), 1) << r.err;
+  const std::string prefix = "lamas train: interrupted by " + signal + "; ";
+  ASSERT_EQ(r.err.rfind(prefix, 0), 0u) << r.err;
+  if (r.err == prefix + "no run had finished, nothing written\n") return;
+  const std::string runs = JsonField(ReadText(out + "/summary.json"), "runs");
+  EXPECT_EQ(r.err, prefix + "the " + runs + " finished runs (0-" + std::to_string(std::stoi(runs) - 1) +
+                       " of 1000000) are written to " + out + "\n");
+  EXPECT_EQ(LineCount(ReadText(out + "/episodes.csv")), 1 + std::stoi(runs));
+  EXPECT_EQ(JsonField(ReadText(out + "/summary.json"), "interrupted"), "true");
+}
+
+TEST(LamasCli, SigintOfTrainWritesTheFinishedRunsAndExits130) { ExpectInterruptKeepsFinishedRuns("INT", 130); }
+TEST(LamasCli, SigtermOfTrainWritesTheFinishedRunsAndExits143) { ExpectInterruptKeepsFinishedRuns("TERM", 143); }
+
+TEST(LamasCli, LaunchTakesTheSameNodeFlagsAsTheServicesAndWarnsAboutIgnoredOnes) {
+  const auto r = RunCommand(kLamas + " launch --dry-run --walkers 1 --dds-profile /x.xml --max-staleness 2");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err, "lamas launch: warning: --max-staleness has no effect with --mode lockstep\n");
+  EXPECT_NE(r.out.find("--dds-profile /x.xml"), std::string::npos) << r.out;
+  const auto alias = RunCommand(kLamas + " launch --dry-run --walkers 1 --profile /x.xml");
+  EXPECT_EQ(alias.out, r.out);
 }
 
 TEST(LamasCli, BrokenGameFileIsOneLineNamingTheFileAndExitCodeTwo) {
@@ -55,7 +189,7 @@ TEST(LamasCli, TrainWritesEpisodesSummaryAndPolicy) {
   EXPECT_EQ(JsonField(r.out, "table_sha256").size(), 64u);
   const std::string csv = ReadText(dir.path() + "/episodes.csv");
   EXPECT_EQ(LineCount(csv), 1 + 2 * 20);
-  EXPECT_EQ(ReadText(dir.path() + "/summary.json"), r.out);
+  EXPECT_EQ(WithoutWhitespace(ReadText(dir.path() + "/summary.json")), WithoutWhitespace(r.out));
   EXPECT_NE(ReadText(dir.path() + "/policy.txt").find("state (0 2)"), std::string::npos);
   const auto evaluate = RunCommand(kLamas + " evaluate --game gg1 --json --policy " + dir.path() + "/policy.tsv");
   ASSERT_EQ(evaluate.exit_code, 0) << evaluate.err;
