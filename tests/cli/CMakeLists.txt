@@ -3,6 +3,9 @@ target_compile_definitions(lamas_cli_test PRIVATE
   LAMAS_BIN="$<TARGET_FILE:lamas>"
   LAMAS_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/common/games/examples")
 add_dependencies(lamas_cli_test lamas)
+if(LAMAS_WITH_DDS)
+  add_dependencies(lamas_cli_test lamas-walker)
+endif()
 
 # The field table and the supervisor's decisions, in process.
 if(LAMAS_WITH_DDS)

@@ -137,7 +137,9 @@ TEST(LamasCli, JsonWritesParametersAsGivenAndSummaryJsonIsIndented) {
 
 // SIGINT and SIGTERM stop the runs between episodes; the finished runs 0..k-1
 // are written and the message says how many. The signal is sent once the
-// process has its handler (SigCgt in /proc), so it cannot kill it outright.
+// process has its handler (SigCgt in /proc), so it cannot kill it outright, and
+// has computed for half a second of CPU time (utime + stime in /proc), so that
+// runs have finished.
 void ExpectInterruptKeepsFinishedRuns(const std::string& signal, int code) {
   TempDir dir;
   const std::string out = dir.path() + "/out";
@@ -145,10 +147,11 @@ void ExpectInterruptKeepsFinishedRuns(const std::string& signal, int code) {
       "( " + kLamas + " train --game gg1 --episodes 1 --runs 1000000 --threads 1 --quiet --out " + out +
       " & pid=$!; while kill -0 $pid 2>/dev/null && "
       "[ $(( 0x$(awk '/^SigCgt/ {print $2}' /proc/$pid/status) & 0x4002 )) -ne 16386 ]; do :; done; "
+      "while kill -0 $pid 2>/dev/null && [ $(awk '{print $14 + $15}' /proc/$pid/stat) -lt 50 ]; do :; done; "
       "kill -" + signal + " $pid; wait $pid )");
   EXPECT_EQ(r.exit_code, code) << r.err;
   EXPECT_EQ(LineCount(r.err), 1) << r.err;
-  const std::string prefix = "lamas train: interrupted by " + signal + "; ";
+  const std::string prefix = "lamas train: interrupted by SIG" + signal + "; ";
   ASSERT_EQ(r.err.rfind(prefix, 0), 0u) << r.err;
   if (r.err == prefix + "no run had finished, nothing written\n") return;
   const std::string runs = JsonField(ReadText(out + "/summary.json"), "runs");
@@ -166,8 +169,23 @@ TEST(LamasCli, LaunchTakesTheSameNodeFlagsAsTheServicesAndWarnsAboutIgnoredOnes)
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.err, "lamas launch: warning: --max-staleness has no effect with --mode lockstep\n");
   EXPECT_NE(r.out.find("--dds-profile /x.xml"), std::string::npos) << r.out;
-  const auto alias = RunCommand(kLamas + " launch --dry-run --walkers 1 --profile /x.xml");
+  const auto alias = RunCommand(kLamas + " launch --dry-run --walkers 1 --profile /x.xml --max-staleness 2");
   EXPECT_EQ(alias.out, r.out);
+}
+
+// A profile file the user named that is missing or broken is a refusal (exit
+// 2, naming the flag), found before any DDS entity is created.
+TEST(LamasCli, AMissingOrBrokenDdsProfileIsARefusalNamingTheFlag) {
+  const std::string walker = std::filesystem::path(kLamas).parent_path().string() + "/lamas-walker";
+  const auto missing = RunCommand(walker + " --domain 0 --dds-profile /nonexistent/p.xml");
+  EXPECT_EQ(missing.exit_code, 2) << missing.err;
+  EXPECT_EQ(missing.err, "lamas-walker: --dds-profile: DDS profile file '/nonexistent/p.xml' does not exist\n");
+  TempDir dir;
+  testing::WriteText(dir.path() + "/broken.xml", "<profiles><participant");
+  const auto broken = RunCommand(walker + " --domain 0 --dds-profile " + dir.path() + "/broken.xml");
+  EXPECT_EQ(broken.exit_code, 2) << broken.err;
+  EXPECT_NE(broken.err.find("lamas-walker: --dds-profile: DDS profile file '"), std::string::npos) << broken.err;
+  EXPECT_NE(broken.err.find("' does not parse"), std::string::npos) << broken.err;
 }
 
 TEST(LamasCli, BrokenGameFileIsOneLineNamingTheFileAndExitCodeTwo) {

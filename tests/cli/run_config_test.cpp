@@ -6,6 +6,7 @@
 
 #include <map>
 
+#include "common/algorithms/dummy_agents.hpp"
 #include "common/algorithms/run_config.hpp"
 #include "common/core/error.hpp"
 #include "common/experiments/train_outputs.hpp"
@@ -54,13 +55,10 @@ TEST(RunConfigFields, EveryFieldRoundTripsThroughTheFlags) {
     app.parse(args);
     const RunConfig config = ToRunConfig(flags, *LoadGame("gg1"));
     EXPECT_EQ(f.get(config), kOther.at(std::string(f.name))) << f.name;
-    EXPECT_EQ(FirstDifference(config, [&] {
-                RunConfig expected;
-                f.set(expected, kOther.at(std::string(f.name)));
-                return expected;
-              }()),
-              "")
-        << f.name;
+    RunConfig expected;  // that field set, every other one its default
+    f.set(expected, kOther.at(std::string(f.name)));
+    expected.dummy_states = ResolveDummyStates(*LoadGame("gg1"), expected.dummy_states);  // 'max' is resolved
+    EXPECT_EQ(FirstDifference(config, expected), "") << f.name;
   }
 }
 

@@ -93,19 +93,17 @@ TEST_F(StoreChecks, StaleLockstepBatchIsCountedByKindAndItsGoodUpdatesAsDuplicat
   EXPECT_EQ(counters_.applied, applied);
 }
 
-TEST(StoreCounterCheckpoint, EveryCounterSurvivesTheCheckpointRoundTrip) {
-  // Distinct values in every proto field: a counter the conversion forgets
-  // comes back 0 and breaks the equality below.
+// Every counter's round trip is tests/protocol/store_counters_test.cpp; here,
+// a checkpoint's counters by name: an unknown name (a newer store's counter)
+// is ignored and a missing one is 0.
+TEST(StoreCounterCheckpoint, CountersAreReadByNameUnknownOnesIgnoredMissingOnesZero) {
   proto::StoreCounters in;
-  const auto* descriptor = in.GetDescriptor();
-  const auto* reflection = in.GetReflection();
-  for (int i = 0; i < descriptor->field_count(); ++i) {
-    reflection->SetUInt64(&in, descriptor->field(i), static_cast<std::uint64_t>(100 + i));
-  }
-  const proto::StoreCounters out = CountersToProto(CountersFromProto(in));
-  EXPECT_EQ(out.SerializeAsString(), in.SerializeAsString()) << out.DebugString();
-  EXPECT_EQ(CountersFromProto(in).empty_batch, in.empty_batch());
-  EXPECT_EQ(CountersFromProto(in).oversized_batch, in.oversized_batch());
+  (*in.mutable_values())["empty_batch"] = 7;
+  (*in.mutable_values())["counted_by_a_newer_store"] = 9;
+  const StoreCounters counters = CountersFromProto(in);
+  EXPECT_EQ(counters.empty_batch, 7u);
+  EXPECT_EQ(counters.oversized_batch, 0u);
+  EXPECT_EQ(CountersToProto(counters).values().count("counted_by_a_newer_store"), 0u);
 }
 
 TEST(TableReplicaAgentSteps, ReplicaKnowsTheNewestAgentStepsItHoldsAndIgnoresOlderCopies) {
