@@ -71,6 +71,7 @@ TrainReport RunTraining(const TrainRequest& request) {
   std::mutex failure_mutex;
   auto worker = [&] {
     for (int run = next++; run < request.runs; run = next++) {
+      if (request.stop != nullptr && request.stop->load()) break;
       try {
         report.runs[run] = RunOne(request, run);
       } catch (...) {
