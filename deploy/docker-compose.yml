@@ -43,10 +43,9 @@ services:
     command: ["lamas-referee", "--domain", "0",
               "--dds-profile", "/usr/local/share/lamas/profiles/discovery-server.xml",
               "--mode", "lockstep", "--wait-walkers", "8",
-              "--game", "gg1", "--algorithm", "proposed", "--episodes", "1000", "--seed", "1",
-              "--a", "0.05", "--b", "0", "--K", "1", "--K-growth", "0", "--dummies", "max",
-              "--dummy-mode", "anchored", "--reward-normalization", "immediate",
-              "--start", "fixed", "--max-steps", "100",
+              # the run: `lamas train`'s flags; those at their defaults are left out
+              # (proposed, 1000 episodes, a 0.05, b 0, K 1, dummies max), as lamas launch does
+              "--game", "gg1", "--seed", "1",
               "--out", "/data/out", "--resume-from", "/data/out/store.ckpt", "--quiet"]
 
   agent-0:

@@ -73,8 +73,7 @@ std::vector<ChildCommand> LaunchPlan(const LaunchOptions& o, int num_agents) {
   }
   plan.push_back({"store", "lamas-store", store});
   std::vector<std::string> referee = {"--mode", o.mode, "--wait-walkers", std::to_string(o.walkers)};
-  const TrainRequest request = ToTrainRequest(o.run);
-  const std::vector<std::string> run = RunConfigArgs(o.run.game, request.seed, request.config);
+  const std::vector<std::string> run = RunConfigArgs(o.run.game, ParseSeed(o.run.seed), ConfigAsGiven(o.run));
   referee.insert(referee.end(), run.begin(), run.end());
   if (!o.out.empty()) referee.insert(referee.end(), {"--out", o.out});
   referee.insert(referee.end(), {"--resume-from", checkpoint, "--quiet"});

@@ -52,7 +52,7 @@ void AddRunFlags(CLI::App& command, RunFlags& f, bool with_runs) {
   }
 }
 
-RunConfig ToRunConfig(const RunFlags& f, const MarkovGame& game) {
+RunConfig ConfigAsGiven(const RunFlags& f) {
   RunConfig c;
   for (const auto& [name, text] : f.given) {
     const ConfigField* field = FindConfigField(name);
@@ -60,6 +60,11 @@ RunConfig ToRunConfig(const RunFlags& f, const MarkovGame& game) {
     field->set(c, text);
   }
   if (!f.scheme.empty()) c.b = SchemeB(f, c.a);
+  return c;
+}
+
+RunConfig ToRunConfig(const RunFlags& f, const MarkovGame& game) {
+  RunConfig c = ConfigAsGiven(f);
   c.dummy_states = ResolveDummyStates(game, c.dummy_states);
   ValidateScheme(LinearScheme{c.a, c.b});
   return c;

@@ -34,13 +34,16 @@ void AddRunFlags(CLI::App& command, RunFlags& flags, bool with_runs);
 // of the engine name the parameter: FlagMessage gives the flag).
 TrainRequest ToTrainRequest(const RunFlags& flags);
 RunConfig ToRunConfig(const RunFlags& flags, const MarkovGame& game);
+// The flags applied to RunConfig's defaults (b from --scheme), nothing resolved
+// against a game: dummies 'max' stays 'max'.
+RunConfig ConfigAsGiven(const RunFlags& flags);
 
 // The flags given that the chosen algorithm does not read, one warning line
 // each ("--dummies has no effect with --algorithm nash-q (used by: stigmergy proposed)").
 std::vector<std::string> IgnoredFlagWarnings(const RunFlags& flags, const RunConfig& config);
 
-// The command line that gives `config` (every field, so it is the whole run)
-// plus the game and seed: what `lamas launch` hands the referee.
+// The command line that gives `config` - a flag for every field that is not
+// its default - plus the game and seed: what `lamas launch` hands the referee.
 std::vector<std::string> RunConfigArgs(const std::string& game, std::uint64_t seed, const RunConfig& config);
 
 // --seed: 0 .. 2^64-1, nothing else. Throws UsageError naming `flag`.
