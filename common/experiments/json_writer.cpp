@@ -38,11 +38,14 @@ std::string JsonNumber(double value, int significant) {
   return RoundedText(value, significant);
 }
 
-std::string IndentJson(const std::string& json) {
+namespace {
+
+// Copies `json`'s strings verbatim and hands every other character to
+// `outside(c, i, out)`, which writes what it becomes.
+template <class Outside>
+std::string OutsideStrings(const std::string& json, Outside outside) {
   std::string out;
-  int depth = 0;
   bool in_string = false;
-  const auto newline = [&] { out += "\n" + std::string(2 * static_cast<std::size_t>(depth), ' '); };
   for (std::size_t i = 0; i < json.size(); ++i) {
     const char c = json[i];
     if (in_string) {
@@ -52,10 +55,26 @@ std::string IndentJson(const std::string& json) {
       } else if (c == '"') {
         in_string = false;
       }
-      continue;
+    } else if (c == '"') {
+      in_string = true;
+      out += c;
+    } else {
+      outside(c, i, out);
     }
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string IndentJson(const std::string& json) {
+  int depth = 0;
+  return OutsideStrings(json, [&](char c, std::size_t i, std::string& out) {
+    const auto newline = [&] {
+      out += '\n';
+      out.append(2 * static_cast<std::size_t>(depth), ' ');
+    };
     switch (c) {
-      case '"': in_string = true; out += c; break;
       case '{':
       case '[':
         out += c;
@@ -75,30 +94,13 @@ std::string IndentJson(const std::string& json) {
       case ':': out += ": "; break;
       default: out += c;
     }
-  }
-  return out;
+  });
 }
 
 std::string CompactJson(const std::string& json) {
-  std::string out;
-  bool in_string = false;
-  for (std::size_t i = 0; i < json.size(); ++i) {
-    const char c = json[i];
-    if (in_string) {
-      out += c;
-      if (c == '\\' && i + 1 < json.size()) {
-        out += json[++i];
-      } else if (c == '"') {
-        in_string = false;
-      }
-    } else if (c == '"') {
-      in_string = true;
-      out += c;
-    } else if (c != ' ' && c != '\n' && c != '\t' && c != '\r') {
-      out += c;
-    }
-  }
-  return out;
+  return OutsideStrings(json, [](char c, std::size_t, std::string& out) {
+    if (c != ' ' && c != '\n' && c != '\t' && c != '\r') out += c;
+  });
 }
 
 void JsonWriter::separator() {
