@@ -82,8 +82,7 @@ std::string ResumeRefusal(const proto::StoreCheckpoint& c, const RunSpec& spec) 
   if (spec.mode != RunMode::kLockstep) return "only lockstep runs resume at the store's position";
   if (c.game_hash() != spec.game_hash) return "it holds another game (" + c.game_hash().substr(0, 12) + ")";
   if (c.seed() != spec.seed) return "it holds seed " + std::to_string(c.seed());
-  if (c.algorithm() != spec.config.algorithm) return "it holds algorithm " + c.algorithm();
-  return "";
+  return RefuseRunConfig(c, spec.config);
 }
 
 class RefereeMachine::Impl {

@@ -41,6 +41,7 @@ std::string RefuseForRun(const proto::StoreCheckpoint& c, const RunSpec& spec, c
     return "belongs to run " + std::to_string(c.run_id()) + ", not run " + std::to_string(spec.run_id);
   }
   if (std::string why = ValidateAgainst(c, table, spec.game_hash); !why.empty()) return why;
+  if (std::string why = RefuseRunConfig(c, spec.config); !why.empty()) return why;
   return ValidatePositions(c, *spec.game);
 }
 
@@ -355,6 +356,7 @@ class StoreMachine::Impl {
     c.set_run_id(spec().run_id);
     c.set_algorithm(spec().config.algorithm);
     c.set_seed(spec().seed);
+    WriteRunConfig(spec().config, c);
     c.set_version(lockstep() ? collector_->step() : counters_.applied);
     position_->fill(c);
     const auto& finished = position_->finished();
