@@ -1,0 +1,498 @@
+#include "common/sim/simulation.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <optional>
+
+#include "common/core/error.hpp"
+#include "common/experiments/train_runner.hpp"
+#include "common/sim/checks.hpp"
+#include "common/sim/cluster.hpp"
+#include "common/sim/sim_disk.hpp"
+#include "common/sim/sim_roles.hpp"
+
+namespace lamas::sim {
+namespace {
+
+using protocol::RoleKind;
+using protocol::RunMode;
+
+// The topics each role writes (its DDS writers; TopicsReadBy gives its readers).
+TopicMask WritesOf(RoleKind kind) {
+  switch (kind) {
+    case RoleKind::kReferee:
+      return MaskOf({Topic::kGameSpec, Topic::kTick, Topic::kTransition, Topic::kEpisodeReport});
+    case RoleKind::kStore:
+      return MaskOf({Topic::kShard, Topic::kStoreStats, Topic::kAssignment});
+    case RoleKind::kAgent:
+      return MaskOf({Topic::kAction, Topic::kReinforcement});
+    case RoleKind::kWalker:
+      return MaskOf({Topic::kReinforcement, Topic::kHeartbeat});
+    case RoleKind::kMonitor:
+      return 0;
+  }
+  return 0;
+}
+
+constexpr Time kSupervisorRestart = Ms(500);  // `lamas launch` restarts a failed role after about this
+constexpr Time kDrain = Sec(60);              // after RunFinished, every role must finish within this
+
+class Schedule : public ClusterHooks {
+ public:
+  Schedule(const SimConfig& config, const Reference& reference, std::uint64_t seed)
+      : config_(config),
+        reference_(reference),
+        factory_(config.factory != nullptr ? *config.factory : default_factory_),
+        seed_(seed),
+        rng_(seed),
+        spec_(protocol::MakeRunSpec(config.game, config.config, config.seed, config.mode, RunIdFor(seed))),
+        layout_(*config.game),
+        plan_(MakePlan()),
+        trace_(config.trace_tail, config.keep_trace),
+        cluster_(rng_.next(), plan_.link, *this, trace_),
+        batches_(spec_, layout_),
+        assignments_(spec_, layout_),
+        reports_(spec_.run_id) {}
+
+  ScheduleResult run() {
+    build();
+    apply_plan();
+    const Time per_step = Ms(20);
+    const std::uint64_t work =
+        config_.mode == RunMode::kLockstep
+            ? reference_.steps
+            : static_cast<std::uint64_t>(config_.config.episodes) * static_cast<std::uint64_t>(config_.config.max_steps);
+    liveness_deadline_ = plan_.last_fault + Sec(60) + per_step * static_cast<std::int64_t>(work);
+    cluster_.run(liveness_deadline_ + kDrain);
+    return result();
+  }
+
+ private:
+  static std::uint64_t RunIdFor(std::uint64_t seed) { return Mix64(seed ^ 0x6c616d6173ull) | 1; }
+
+  FaultPlan MakePlan() {
+    const Topology topology{.agents = config_.game->num_agents(), .walkers = config_.walkers, .mode = config_.mode};
+    // Faults fall while the run is going (about a millisecond a step without them).
+    const Time window = std::max(Ms(500), Us(800) * static_cast<std::int64_t>(reference_.steps));
+    SimRng plan_rng = rng_.split();
+    return MakeFaultPlan(config_.faults, topology, window, plan_rng);
+  }
+
+  // ---- topology -----------------------------------------------------------
+
+  int host_for_next() {
+    if (config_.hosts <= 0) return cluster_.add_host();
+    while (cluster_.network().num_hosts() < config_.hosts) cluster_.add_host();
+    return placed_++ % config_.hosts;
+  }
+
+  NodeClock clock() {
+    NodeClock c;
+    c.offset = Sec(1000);  // a steady clock of a machine up for a while
+    if (plan_.clock_offset_max_s > 0) c.offset += Time(static_cast<std::int64_t>(rng_.uniform() * plan_.clock_offset_max_s * 1e9));
+    if (plan_.clock_drift_max_ppm > 0) c.drift_ppm = (2 * rng_.uniform() - 1) * plan_.clock_drift_max_ppm;
+    return c;
+  }
+
+  int add(const std::string& name, RoleKind kind, RoleMaker make, Time cost) {
+    NodeSpec spec;
+    spec.name = name;
+    spec.host = host_for_next();
+    spec.reads = MaskOf(protocol::TopicsReadBy(kind));
+    spec.writes = WritesOf(kind);
+    spec.clock = clock();
+    spec.make = std::move(make);
+    spec.cost_per_input = cost;
+    spec.cost_per_timer = cost;
+    if (cost > spec.min_timer_gap) spec.min_timer_gap = cost;
+    return cluster_.add_node(std::move(spec));
+  }
+
+  void build() {
+    const bool lockstep = config_.mode == RunMode::kLockstep;
+    referee_ = add("referee", RoleKind::kReferee, [this, lockstep](std::uint32_t incarnation) {
+      protocol::RefereeConfig c;
+      c.spec = spec_;
+      c.wait_walkers = config_.walkers;
+      // Entropy-only steps (no walker for a while) are not the in-process
+      // run by design; the simulator's lockstep runs wait for their walkers.
+      if (lockstep) c.walker_grace = std::chrono::hours(1);
+      c.track_nash = false;
+      if (lockstep && incarnation > 1) {
+        if (std::optional<protocol::Resumed> r = disk_.resumable()) c.resume = std::move(*r);
+      }
+      return factory_.referee(std::move(c));
+    }, config_.costs.referee);
+    store_ = add("store", RoleKind::kStore, [this, lockstep](std::uint32_t) {
+      protocol::StoreConfig c;
+      c.run_id = spec_.run_id;
+      c.expect_game_hash = spec_.game_hash;
+      c.checkpoint = true;
+      // A lockstep store may not lose a step it published (power loss only hits async stores).
+      c.checkpoint_sync_seconds = lockstep ? 0.0 : 1.0;
+      c.resume = disk_.resumable();
+      disk_.open_log(c.resume ? c.resume->checkpoint.episodes_in_log() : 0);
+      auto store = factory_.store(std::move(c));
+      store_machine_ = store.get();
+      return store;
+    }, config_.costs.store);
+    for (int i = 0; i < config_.game->num_agents(); ++i) {
+      agents_.push_back(add("agent-" + std::to_string(i), RoleKind::kAgent, [this, i](std::uint32_t) {
+        protocol::AgentConfig c;
+        c.agent = i;
+        c.run_id = spec_.run_id;
+        c.expect_game_hash = spec_.game_hash;
+        return factory_.agent(std::move(c));
+      }, config_.costs.agent));
+    }
+    for (int w = 0; w < config_.walkers + static_cast<int>(plan_.joins.size()); ++w) add_walker(w);
+    monitor_ = add("monitor", RoleKind::kMonitor, [this](std::uint32_t) {
+      return std::make_unique<MonitorSink>([this](const wire::EpisodeReport& r) { reports_.received(r); });
+    }, Time(0));
+    if (plan_.rogue) {
+      rogue_ = add("rogue", RoleKind::kMonitor, [this](std::uint32_t) {
+        return std::make_unique<RogueNode>(spec_, layout_, rng_.split(), Ms(150), [this] { return !finished_; });
+      }, Time(0));
+    }
+    const Time stagger = config_.faults.network ? Ms(50) : Time(0);
+    for (int node = 0; node < cluster_.num_nodes(); ++node) {
+      if (!is_walker(node) || walker_index(node) < config_.walkers) cluster_.boot(node, rng_.between(Time(0), stagger));
+    }
+  }
+
+  void add_walker(int w) {
+    const std::string id = "walker-" + std::to_string(w);
+    const int node = add(id, RoleKind::kWalker, [this, id](std::uint32_t incarnation) {
+      protocol::WalkerConfig c;
+      c.id = id;
+      c.run_id = spec_.run_id;
+      c.expect_game_hash = spec_.game_hash;
+      c.incarnation = incarnation;
+      return factory_.walker(std::move(c));
+    }, config_.costs.walker);
+    walkers_.push_back(node);
+    walker_ids_.push_back(id);
+    left_.push_back(0);
+  }
+
+  bool is_walker(int node) const { return walker_index(node) >= 0; }
+  int walker_index(int node) const {
+    const auto it = std::find(walkers_.begin(), walkers_.end(), node);
+    return it == walkers_.end() ? -1 : static_cast<int>(it - walkers_.begin());
+  }
+
+  int node_of(Target target, int index) const {
+    switch (target) {
+      case Target::kReferee: return referee_;
+      case Target::kStore: return store_;
+      case Target::kAgent: return agents_[static_cast<std::size_t>(index)];
+      case Target::kWalker: return walkers_[static_cast<std::size_t>(index)];
+    }
+    return referee_;
+  }
+
+  void fault(const std::string& what, int node) {
+    trace_.add({.at = cluster_.now(), .kind = TraceKind::kFault, .node = static_cast<std::uint32_t>(node),
+                .incarnation = cluster_.incarnation(node), .text = trace_.text(what)});
+  }
+
+  void apply_plan() {
+    FaultCounts& counts = cluster_.counts();
+    for (const PlannedPartition& p : plan_.partitions) {
+      cluster_.at(p.from, [this, p, &counts] {
+        const int a = node_of(p.a, p.a_index);
+        const int b = node_of(p.b, p.b_index);
+        Network& net = cluster_.network();
+        if (net.host_of(a) == net.host_of(b)) return;
+        net.partition(net.host_of(a), net.host_of(b), p.from, p.until);
+        ++counts.partitions;
+        fault("partition from " + cluster_.name(b) + " for " + std::to_string(Seconds(p.until - p.from)) + " s", a);
+      });
+    }
+    for (const PlannedCrash& c : plan_.crashes) {
+      cluster_.at(c.at, [this, c, &counts] {
+        const int node = node_of(c.target, c.index);
+        if (!cluster_.up(node) || (is_walker(node) && left_[static_cast<std::size_t>(walker_index(node))])) return;
+        ++counts.crashes;
+        if (c.power_loss) {
+          ++counts.power_losses;
+          disk_.power_loss();
+        }
+        fault(std::string(c.power_loss ? "power loss" : "crash") + ", restart in " +
+                  std::to_string(Seconds(c.down_for)) + " s", node);
+        cluster_.crash(node, "planned");
+        cluster_.boot(node, cluster_.now() + c.down_for);
+      });
+    }
+    for (std::size_t k = 0; k < plan_.joins.size(); ++k) {
+      const int node = walkers_[static_cast<std::size_t>(config_.walkers) + k];
+      cluster_.at(plan_.joins[k], [this, node, &counts] {
+        ++counts.joins;
+        fault("joins", node);
+        cluster_.boot(node, cluster_.now());
+      });
+    }
+    for (const auto& [at, w] : plan_.leaves) {
+      const int node = walkers_[static_cast<std::size_t>(w)];
+      cluster_.at(at, [this, node, w = w, &counts] {
+        if (cluster_.done(node)) return;
+        ++counts.leaves;
+        left_[static_cast<std::size_t>(w)] = 1;
+        fault("leaves", node);
+        cluster_.crash(node, "leaves");
+      });
+    }
+  }
+
+  // ---- hooks ---------------------------------------------------------------
+
+  void fail(const std::string& check, const std::string& message) {
+    if (failure_) return;
+    failure_ = Failure{check, message, cluster_.now()};
+    trace_.add({.at = cluster_.now(), .kind = TraceKind::kCheck, .text = trace_.text(check + ": " + message)});
+    cluster_.stop();
+  }
+
+  void inspect(int node, const protocol::Delivery* delivery, const protocol::Outbox& out) override {
+    const bool from_rogue = delivery != nullptr && rogue_ >= 0 &&
+                            NodeOfWriter(delivery->writer) == static_cast<std::uint32_t>(rogue_);
+    if (node == store_) inspect_store(delivery, from_rogue);
+    if (from_rogue) {
+      for (const protocol::Effect& e : out.effects) {
+        if (const auto* p = std::get_if<Payload>(&e)) {
+          return fail("other-run", "a " + std::string(protocol::TopicName(protocol::TopicOf(*delivery->payload))) +
+                                       " of another run made " + cluster_.name(node) + " publish a " +
+                                       protocol::TopicName(protocol::TopicOf(*p)));
+        }
+      }
+    }
+    if (const int w = walker_index(node); w >= 0) inspect_walker(walker_ids_[static_cast<std::size_t>(w)], delivery, out);
+  }
+
+  void inspect_store(const protocol::Delivery* delivery, bool from_rogue) {
+    if (delivery != nullptr && !from_rogue) {
+      if (const auto* batch = std::get_if<wire::ReinforcementBatch>(delivery->payload)) {
+        batches_.delivered(delivery->writer, *batch);
+      }
+    }
+    if (store_machine_ == nullptr) return;
+    const std::uint64_t applied = store_machine_->updates_applied();
+    if (applied == last_applied_) return;
+    if (from_rogue && last_applied_ != kUnknown) {
+      return fail("other-run", "the store applied " + std::to_string(applied - last_applied_) +
+                                   " update(s) on a sample of another run");
+    }
+    if (applied > batches_.bound()) {
+      return fail("applied-twice", "the store applied " + std::to_string(applied) + " updates, but only " +
+                                       std::to_string(batches_.bound()) +
+                                       " distinct valid reinforcements of this run reached it");
+    }
+    last_applied_ = applied;
+    if (const ProbabilityTable* table = store_machine_->table()) {
+      if (std::string why = TableViolation(*table); !why.empty()) fail("table", "store table: " + why);
+    }
+  }
+
+  void inspect_walker(const std::string& id, const protocol::Delivery* delivery, const protocol::Outbox& out) {
+    if (delivery != nullptr) {
+      if (const auto* a = std::get_if<wire::WalkerAssignment>(delivery->payload)) assignments_.delivered(id, *a);
+    }
+    for (const protocol::Effect& e : out.effects) {
+      const auto* p = std::get_if<Payload>(&e);
+      const auto* batch = p != nullptr ? std::get_if<wire::ReinforcementBatch>(p) : nullptr;
+      if (batch == nullptr) continue;
+      if (std::string why = assignments_.check_batch(id, *batch); !why.empty()) return fail("assignment", why);
+    }
+  }
+
+  void on_effect(int node, const protocol::Effect& effect) override {
+    if (const auto* write = std::get_if<protocol::CheckpointWrite>(&effect)) {
+      if (node == store_) disk_.execute(*write);
+    } else if (const auto* done = std::get_if<protocol::RunFinished>(&effect)) {
+      if (node != referee_ || finished_) return;
+      finished_ = *done;
+      finished_at_ = cluster_.now();
+      cluster_.at(cluster_.now() + kDrain, [this] { drain_over(); });
+    }
+  }
+
+  void on_booted(int node) override {
+    if (cluster_.incarnation(node) > 1) ++cluster_.counts().restarts;
+    if (node == store_) last_applied_ = kUnknown;
+    if (const int w = walker_index(node); w >= 0) assignments_.reset(walker_ids_[static_cast<std::size_t>(w)]);
+  }
+
+  void on_finished(int) override {
+    if (finished_ && all_finished()) cluster_.stop();
+  }
+
+  void on_role_error(int node, RoleError error, const std::string& what) override {
+    switch (error) {
+      case RoleError::kRuntimeFailure:
+        // Exit 3: the supervisor restarts it.
+        cluster_.crash(node, std::string("runtime failure: ") + what);
+        cluster_.boot(node, cluster_.now() + kSupervisorRestart);
+        return;
+      case RoleError::kUsageError:
+        return fail("usage-error", cluster_.name(node) + " refused: " + what);
+      case RoleError::kInternal:
+        return fail("internal-error", cluster_.name(node) + ": " + what);
+    }
+  }
+
+  // The roles that must finish: all but the monitor, the rogue and walkers that left.
+  std::vector<int> unfinished() const {
+    std::vector<int> out;
+    for (int node = 0; node < cluster_.num_nodes(); ++node) {
+      if (node == monitor_ || node == rogue_) continue;
+      if (const int w = walker_index(node); w >= 0) {
+        if (left_[static_cast<std::size_t>(w)] || (w >= config_.walkers && cluster_.incarnation(node) == 0)) continue;
+      }
+      if (!cluster_.done(node)) out.push_back(node);
+    }
+    return out;
+  }
+  bool all_finished() const { return unfinished().empty(); }
+
+  void drain_over() {
+    std::string names;
+    for (int node : unfinished()) names += (names.empty() ? "" : ", ") + cluster_.name(node);
+    if (!names.empty()) fail("liveness", names + " did not finish within " + std::to_string(Seconds(kDrain)) +
+                                             " s of the run's end");
+  }
+
+  // ---- the end ------------------------------------------------------------
+
+  void end_checks() {
+    if (!finished_) {
+      const std::string after = " (last fault at " + std::to_string(Seconds(plan_.last_fault)) + " s)";
+      if (cluster_.idle()) return fail("liveness", "nothing left to happen and the run is not over" + after);
+      return fail("liveness", "the run did not end by " + std::to_string(Seconds(liveness_deadline_)) + " s" + after);
+    }
+    if (finished_at_ > liveness_deadline_) {
+      return fail("liveness", "the run ended at " + std::to_string(Seconds(finished_at_)) + " s, after its bound " +
+                                  std::to_string(Seconds(liveness_deadline_)) + " s");
+    }
+    if (!all_finished()) return drain_over();
+    if (std::string why = reports_.check(config_.config.episodes); !why.empty()) return fail("reports", why);
+    if (config_.mode == RunMode::kLockstep) {
+      if (finished_->table_sha256 != reference_.table_sha256) {
+        return fail("end-state", "table " + finished_->table_sha256.substr(0, 16) + ", in process " +
+                                     reference_.table_sha256.substr(0, 16));
+      }
+      if (std::string why = MetricsMismatch(finished_->episodes, reference_.episodes, config_.game->num_agents());
+          !why.empty()) {
+        return fail("end-state", why);
+      }
+    } else {
+      if (static_cast<int>(finished_->episodes.size()) != config_.config.episodes) {
+        return fail("end-state", "the referee finished with " + std::to_string(finished_->episodes.size()) +
+                                     " episodes of " + std::to_string(config_.config.episodes));
+      }
+      if (store_machine_ == nullptr || store_machine_->table() == nullptr) return fail("end-state", "no store table");
+      if (std::string why = TableViolation(*store_machine_->table()); !why.empty()) return fail("end-state", why);
+    }
+  }
+
+  ScheduleResult result() {
+    if (!failure_) end_checks();
+    ScheduleResult r;
+    r.seed = seed_;
+    r.passed = !failure_;
+    r.faults = cluster_.counts();
+    r.faults.rogue = rogue_sent();
+    r.simulated = cluster_.now();
+    r.events = cluster_.events();
+    if (finished_) {
+      r.table_sha256 = finished_->table_sha256;
+      for (const EpisodeMetrics& m : finished_->episodes) r.steps += static_cast<std::uint64_t>(m.steps);
+    }
+    if (store_machine_ != nullptr && cluster_.up(store_) ) r.store_applied = store_machine_->updates_applied();
+    if (store_machine_ != nullptr && cluster_.done(store_)) r.store_applied = store_machine_->updates_applied();
+    if (failure_) {
+      r.check = failure_->check;
+      r.message = failure_->message;
+      r.failed_at = failure_->at;
+    }
+    if (failure_ || config_.keep_trace) r.trace = trace_.format(cluster_.names());
+    return r;
+  }
+
+  std::uint64_t rogue_sent() {
+    if (rogue_ < 0 || cluster_.role(rogue_) == nullptr) return 0;
+    return static_cast<RogueNode*>(cluster_.role(rogue_))->sent();
+  }
+
+  struct Failure {
+    std::string check;
+    std::string message;
+    Time at;
+  };
+  static constexpr std::uint64_t kUnknown = ~0ull;
+
+  const SimConfig& config_;
+  const Reference& reference_;
+  RoleFactory default_factory_;
+  const RoleFactory& factory_;
+  std::uint64_t seed_;
+  SimRng rng_;
+  protocol::RunSpec spec_;
+  ProbabilityTable layout_;
+  FaultPlan plan_;
+  Trace trace_;
+  Cluster cluster_;
+  SimDisk disk_;
+  BatchLedger batches_;
+  AssignmentLedger assignments_;
+  ReportLedger reports_;
+  int referee_ = -1;
+  int store_ = -1;
+  int monitor_ = -1;
+  int rogue_ = -1;
+  int placed_ = 0;
+  std::vector<int> agents_;
+  std::vector<int> walkers_;
+  std::vector<std::string> walker_ids_;
+  std::vector<std::uint8_t> left_;
+  protocol::StoreMachine* store_machine_ = nullptr;  // the store's current incarnation
+  std::uint64_t last_applied_ = kUnknown;
+  std::optional<protocol::RunFinished> finished_;
+  Time finished_at_{0};
+  Time liveness_deadline_{0};
+  std::optional<Failure> failure_;
+};
+
+}  // namespace
+
+Reference RunReference(const SimConfig& config) {
+  TrainRequest request;
+  request.game = config.game;
+  request.config = config.config;
+  request.seed = config.seed;
+  request.runs = 1;
+  request.threads = 1;
+  request.track_nash = false;
+  RunOutcome outcome = RunOne(request, 0);
+  Reference reference;
+  reference.table_sha256 = outcome.table_sha256;
+  for (const EpisodeMetrics& m : outcome.episodes) reference.steps += static_cast<std::uint64_t>(m.steps);
+  reference.episodes = std::move(outcome.episodes);
+  return reference;
+}
+
+std::string ScheduleResult::report() const {
+  char head[96];
+  std::snprintf(head, sizeof head, "seed %llu: check %s failed at %.6f s: ", static_cast<unsigned long long>(seed),
+                check.c_str(), Seconds(failed_at));
+  std::string out = passed ? "seed " + std::to_string(seed) + ": passed\n" : head + message + "\n";
+  if (!trace.empty()) out += passed ? "trace:\n" : "last events:\n";
+  for (const std::string& line : trace) out += "  " + line + "\n";
+  return out;
+}
+
+ScheduleResult RunSchedule(const SimConfig& config, const Reference& reference, std::uint64_t schedule_seed) {
+  Schedule schedule(config, reference, schedule_seed);
+  return schedule.run();
+}
+
+}  // namespace lamas::sim
