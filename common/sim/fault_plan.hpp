@@ -53,6 +53,25 @@ struct PlannedPartition {
   int b_index = 0;
 };
 
+// A scenario's crash: right after the store's checkpoint of step `step`
+// (lockstep; before the shards of that version go out).
+struct StepCrash {
+  std::uint64_t step = 0;
+  Target target = Target::kStore;
+  int index = 0;
+  Time down_for = Ms(300);
+};
+
+// A scenario's loss: the first sample of `topic` to `to` whose step (tick,
+// transition, batch), version (shard), epoch (assignment) or episode (report)
+// is `number`.
+struct PlannedLoss {
+  Topic topic = Topic::kTick;
+  Target to = Target::kStore;
+  int to_index = 0;
+  std::uint64_t number = 0;
+};
+
 struct FaultPlan {
   LinkModel link;
   double clock_offset_max_s = 0.0;  // each node's clock offset is drawn from +-this
@@ -62,6 +81,8 @@ struct FaultPlan {
   std::vector<PlannedCrash> crashes;
   std::vector<Time> joins;          // a new walker (walkers + k) joins
   std::vector<std::pair<Time, int>> leaves;  // walker index leaves for good
+  std::vector<StepCrash> step_crashes;
+  std::vector<PlannedLoss> losses;
   Time last_fault{0};               // the end of the last fault (a heal, a restart)
 };
 

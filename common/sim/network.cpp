@@ -200,7 +200,7 @@ void Network::send(int from, int to, WriterId writer, std::uint64_t serial,
     at = std::max(at, partitioned_until_[a * num_hosts_ + b] + kRepairDelay + latency(a, b));
     flags |= kRepaired;
   }
-  if (rng_.chance(model_.loss)) {
+  if (rng_.chance(model_.loss) || (loss_rule_ && loss_rule_(from, to, *payload))) {
     if (!qos.reliable) {
       ++counts_.dropped;
       return;

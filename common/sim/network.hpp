@@ -34,6 +34,7 @@
 
 #include <cstdint>
 #include <deque>
+#include <functional>
 #include <initializer_list>
 #include <map>
 #include <memory>
@@ -109,6 +110,11 @@ class Network {
   void partition(int host_a, int host_b, Time from, Time until);
   bool partitioned(int host_a, int host_b, Time at) const;
 
+  // A scenario's rule: true when this sample from `from` to `to` is lost on
+  // the wire (as a loss fault: best-effort dropped, reliable repaired).
+  using LossRule = std::function<bool(int from, int to, const Payload& payload)>;
+  void set_loss_rule(LossRule rule) { loss_rule_ = std::move(rule); }
+
   // Sends `payload` from `node` (its current incarnation) to every matched reader.
   void publish(int node, Payload payload, Time now);
 
@@ -154,6 +160,7 @@ class Network {
   void notice_liveliness(int reader, int writer_node, WriterId writer, Time at, std::uint8_t flags);
 
   EventQueue& queue_;
+  LossRule loss_rule_;
   SimRng rng_;
   LinkModel model_;
   FaultCounts& counts_;

@@ -75,6 +75,7 @@ class Schedule : public ClusterHooks {
     // Faults fall while the run is going (about a millisecond a step without them).
     const Time window = std::max(Ms(500), Us(800) * static_cast<std::int64_t>(reference_.steps));
     SimRng plan_rng = rng_.split();
+    if (config_.plan) return *config_.plan;
     return MakeFaultPlan(config_.faults, topology, window, plan_rng);
   }
 
@@ -191,12 +192,45 @@ class Schedule : public ClusterHooks {
     return referee_;
   }
 
+  void planned_losses() {
+    if (plan_.losses.empty()) return;
+    lost_.assign(plan_.losses.size(), 0);
+    cluster_.network().set_loss_rule([this](int, int to, const Payload& payload) {
+      for (std::size_t k = 0; k < plan_.losses.size(); ++k) {
+        const PlannedLoss& loss = plan_.losses[k];
+        if (lost_[k] || protocol::TopicOf(payload) != loss.topic || to != node_of(loss.to, loss.to_index)) continue;
+        std::uint64_t a = 0, b = 0;
+        Summarize(payload, a, b);
+        if (a != loss.number) continue;
+        lost_[k] = 1;
+        fault(std::string("loses ") + protocol::TopicName(loss.topic) + " " + std::to_string(a), to);
+        return true;
+      }
+      return false;
+    });
+  }
+
+  void step_crash(const proto::StoreCheckpoint& checkpoint) {
+    for (StepCrash& c : plan_.step_crashes) {
+      if (c.step != checkpoint.step()) continue;
+      const int node = node_of(c.target, c.index);
+      c.step = ~0ull;  // once
+      if (!cluster_.up(node)) continue;
+      ++cluster_.counts().crashes;
+      fault("crash after the checkpoint of step " + std::to_string(checkpoint.step()), node);
+      cluster_.crash(node, "planned");
+      cluster_.boot(node, cluster_.now() + c.down_for);
+      plan_.last_fault = std::max(plan_.last_fault, cluster_.now() + c.down_for);
+    }
+  }
+
   void fault(const std::string& what, int node) {
     trace_.add({.at = cluster_.now(), .kind = TraceKind::kFault, .node = static_cast<std::uint32_t>(node),
                 .incarnation = cluster_.incarnation(node), .text = trace_.text(what)});
   }
 
   void apply_plan() {
+    planned_losses();
     FaultCounts& counts = cluster_.counts();
     for (const PlannedPartition& p : plan_.partitions) {
       cluster_.at(p.from, [this, p, &counts] {
@@ -307,7 +341,9 @@ class Schedule : public ClusterHooks {
 
   void on_effect(int node, const protocol::Effect& effect) override {
     if (const auto* write = std::get_if<protocol::CheckpointWrite>(&effect)) {
-      if (node == store_) disk_.execute(*write);
+      if (node != store_) return;
+      disk_.execute(*write);
+      step_crash(write->checkpoint);
     } else if (const auto* done = std::get_if<protocol::RunFinished>(&effect)) {
       if (node != referee_ || finished_) return;
       finished_ = *done;
@@ -454,6 +490,7 @@ class Schedule : public ClusterHooks {
   std::vector<int> walkers_;
   std::vector<std::string> walker_ids_;
   std::vector<std::uint8_t> left_;
+  std::vector<std::uint8_t> lost_;  // by planned loss: happened
   protocol::StoreMachine* store_machine_ = nullptr;  // the store's current incarnation
   std::uint64_t last_applied_ = kUnknown;
   std::optional<protocol::RunFinished> finished_;

@@ -29,6 +29,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -67,6 +68,9 @@ struct SimConfig {
   Time wan_min{0};
   Time wan_max{0};
   RoleCosts costs;
+  // A scenario's own plan instead of one drawn from the schedule's seed
+  // (its last_fault is the scenario's to set).
+  std::optional<FaultPlan> plan;
 };
 
 // The in-process run the lockstep end state must equal (`lamas train --runs 1`).

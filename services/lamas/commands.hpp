@@ -11,5 +11,7 @@ namespace lamas {
 void AddTrainCommand(CLI::App& app);
 void AddEvaluateCommand(CLI::App& app);
 void AddGamesCommands(CLI::App& app);
+// `lamas simulate` (simulate_command.cpp; built with the networked system).
+void AddSimulateCommand(CLI::App& app);
 
 }  // namespace lamas

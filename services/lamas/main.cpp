@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
 #ifdef LAMAS_WITH_DDS
   lamas::AddLaunchCommand(app);
   lamas::AddMonitorCommand(app);
+  lamas::AddSimulateCommand(app);
 #endif
   lamas::AddReproduceCommand(app);
   try {

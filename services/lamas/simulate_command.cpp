@@ -1,0 +1,127 @@
+// `lamas simulate`: many seeded fault schedules of the whole networked topology
+// in one process (common/sim/simulation.hpp). Schedule i has the seed
+// S = --seed + i, which is both the run's seed and the fault schedule's, so
+// `--seed S --schedules 1` replays it alone (with --trace, event by event).
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "common/core/error.hpp"
+#include "common/protocol/run_spec.hpp"
+#include "common/sim/simulation.hpp"
+#include "services/lamas/commands.hpp"
+#include "services/lamas/run_flags.hpp"
+
+namespace lamas {
+namespace {
+
+struct SimulateOptions {
+  RunFlags run;
+  std::string mode = "lockstep";
+  int walkers = 3;
+  int schedules = 100;
+  std::string faults = "all";
+  bool json = false;
+  bool trace = false;
+};
+
+struct Totals {
+  int schedules = 0;
+  int passed = 0;
+  std::vector<std::uint64_t> failing_seeds;
+  sim::FaultCounts faults;
+  double simulated_seconds = 0.0;
+  std::uint64_t events = 0;
+  std::uint64_t steps = 0;
+  std::string table_sha256;  // of the last schedule
+};
+
+std::string Json(const Totals& t, double wall_seconds, const SimulateOptions& o) {
+  std::ostringstream out;
+  out.precision(6);
+  out << "{\"game\":\"" << o.run.game << "\",\"mode\":\"" << o.mode << "\",\"faults_enabled\":\"" << o.faults
+      << "\",\"walkers\":" << o.walkers << ",\"episodes\":" << o.run.episodes << ",\"seed\":" << o.run.seed
+      << ",\"schedules\":" << t.schedules << ",\"passed\":" << t.passed
+      << ",\"failed\":" << t.schedules - t.passed << ",\"failing_seeds\":[";
+  for (std::size_t i = 0; i < t.failing_seeds.size(); ++i) out << (i ? "," : "") << t.failing_seeds[i];
+  out << "],\"faults\":" << t.faults.json() << ",\"simulated_seconds\":" << t.simulated_seconds
+      << ",\"wall_seconds\":" << wall_seconds
+      << ",\"schedules_per_second\":" << (wall_seconds > 0 ? t.schedules / wall_seconds : 0.0)
+      << ",\"steps\":" << t.steps << ",\"events\":" << t.events;
+  if (t.schedules == 1) out << ",\"table_sha256\":\"" << t.table_sha256 << "\"";
+  out << "}";
+  return out.str();
+}
+
+void RunSimulate(const SimulateOptions& o) {
+  if (o.walkers < 0) throw UsageError("--walkers must be >= 0");
+  if (o.schedules < 1) throw UsageError("--schedules must be >= 1");
+  const TrainRequest request = ToTrainRequest(o.run);
+  sim::SimConfig config;
+  config.game = request.game;
+  config.config = request.config;
+  config.mode = protocol::ParseMode(o.mode, "--mode");
+  config.walkers = o.walkers;
+  config.faults = sim::ParseFaults(o.faults);
+  config.keep_trace = o.trace;
+  // Refuses what the networked system does not run, before any schedule.
+  (void)protocol::MakeRunSpec(config.game, config.config, request.seed, config.mode, 1);
+
+  const auto start = std::chrono::steady_clock::now();
+  Totals totals;
+  for (int i = 0; i < o.schedules; ++i) {
+    const std::uint64_t seed = request.seed + static_cast<std::uint64_t>(i);
+    config.seed = seed;
+    const sim::Reference reference = sim::RunReference(config);
+    const sim::ScheduleResult r = sim::RunSchedule(config, reference, seed);
+    ++totals.schedules;
+    totals.passed += r.passed ? 1 : 0;
+    if (!r.passed) totals.failing_seeds.push_back(seed);
+    totals.faults += r.faults;
+    totals.simulated_seconds += sim::Seconds(r.simulated);
+    totals.events += r.events;
+    totals.steps += r.steps;
+    totals.table_sha256 = r.table_sha256;
+    if (!r.passed || o.trace) std::cerr << r.report();
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (o.json) {
+    std::cout << Json(totals, wall, o) << std::endl;
+  } else {
+    std::cout << totals.passed << " of " << totals.schedules << " schedules passed (" << o.run.game << ", "
+              << o.mode << ", faults " << o.faults << ", " << o.walkers << " walkers, " << o.run.episodes
+              << " episodes) in " << wall << " s (" << totals.schedules / wall << " schedules/s, "
+              << totals.simulated_seconds << " simulated s)\n"
+              << "faults: " << totals.faults.json() << "\n";
+    if (totals.schedules == 1) std::cout << "table_sha256: " << totals.table_sha256 << "\n";
+    for (std::uint64_t seed : totals.failing_seeds) {
+      std::cout << "failed: seed " << seed << " (replay: lamas simulate ... --seed " << seed
+                << " --schedules 1 --trace)\n";
+    }
+  }
+  std::cout.flush();
+  if (totals.passed != totals.schedules) std::exit(1);
+}
+
+}  // namespace
+
+void AddSimulateCommand(CLI::App& app) {
+  auto o = std::make_shared<SimulateOptions>();
+  o->run.episodes = 50;
+  CLI::App* simulate = app.add_subcommand(
+      "simulate", "run the networked topology in one process under seeded fault schedules (deterministic)");
+  AddRunFlags(*simulate, o->run, /*with_runs=*/false);
+  simulate->add_option("--mode", o->mode, "lockstep | async")->capture_default_str();
+  simulate->add_option("--walkers", o->walkers, "dummy walkers at the start (more may join)")->capture_default_str();
+  simulate->add_option("--schedules", o->schedules, "fault schedules; schedule i has seed --seed + i")
+      ->capture_default_str();
+  simulate->add_option("--faults", o->faults, "none | network | crash | all")->capture_default_str();
+  simulate->add_flag("--json", o->json, "print one JSON object on stdout");
+  simulate->add_flag("--trace", o->trace, "print every schedule's whole event trace on stderr");
+  simulate->callback([o] { RunSimulate(*o); });
+}
+
+}  // namespace lamas
