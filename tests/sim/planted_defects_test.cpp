@@ -1,0 +1,111 @@
+// The simulator finds real bugs (issue 9, Build 7): each test plants one known
+// defect behind a protected seam of machines.hpp (never in shipped code), runs
+// schedules from seed 1 on and names the first seed that finds it, within 200.
+#include <gtest/gtest.h>
+
+#include "common/protocol/machines.hpp"
+#include "tests/sim/sim_support.hpp"
+
+namespace lamas::sim {
+namespace {
+
+using protocol::RunMode;
+using testing::FirstFailure;
+using testing::SmallRun;
+
+constexpr int kBudget = 200;
+
+// The store applies a duplicated batch twice: every batch looks fresh.
+class StoreWithoutDeduplication : public protocol::StoreMachine {
+ public:
+  using StoreMachine::StoreMachine;
+
+ protected:
+  bool fresh_batch(const wire::ReinforcementBatch&) override { return true; }
+};
+
+// The referee advances before the last update of a step is applied.
+class HastyReferee : public protocol::RefereeMachine {
+ public:
+  using RefereeMachine::RefereeMachine;
+
+ protected:
+  bool step_applied(std::uint64_t) const override { return true; }
+};
+
+// A restarted store forgets the episode log.
+class ForgetfulStore : public protocol::StoreMachine {
+ public:
+  using StoreMachine::StoreMachine;
+
+ protected:
+  std::vector<proto::EpisodeRecord> resumed_episodes(const proto::StoreCheckpoint&) override { return {}; }
+};
+
+// A walker keeps the dummy states it was reassigned away from.
+class HoardingWalker : public protocol::WalkerMachine {
+ public:
+  using WalkerMachine::WalkerMachine;
+
+ protected:
+  void take_groups(std::vector<int>& held, const std::vector<int>& assigned) override {
+    for (int g : assigned) {
+      if (std::find(held.begin(), held.end(), g) == held.end()) held.push_back(g);
+    }
+  }
+};
+
+template <class Store>
+struct StoreFactory : RoleFactory {
+  std::unique_ptr<protocol::StoreMachine> store(protocol::StoreConfig c) const override {
+    return std::make_unique<Store>(std::move(c));
+  }
+};
+struct RefereeFactory : RoleFactory {
+  std::unique_ptr<protocol::RefereeMachine> referee(protocol::RefereeConfig c) const override {
+    return std::make_unique<HastyReferee>(std::move(c));
+  }
+};
+struct WalkerFactory : RoleFactory {
+  std::unique_ptr<protocol::WalkerMachine> walker(protocol::WalkerConfig c) const override {
+    return std::make_unique<HoardingWalker>(std::move(c));
+  }
+};
+
+void ExpectFound(const SimConfig& config, const std::string& check, std::uint64_t expected_seed) {
+  const std::optional<ScheduleResult> found = FirstFailure(config, 1, kBudget);
+  ASSERT_TRUE(found) << "the planted defect survived " << kBudget << " schedules";
+  EXPECT_EQ(found->check, check) << found->report();
+  EXPECT_EQ(found->seed, expected_seed) << found->report();
+}
+
+TEST(PlantedDefects, StoreApplyingADuplicatedBatchTwiceIsFound) {
+  const StoreFactory<StoreWithoutDeduplication> factory;
+  SimConfig config = SmallRun(RunMode::kAsync, ParseFaults("network"));
+  config.factory = &factory;
+  ExpectFound(config, "applied-twice", /*expected_seed=*/0);
+}
+
+TEST(PlantedDefects, RefereeAdvancingBeforeTheLastUpdateOfAStepIsFound) {
+  const RefereeFactory factory;
+  SimConfig config = SmallRun(RunMode::kLockstep, ParseFaults("network"));
+  config.factory = &factory;
+  ExpectFound(config, "end-state", /*expected_seed=*/0);
+}
+
+TEST(PlantedDefects, RestartedStoreForgettingTheEpisodeLogIsFound) {
+  const StoreFactory<ForgetfulStore> factory;
+  SimConfig config = SmallRun(RunMode::kLockstep, ParseFaults("crash"));
+  config.factory = &factory;
+  ExpectFound(config, "end-state", /*expected_seed=*/0);
+}
+
+TEST(PlantedDefects, WalkerKeepingStatesItWasReassignedAwayFromIsFound) {
+  const WalkerFactory factory;
+  SimConfig config = SmallRun(RunMode::kLockstep, ParseFaults("crash"));
+  config.factory = &factory;
+  ExpectFound(config, "assignment", /*expected_seed=*/0);
+}
+
+}  // namespace
+}  // namespace lamas::sim

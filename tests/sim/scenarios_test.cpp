@@ -1,0 +1,105 @@
+// Protocol scenarios on fixed plans (the ordering, timing and fault cases of
+// tests/net and tests/recovery, now in simulated time): each must leave the
+// lockstep run bit-identical to the in-process one.
+#include <gtest/gtest.h>
+
+#include "tests/sim/sim_support.hpp"
+
+namespace lamas::sim {
+namespace {
+
+using protocol::RunMode;
+using testing::SmallRun;
+
+ScheduleResult RunPlan(SimConfig config, FaultPlan plan, std::uint64_t seed = 1) {
+  config.plan = std::move(plan);
+  const Reference reference = RunReference(config);
+  ScheduleResult r = RunSchedule(config, reference, seed);
+  if (r.passed) EXPECT_EQ(r.table_sha256, reference.table_sha256);
+  return r;
+}
+
+TEST(Scenario, WalkerJoiningMidRunKeepsLockstepIdentical) {
+  FaultPlan plan;
+  plan.joins = {Ms(300)};
+  plan.last_fault = Ms(300);
+  const ScheduleResult r = RunPlan(SmallRun(RunMode::kLockstep, {}, 20, /*walkers=*/1), plan);
+  ASSERT_TRUE(r.passed) << r.report();
+  EXPECT_EQ(r.faults.joins, 1u);
+}
+
+TEST(Scenario, WalkerLeavingMidRunHandsItsGroupsToTheOthers) {
+  FaultPlan plan;
+  plan.leaves = {{Ms(200), 1}, {Ms(400), 2}};
+  plan.last_fault = Ms(400);
+  const ScheduleResult r = RunPlan(SmallRun(RunMode::kLockstep, {}, 20, /*walkers=*/3), plan);
+  ASSERT_TRUE(r.passed) << r.report();
+  EXPECT_EQ(r.faults.leaves, 2u);
+}
+
+TEST(Scenario, StoreCrashingRightAfterTheCheckpointOfAStepResumesIdentically) {
+  FaultPlan plan;
+  plan.step_crashes = {StepCrash{.step = 40, .target = Target::kStore}};
+  const ScheduleResult r = RunPlan(SmallRun(RunMode::kLockstep, {}), plan);
+  ASSERT_TRUE(r.passed) << r.report();
+  EXPECT_EQ(r.faults.crashes, 1u);
+  EXPECT_EQ(r.faults.restarts, 1u);
+}
+
+TEST(Scenario, RefereeCrashingMidEpisodeResumesFromTheStoresCheckpoint) {
+  FaultPlan plan;
+  plan.step_crashes = {StepCrash{.step = 25, .target = Target::kReferee}};
+  const ScheduleResult r = RunPlan(SmallRun(RunMode::kLockstep, {}), plan);
+  ASSERT_TRUE(r.passed) << r.report();
+  EXPECT_EQ(r.faults.restarts, 1u);
+}
+
+TEST(Scenario, StoreThenRefereeCrashingKeepsEveryEpisode) {
+  FaultPlan plan;
+  plan.step_crashes = {StepCrash{.step = 30, .target = Target::kStore},
+                       StepCrash{.step = 60, .target = Target::kReferee}};
+  const ScheduleResult r = RunPlan(SmallRun(RunMode::kLockstep, {}), plan);
+  ASSERT_TRUE(r.passed) << r.report();
+  EXPECT_EQ(r.faults.restarts, 2u);
+}
+
+TEST(Scenario, TransitionLostOnItsWayToTheStoreIsRepairedBeforeTheStepIsApplied) {
+  FaultPlan plan;
+  plan.losses = {PlannedLoss{.topic = Topic::kTransition, .to = Target::kStore, .number = 10}};
+  const ScheduleResult r = RunPlan(SmallRun(RunMode::kLockstep, {}), plan);
+  ASSERT_TRUE(r.passed) << r.report();
+  EXPECT_EQ(r.faults.retransmitted, 1u);
+}
+
+TEST(Scenario, TickLostOnItsWayToAWalkerStallsTheStepUntilRepaired) {
+  FaultPlan plan;
+  plan.losses = {PlannedLoss{.topic = Topic::kTick, .to = Target::kWalker, .to_index = 0, .number = 3}};
+  const ScheduleResult r = RunPlan(SmallRun(RunMode::kLockstep, {}), plan);
+  ASSERT_TRUE(r.passed) << r.report();
+}
+
+TEST(Scenario, StorePartitionedFromEveryWalkerLongerThanTheLeaseWaitsAndStaysIdentical) {
+  FaultPlan plan;
+  for (int w = 0; w < 3; ++w) {
+    plan.partitions.push_back(PlannedPartition{.from = Ms(200), .until = Ms(2700), .a = Target::kStore,
+                                               .b = Target::kWalker, .b_index = w});
+  }
+  plan.last_fault = Ms(2700);
+  const ScheduleResult r = RunPlan(SmallRun(RunMode::kLockstep, {}), plan);
+  ASSERT_TRUE(r.passed) << r.report();
+  EXPECT_EQ(r.faults.partitions, 3u);
+}
+
+TEST(Scenario, AsyncStorePowerLossLosesOnlyUnsyncedWorkAndTheRunCompletes) {
+  FaultPlan plan;
+  plan.crashes = {PlannedCrash{.at = Ms(400), .target = Target::kStore, .down_for = Ms(300), .power_loss = true}};
+  plan.last_fault = Ms(700);
+  SimConfig config = SmallRun(RunMode::kAsync, {});
+  config.plan = plan;
+  const ScheduleResult r = RunSchedule(config, RunReference(config), 1);
+  ASSERT_TRUE(r.passed) << r.report();
+  EXPECT_EQ(r.faults.power_losses, 1u);
+}
+
+}  // namespace
+}  // namespace lamas::sim
