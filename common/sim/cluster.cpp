@@ -92,7 +92,7 @@ void Cluster::on_start(const Event& event) {
   trace_.add({.at = now_, .kind = TraceKind::kStart, .node = event.node, .incarnation = node.incarnation});
   hooks_.on_booted(id);
   if (node.state != State::kUp) return;
-  call(id, nullptr, node.spec.cost_per_timer, [&](protocol::Role& role, Time local, Outbox& out) {
+  call(id, nullptr, [&](protocol::Role& role, Time local, Outbox& out) {
     role.start(local, out);
   });
 }
@@ -117,7 +117,7 @@ void Cluster::on_deliver(Event& event) {
   trace_.add({.at = now_, .kind = TraceKind::kDeliver, .topic = topic, .flags = event.flags, .node = event.node,
               .incarnation = event.incarnation, .other = NodeOfWriter(event.writer), .a = a, .b = b});
   const Delivery delivery{event.payload.get(), event.writer};
-  call(id, &delivery, node.spec.cost_per_input, [&](protocol::Role& role, Time local, Outbox& out) {
+  call(id, &delivery, [&](protocol::Role& role, Time local, Outbox& out) {
     role.on_input(local, Input(delivery), out);
   });
 }
@@ -135,7 +135,7 @@ void Cluster::on_timer(const Event& event) {
     return;
   }
   if (node.clock.local(now_) < node.role->next_timer()) return schedule_timer(id);
-  call(id, nullptr, node.spec.cost_per_timer, [&](protocol::Role& role, Time local, Outbox& out) {
+  call(id, nullptr, [&](protocol::Role& role, Time local, Outbox& out) {
     role.on_timer(local, out);
   });
 }
@@ -176,13 +176,13 @@ void Cluster::announce_writers(int reader) {
 }
 
 void Cluster::input(int node, const Input& in) {
-  call(node, nullptr, nodes_[node].spec.cost_per_input, [&](protocol::Role& role, Time local, Outbox& out) {
+  call(node, nullptr, [&](protocol::Role& role, Time local, Outbox& out) {
     role.on_input(local, in, out);
   });
 }
 
 template <class Call>
-void Cluster::call(int id, const Delivery* delivery, Time cost, Call&& invoke) {
+void Cluster::call(int id, const Delivery* delivery, Call&& invoke) {
   Node& node = nodes_[id];
   const std::uint32_t incarnation = node.incarnation;
   out_.effects.clear();
@@ -199,6 +199,8 @@ void Cluster::call(int id, const Delivery* delivery, Time cost, Call&& invoke) {
     return hooks_.on_role_error(id, RoleError::kInternal, e.what());
   }
   hooks_.inspect(id, delivery, out_);
+  const Time cost = node.spec.cost ? node.spec.cost(delivery, out_) : Time(0);
+  node.busy_total += cost;
   const Time sent = now_ + cost;
   node.busy_until = sent;
   for (protocol::Effect& effect : out_.effects) {

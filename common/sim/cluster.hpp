@@ -39,8 +39,10 @@ struct NodeSpec {
   TopicMask writes = 0;
   NodeClock clock;
   RoleMaker make;
-  Time cost_per_input{0};  // simulated processing time of one input (0: instant)
-  Time cost_per_timer{0};
+  // Simulated processing time of one role call, from what it handled and
+  // what it produced (empty: instant). The node is busy that long: inputs
+  // wait, and its publications leave when it is done.
+  std::function<Time(const protocol::Delivery* delivery, const protocol::Outbox& out)> cost;
   Time min_timer_gap = Us(20);  // a role that always wants its timer now runs this often
 };
 
@@ -95,6 +97,8 @@ class Cluster {
   std::uint64_t events() const { return events_; }
   Time local_now(int node) const { return nodes_[node].clock.local(now_); }
   NodeClock& clock(int node) { return nodes_[node].clock; }
+  // Simulated processing time the node's roles spent so far (every incarnation).
+  Time busy(int node) const { return nodes_[node].busy_total; }
 
  private:
   enum class State : std::uint8_t { kDown, kUp, kDone };
@@ -108,6 +112,7 @@ class Cluster {
     Time timer_at = kNever;           // true time of the pending timer event
     std::uint64_t timer_gen = 0;
     Time busy_until{0};
+    Time busy_total{0};
     std::vector<int> announced;       // WritersMatched last delivered, by topic (-1: never)
   };
 
@@ -119,7 +124,7 @@ class Cluster {
   void on_liveliness(const Event& event);
   // Calls the role, then executes its effects and reschedules its timer.
   template <class Call>
-  void call(int node, const protocol::Delivery* delivery, Time cost, Call&& invoke);
+  void call(int node, const protocol::Delivery* delivery, Call&& invoke);
   void input(int node, const protocol::Input& input);
   void announce_writers(int reader);
   void schedule_timer(int node);

@@ -95,7 +95,39 @@ class Schedule : public ClusterHooks {
     return c;
   }
 
-  int add(const std::string& name, RoleKind kind, RoleMaker make, Time cost) {
+  // The processing time of a call of a `kind` role (CostModel).
+  std::function<Time(const protocol::Delivery*, const protocol::Outbox&)> cost_of(RoleKind kind) const {
+    if (!config_.costs.enabled || kind == RoleKind::kMonitor) return {};
+    const CostModel m = config_.costs;
+    return [m, kind](const protocol::Delivery* d, const protocol::Outbox& out) {
+      Time t = m.per_call;
+      if (d != nullptr) {
+        if (const auto* shard = std::get_if<wire::AutomatonShard>(d->payload)) {
+          if (kind != RoleKind::kStore) t += m.shard_decode_per_automaton * static_cast<std::int64_t>(shard->count());
+        } else if (const auto* batch = std::get_if<wire::ReinforcementBatch>(d->payload)) {
+          if (kind == RoleKind::kStore) t += m.store_per_update * static_cast<std::int64_t>(batch->reinforcements().size());
+        }
+      }
+      for (const protocol::Effect& e : out.effects) {
+        if (const auto* w = std::get_if<protocol::CheckpointWrite>(&e)) {
+          t += m.checkpoint_per_automaton * static_cast<std::int64_t>(w->checkpoint.num_automata());
+        }
+        const auto* p = std::get_if<Payload>(&e);
+        if (p == nullptr) continue;
+        if (const auto* shard = std::get_if<wire::AutomatonShard>(p)) {
+          t += m.shard_encode_per_automaton * static_cast<std::int64_t>(shard->count());
+        } else if (std::holds_alternative<wire::AgentAction>(*p)) {
+          t += m.agent_action;
+        } else if (const auto* batch = std::get_if<wire::ReinforcementBatch>(p)) {
+          t += (kind == RoleKind::kAgent ? m.agent_update : m.walker_per_update) *
+               static_cast<std::int64_t>(batch->reinforcements().size());
+        }
+      }
+      return t;
+    };
+  }
+
+  int add(const std::string& name, RoleKind kind, RoleMaker make) {
     NodeSpec spec;
     spec.name = name;
     spec.host = host_for_next();
@@ -103,9 +135,7 @@ class Schedule : public ClusterHooks {
     spec.writes = WritesOf(kind);
     spec.clock = clock();
     spec.make = std::move(make);
-    spec.cost_per_input = cost;
-    spec.cost_per_timer = cost;
-    if (cost > spec.min_timer_gap) spec.min_timer_gap = cost;
+    spec.cost = cost_of(kind);
     return cluster_.add_node(std::move(spec));
   }
 
@@ -123,7 +153,7 @@ class Schedule : public ClusterHooks {
         if (std::optional<protocol::Resumed> r = disk_.resumable()) c.resume = std::move(*r);
       }
       return factory_.referee(std::move(c));
-    }, config_.costs.referee);
+    });
     store_ = add("store", RoleKind::kStore, [this, lockstep](std::uint32_t) {
       protocol::StoreConfig c;
       c.run_id = spec_.run_id;
@@ -136,7 +166,7 @@ class Schedule : public ClusterHooks {
       auto store = factory_.store(std::move(c));
       store_machine_ = store.get();
       return store;
-    }, config_.costs.store);
+    });
     for (int i = 0; i < config_.game->num_agents(); ++i) {
       agents_.push_back(add("agent-" + std::to_string(i), RoleKind::kAgent, [this, i](std::uint32_t) {
         protocol::AgentConfig c;
@@ -144,16 +174,22 @@ class Schedule : public ClusterHooks {
         c.run_id = spec_.run_id;
         c.expect_game_hash = spec_.game_hash;
         return factory_.agent(std::move(c));
-      }, config_.costs.agent));
+      }));
     }
     for (int w = 0; w < config_.walkers + static_cast<int>(plan_.joins.size()); ++w) add_walker(w);
     monitor_ = add("monitor", RoleKind::kMonitor, [this](std::uint32_t) {
       return std::make_unique<MonitorSink>([this](const wire::EpisodeReport& r) { reports_.received(r); });
-    }, Time(0));
+    });
     if (plan_.rogue) {
       rogue_ = add("rogue", RoleKind::kMonitor, [this](std::uint32_t) {
         return std::make_unique<RogueNode>(spec_, layout_, rng_.split(), Ms(150), [this] { return !finished_; });
-      }, Time(0));
+      });
+    }
+    if (config_.wan_max > Time(0)) {
+      Network& net = cluster_.network();
+      for (int a = 0; a < net.num_hosts(); ++a) {
+        for (int b = a + 1; b < net.num_hosts(); ++b) net.set_latency(a, b, rng_.between(config_.wan_min, config_.wan_max));
+      }
     }
     const Time stagger = config_.faults.network ? Ms(50) : Time(0);
     for (int node = 0; node < cluster_.num_nodes(); ++node) {
@@ -170,7 +206,7 @@ class Schedule : public ClusterHooks {
       c.expect_game_hash = spec_.game_hash;
       c.incarnation = incarnation;
       return factory_.walker(std::move(c));
-    }, config_.costs.walker);
+    });
     walkers_.push_back(node);
     walker_ids_.push_back(id);
     left_.push_back(0);
@@ -439,6 +475,8 @@ class Schedule : public ClusterHooks {
     r.faults.rogue = rogue_sent();
     r.simulated = cluster_.now();
     r.events = cluster_.events();
+    r.store_busy = cluster_.busy(store_);
+    r.finished_at = finished_at_;
     if (finished_) {
       r.table_sha256 = finished_->table_sha256;
       for (const EpisodeMetrics& m : finished_->episodes) r.steps += static_cast<std::uint64_t>(m.steps);

@@ -42,13 +42,19 @@
 
 namespace lamas::sim {
 
-// What one role's processing costs in simulated time (issue 9, Build 9:
-// measured costs of the real components; 0 = instant).
-struct RoleCosts {
-  Time referee{0};
-  Time store{0};
-  Time agent{0};
-  Time walker{0};
+// What the roles' processing costs in simulated time (issue 9, Build 9): the
+// measured costs of the real components (tests/bench/sim_costs_bench.cpp,
+// docs/simulator.md). Disabled: every role call is instant.
+struct CostModel {
+  bool enabled = false;
+  Time per_call{Us(2)};                 // waking a role and handing it one input
+  Time store_per_update{Time(40)};      // the store applies one reinforcement
+  Time shard_encode_per_automaton{Time(10)};  // MakeShard
+  Time shard_decode_per_automaton{Time(12)};  // TableReplica::apply
+  Time checkpoint_per_automaton{Time(40)};    // CheckpointFromTable and the write
+  Time agent_action{Time(300)};         // RealAction
+  Time agent_update{Time(400)};         // RealUpdate
+  Time walker_per_update{Time(90)};     // DummyUpdates, per reinforcement
 };
 
 struct SimConfig {
@@ -67,7 +73,7 @@ struct SimConfig {
   int hosts = 0;
   Time wan_min{0};
   Time wan_max{0};
-  RoleCosts costs;
+  CostModel costs;
   // A scenario's own plan instead of one drawn from the schedule's seed
   // (its last_fault is the scenario's to set).
   std::optional<FaultPlan> plan;
@@ -94,6 +100,8 @@ struct ScheduleResult {
   std::uint64_t steps = 0;          // real steps the referee played
   std::uint64_t store_applied = 0;  // updates the store applied (its last incarnation)
   std::string table_sha256;         // the referee's final table
+  Time finished_at{0};              // when the referee finished the run
+  Time store_busy{0};               // the store's simulated processing time (CostModel)
 
   // "seed 17: check applied-twice at 1.234567 s: ...\n" and the trace.
   std::string report() const;
