@@ -26,6 +26,10 @@ struct SimulateOptions {
   std::string faults = "all";
   bool json = false;
   bool trace = false;
+  int hosts = 0;
+  double wan_min_ms = 0;
+  double wan_max_ms = 0;
+  bool model_costs = false;
 };
 
 struct Totals {
@@ -37,6 +41,8 @@ struct Totals {
   std::uint64_t events = 0;
   std::uint64_t steps = 0;
   std::string table_sha256;  // of the last schedule
+  double run_seconds = 0.0;  // simulated, from the start to the referee's end
+  double store_busy_seconds = 0.0;
 };
 
 std::string Json(const Totals& t, double wall_seconds, const SimulateOptions& o) {
@@ -50,7 +56,9 @@ std::string Json(const Totals& t, double wall_seconds, const SimulateOptions& o)
   out << "],\"faults\":" << t.faults.json() << ",\"simulated_seconds\":" << t.simulated_seconds
       << ",\"wall_seconds\":" << wall_seconds
       << ",\"schedules_per_second\":" << (wall_seconds > 0 ? t.schedules / wall_seconds : 0.0)
-      << ",\"steps\":" << t.steps << ",\"events\":" << t.events;
+      << ",\"steps\":" << t.steps << ",\"events\":" << t.events
+      << ",\"simulated_steps_per_second\":" << (t.run_seconds > 0 ? static_cast<double>(t.steps) / t.run_seconds : 0.0)
+      << ",\"store_load\":" << (t.run_seconds > 0 ? t.store_busy_seconds / t.run_seconds : 0.0);
   if (t.schedules == 1) out << ",\"table_sha256\":\"" << t.table_sha256 << "\"";
   out << "}";
   return out.str();
@@ -67,6 +75,13 @@ void RunSimulate(const SimulateOptions& o) {
   config.walkers = o.walkers;
   config.faults = sim::ParseFaults(o.faults);
   config.keep_trace = o.trace;
+  config.hosts = o.hosts;
+  config.wan_min = std::chrono::duration_cast<sim::Time>(std::chrono::duration<double, std::milli>(o.wan_min_ms));
+  config.wan_max = std::chrono::duration_cast<sim::Time>(std::chrono::duration<double, std::milli>(o.wan_max_ms));
+  config.costs.enabled = o.model_costs;
+  if (o.hosts < 0 || o.wan_min_ms < 0 || o.wan_max_ms < o.wan_min_ms) {
+    throw UsageError("--hosts must be >= 0 and 0 <= --wan-min-ms <= --wan-max-ms");
+  }
   // Refuses what the networked system does not run, before any schedule.
   (void)protocol::MakeRunSpec(config.game, config.config, request.seed, config.mode, 1);
 
@@ -85,6 +100,8 @@ void RunSimulate(const SimulateOptions& o) {
     totals.events += r.events;
     totals.steps += r.steps;
     totals.table_sha256 = r.table_sha256;
+    totals.run_seconds += sim::Seconds(r.finished_at);
+    totals.store_busy_seconds += sim::Seconds(r.store_busy);
     if (!r.passed || o.trace) std::cerr << r.report();
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -120,6 +137,13 @@ void AddSimulateCommand(CLI::App& app) {
       ->capture_default_str();
   simulate->add_option("--faults", o->faults, "none | network | crash | all")->capture_default_str();
   simulate->add_flag("--json", o->json, "print one JSON object on stdout");
+  simulate->add_option("--hosts", o->hosts, "simulated hosts the processes are spread over (0: one each)")
+      ->capture_default_str();
+  simulate->add_option("--wan-min-ms", o->wan_min_ms, "one-way latency between two hosts: at least")
+      ->capture_default_str();
+  simulate->add_option("--wan-max-ms", o->wan_max_ms, "... at most (0: the LAN default)")->capture_default_str();
+  simulate->add_flag("--model-costs", o->model_costs,
+                     "the roles' processing takes simulated time (measured costs, docs/simulator.md)");
   simulate->add_flag("--trace", o->trace, "print every schedule's whole event trace on stderr");
   simulate->callback([o] { RunSimulate(*o); });
 }
