@@ -21,7 +21,11 @@ class AgentMachine::Impl {
 
   void on_input(Time now, const Input& input, Outbox& out) {
     if (finished_) return;
-    if (gate_.admit(input)) return begin(*gate_.spec());
+    if (gate_.admit(input)) {
+      begin(*gate_.spec());
+      for (const auto& [payload, writer] : gate_.take_early()) on_input(now, Delivery{&payload, writer}, out);
+      return;
+    }
     if (!replica_) return;
     if (const auto* shard = SampleOf<wire::AutomatonShard>(input)) {
       replica_->apply(*shard);

@@ -12,6 +12,8 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "common/protocol/role.hpp"
 #include "common/protocol/run_spec.hpp"
@@ -24,21 +26,37 @@ class SpecGate {
       : run_id_(run_id), expect_(std::move(expect_game_hash)) {}
 
   // True when `input` is the awaited GameSpec (spec() is then set).
+  // Samples delivered before it are kept (the newest kMaxEarly): a durable
+  // shard or assignment of another writer can arrive before the GameSpec,
+  // and the store publishes neither again until something changes
+  // (docs FOUND.md, simulator seed 1: a lockstep run stalls at step 0).
   bool admit(const Input& input) {
     if (spec_) return false;
     const auto* delivery = std::get_if<Delivery>(&input);
     if (delivery == nullptr) return false;
     const auto* sample = std::get_if<wire::GameSpec>(delivery->payload);
-    if (sample == nullptr || (run_id_ != 0 && sample->run_id() != run_id_)) return false;
+    if (sample == nullptr || (run_id_ != 0 && sample->run_id() != run_id_)) {
+      if (sample == nullptr) keep(*delivery);
+      return false;
+    }
     spec_.emplace(FromGameSpec(*sample, expect_));
     return true;
   }
   const RunSpec* spec() const { return spec_ ? &*spec_ : nullptr; }
+  // The samples that came before the GameSpec, in arrival order, once.
+  std::vector<std::pair<Payload, WriterId>> take_early() { return std::exchange(early_, {}); }
 
  private:
+  static constexpr std::size_t kMaxEarly = 4096;
+  void keep(const Delivery& delivery) {
+    if (early_.size() == kMaxEarly) early_.erase(early_.begin());
+    early_.emplace_back(*delivery.payload, delivery.writer);
+  }
+
   std::uint64_t run_id_;
   std::string expect_;
   std::optional<RunSpec> spec_;
+  std::vector<std::pair<Payload, WriterId>> early_;
 };
 
 // The payload of `input` when it is a delivered sample of type T, else null.

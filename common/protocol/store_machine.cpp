@@ -62,7 +62,11 @@ class StoreMachine::Impl {
 
   void on_input(Time now, const Input& input, Outbox& out) {
     if (finished_) return;
-    if (gate_.admit(input)) return begin(now, out);
+    if (gate_.admit(input)) {
+      begin(now, out);
+      for (const auto& [payload, writer] : gate_.take_early()) on_input(now, Delivery{&payload, writer}, out);
+      return;
+    }
     if (!table_) return;
     if (const auto* batch = SampleOf<wire::ReinforcementBatch>(input)) {
       take_batch(*batch);

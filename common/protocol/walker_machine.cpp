@@ -32,7 +32,11 @@ class WalkerMachine::Impl {
   void on_input(Time now, const Input& input, Outbox& out) {
     now_ = now;
     if (finished_) return;
-    if (gate_.admit(input)) return begin(now, out);
+    if (gate_.admit(input)) {
+      begin(now, out);
+      for (const auto& [payload, writer] : gate_.take_early()) on_input(now, Delivery{&payload, writer}, out);
+      return;
+    }
     if (!replica_) return;
     if (const auto* shard = SampleOf<wire::AutomatonShard>(input)) {
       replica_->apply(*shard);
