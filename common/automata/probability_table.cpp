@@ -28,18 +28,21 @@ ProbabilityTable::ProbabilityTable(const MarkovGame& game)
   entropy_.resize(num_automata());
   for (AutomatonId id = 0; id < num_automata(); ++id) {
     entropy_[id] = MaxEntropyBits(num_actions(id));
-    entropy_sum_ += entropy_[id];
   }
 }
 
+// Summed afresh in automaton order, so the mean is a function of the values
+// alone: a replica filled shard by shard (the networked referee) and the
+// engine's table updated step by step agree to the last bit, which a running
+// sum updated in each one's own order did not.
 double ProbabilityTable::mean_entropy() const {
-  return num_automata() == 0 ? 0.0 : entropy_sum_ / num_automata();
+  double sum = 0.0;
+  for (double h : entropy_) sum += h;
+  return num_automata() == 0 ? 0.0 : sum / num_automata();
 }
 
 void ProbabilityTable::refresh_entropy(AutomatonId id) {
-  const double h = EntropyBits(probabilities(id));
-  entropy_sum_ += h - entropy_[id];
-  entropy_[id] = h;
+  entropy_[id] = EntropyBits(probabilities(id));
 }
 
 void ProbabilityTable::update(AutomatonId id, int action, double beta, const LinearScheme& scheme) {

@@ -72,7 +72,6 @@ class ProbabilityTable {
   std::vector<std::int32_t> offsets_;
   std::vector<double> values_;
   std::vector<double> entropy_;
-  double entropy_sum_ = 0.0;
 };
 
 }  // namespace lamas
