@@ -1,6 +1,7 @@
 #include "common/sim/checks.hpp"
 
 #include <cmath>
+#include <cstdio>
 
 namespace lamas::sim {
 namespace {
@@ -150,8 +151,15 @@ std::string MetricsMismatch(const std::vector<EpisodeMetrics>& got, const std::v
       if (g.reward[i] != w.reward[i]) field = "reward of agent " + std::to_string(i);
     }
     if (field.empty() && g.collisions != w.collisions) field = "collisions";
-    if (field.empty() && g.start_entropy != w.start_entropy) field = "start entropy";
-    if (field.empty() && g.general_entropy != w.general_entropy) field = "general entropy";
+    const auto both = [](double a, double b) {
+      char buf[96];
+      std::snprintf(buf, sizeof buf, " %.17g vs %.17g", a, b);
+      return std::string(buf);
+    };
+    if (field.empty() && g.start_entropy != w.start_entropy) field = "start entropy" + both(g.start_entropy, w.start_entropy);
+    if (field.empty() && g.general_entropy != w.general_entropy) {
+      field = "general entropy" + both(g.general_entropy, w.general_entropy);
+    }
     if (field.empty() && g.la_updates != w.la_updates) {
       field = "la_updates " + std::to_string(g.la_updates) + " vs " + std::to_string(w.la_updates);
     }

@@ -36,6 +36,8 @@ protocol::Payload RogueNode::sample() {
       // Under an honest walker's name, with plausible updates.
       wire::ReinforcementBatch batch;
       batch.source("walker-0");
+      batch.role(wire::SOURCE_ROLE_WALKER);
+      batch.incarnation(rng_.next());
       batch.run_id(other_.run_id);
       batch.game_hash(other_.game_hash);
       batch.step(rng_.below(1000));

@@ -17,23 +17,6 @@ namespace {
 using protocol::RoleKind;
 using protocol::RunMode;
 
-// The topics each role writes (its DDS writers; TopicsReadBy gives its readers).
-TopicMask WritesOf(RoleKind kind) {
-  switch (kind) {
-    case RoleKind::kReferee:
-      return MaskOf({Topic::kGameSpec, Topic::kTick, Topic::kTransition, Topic::kEpisodeReport});
-    case RoleKind::kStore:
-      return MaskOf({Topic::kShard, Topic::kStoreStats, Topic::kAssignment});
-    case RoleKind::kAgent:
-      return MaskOf({Topic::kAction, Topic::kReinforcement});
-    case RoleKind::kWalker:
-      return MaskOf({Topic::kReinforcement, Topic::kHeartbeat});
-    case RoleKind::kMonitor:
-      return 0;
-  }
-  return 0;
-}
-
 constexpr Time kSupervisorRestart = Ms(500);  // `lamas launch` restarts a failed role after about this
 constexpr Time kDrain = Sec(60);              // after RunFinished, every role must finish within this
 
@@ -127,12 +110,12 @@ class Schedule : public ClusterHooks {
     };
   }
 
-  int add(const std::string& name, RoleKind kind, RoleMaker make) {
+  int add(const std::string& name, RoleKind kind, RoleMaker make, TopicMask writes_too = 0) {
     NodeSpec spec;
     spec.name = name;
     spec.host = host_for_next();
     spec.reads = MaskOf(protocol::TopicsReadBy(kind));
-    spec.writes = WritesOf(kind);
+    spec.writes = MaskOf(protocol::TopicsWrittenBy(kind)) | writes_too;
     spec.clock = clock();
     spec.make = std::move(make);
     spec.cost = cost_of(kind);
@@ -168,9 +151,10 @@ class Schedule : public ClusterHooks {
       return store;
     });
     for (int i = 0; i < config_.game->num_agents(); ++i) {
-      agents_.push_back(add("agent-" + std::to_string(i), RoleKind::kAgent, [this, i](std::uint32_t) {
+      agents_.push_back(add("agent-" + std::to_string(i), RoleKind::kAgent, [this, i](std::uint32_t incarnation) {
         protocol::AgentConfig c;
         c.agent = i;
+        c.incarnation = incarnation;
         c.run_id = spec_.run_id;
         c.expect_game_hash = spec_.game_hash;
         return factory_.agent(std::move(c));
@@ -183,7 +167,7 @@ class Schedule : public ClusterHooks {
     if (plan_.rogue) {
       rogue_ = add("rogue", RoleKind::kMonitor, [this](std::uint32_t) {
         return std::make_unique<RogueNode>(spec_, layout_, rng_.split(), Ms(150), [this] { return !finished_; });
-      });
+      }, MaskOf({Topic::kReinforcement, Topic::kTick, Topic::kShard}));
     }
     if (config_.wan_max > Time(0)) {
       Network& net = cluster_.network();

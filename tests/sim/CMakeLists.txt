@@ -1,7 +1,7 @@
 # The simulator (issue 9), in one process on simulated time (label sim; the
 # fast ones also unit).
 lamas_add_test(NAME sim_network_test
-  SRCS network_test.cpp sim_disk_test.cpp topic_qos_test.cpp protocol_names_stub.cpp
+  SRCS network_test.cpp sim_disk_test.cpp topic_qos_test.cpp
   DEPS lamas::sim lamas::dds
   LABELS "sim;unit")
 lamas_add_test(NAME sim_topology_test
