@@ -6,6 +6,9 @@
 
 #include <chrono>
 #include <cstring>
+#include <deque>
+#include <memory>
+#include <mutex>
 
 #include "common/algorithms/dummy_agents.hpp"
 #include "common/algorithms/la_learner.hpp"
@@ -60,6 +63,53 @@ std::vector<std::uint8_t> EncodeGame(const MarkovGame& game) {
   return Bytes(ProtoBytes(ToDefinition(game)));
 }
 
+namespace {
+
+// The games this process encoded or decoded last, with their bytes and hash:
+// every role of a run decodes the same GameSpec, and MakeRunSpec encodes the
+// game it was given again; a simulator (common/sim) does both for every role
+// of every schedule. Games are immutable, so sharing one is safe.
+struct CodedGame {
+  GamePtr game;
+  std::vector<std::uint8_t> bytes;
+  std::string hash;
+};
+
+class GameCodeCache {
+ public:
+  std::shared_ptr<const CodedGame> by_game(const MarkovGame* game) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (const auto& c : coded_) {
+      if (c->game.get() == game) return c;
+    }
+    return nullptr;
+  }
+  std::shared_ptr<const CodedGame> by_bytes(const std::vector<std::uint8_t>& bytes) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (const auto& c : coded_) {
+      if (c->bytes == bytes) return c;
+    }
+    return nullptr;
+  }
+  void add(std::shared_ptr<const CodedGame> coded) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    coded_.push_front(std::move(coded));
+    if (coded_.size() > kKept) coded_.pop_back();
+  }
+
+ private:
+  static constexpr std::size_t kKept = 4;
+  std::mutex mutex_;
+  std::deque<std::shared_ptr<const CodedGame>> coded_;
+};
+
+GameCodeCache& Codes() {
+  static GameCodeCache cache;
+  return cache;
+}
+
+}  // namespace
+
 GamePtr DecodeGame(const std::vector<std::uint8_t>& bytes) {
   const std::string text(bytes.begin(), bytes.end());
   const std::string magic = kGridPayloadMagic;
@@ -98,8 +148,15 @@ RunSpec MakeRunSpec(GamePtr game, const RunConfig& config, std::uint64_t seed, R
   spec.seed = seed;
   spec.run_id = run_id;
   spec.mode = mode;
-  spec.game_bytes = EncodeGame(*spec.game);
-  spec.game_hash = PayloadHash(spec.game_bytes);
+  std::shared_ptr<const CodedGame> coded = Codes().by_game(spec.game.get());
+  if (coded == nullptr) {
+    std::vector<std::uint8_t> bytes = EncodeGame(*spec.game);
+    std::string hash = PayloadHash(bytes);
+    coded = std::make_shared<const CodedGame>(CodedGame{spec.game, std::move(bytes), std::move(hash)});
+    Codes().add(coded);
+  }
+  spec.game_bytes = coded->bytes;
+  spec.game_hash = coded->hash;
   FillDerived(spec);
   return spec;
 }
@@ -138,7 +195,8 @@ RunSpec FromGameSpec(const wire::GameSpec& in, const std::string& expect_game_ha
                      " of run " + std::to_string(in.run_id()) + " does not match this build's " +
                      std::to_string(wire::WIRE_PROTOCOL_VERSION));
   }
-  const std::string hash = PayloadHash(in.game_definition());
+  const std::shared_ptr<const CodedGame> known = Codes().by_bytes(in.game_definition());
+  const std::string hash = known != nullptr ? known->hash : PayloadHash(in.game_definition());
   if (hash != in.game_hash()) {
     throw UsageError("GameSpec: game_hash " + in.game_hash().to_string() + " is not the SHA-256 of the game "
                      "definition (" + hash + ")");
@@ -164,7 +222,9 @@ RunSpec FromGameSpec(const wire::GameSpec& in, const std::string& expect_game_ha
   c.normalization = static_cast<Normalization>(in.normalization());
   c.start = static_cast<StartMode>(in.start_mode());
   const RunMode mode = in.mode() == wire::RUN_MODE_LOCKSTEP ? RunMode::kLockstep : RunMode::kAsync;
-  RunSpec spec = MakeRunSpec(DecodeGame(in.game_definition()), c, in.seed(), mode, in.run_id());
+  GamePtr game = known != nullptr ? known->game : DecodeGame(in.game_definition());
+  if (known == nullptr) Codes().add(std::make_shared<const CodedGame>(CodedGame{game, in.game_definition(), hash}));
+  RunSpec spec = MakeRunSpec(std::move(game), c, in.seed(), mode, in.run_id());
   if (spec.total_automata != in.total_automata() || spec.shard_size != in.shard_size() ||
       static_cast<std::uint32_t>(spec.game->num_agents()) != in.num_agents()) {
     throw UsageError("GameSpec: total_automata, shard_size or num_agents disagree with the game");
