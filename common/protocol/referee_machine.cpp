@@ -223,12 +223,14 @@ class RefereeMachine::Impl {
   void step_phase(Time now, Outbox& out) {
     switch (phase_) {
       case Phase::kStarting:
+        refuse_store_ahead();
         if (!started_playing()) return;
         if (!resumed_line_.empty()) out.log(resumed_line_);
         loop_start_ = now;
         next_step(now, out);
         return;
       case Phase::kCollecting:
+        refuse_store_ahead();
         if (settle_pending(now)) table_ready_ = now;
         if (missing_ == 0) complete_step(now, out);
         return;
@@ -249,6 +251,19 @@ class RefereeMachine::Impl {
       case Phase::kDone:
         return;
     }
+  }
+
+  // Lockstep: a store past the step this referee plays (starts at, or collects
+  // actions for) applied a step with a Transition a crashed predecessor sent
+  // after the checkpoint this one resumed from was read. No agent answers a
+  // step whose table is gone, but the store's newer checkpoint holds the
+  // position: exit 3 and be restarted to read it (FOUND.md, FOUND-3).
+  void refuse_store_ahead() const {
+    if (spec_.mode != RunMode::kLockstep || !replica_.complete()) return;
+    const std::uint64_t version = replica_.min_version();
+    if (version <= driver_.step() || version == kFinalVersion) return;
+    throw RuntimeFailure("the store is at step " + std::to_string(version) + ", past step " +
+                         std::to_string(driver_.step()) + " where this referee starts; restarting to read its newer checkpoint");
   }
 
   bool started_playing() const {
