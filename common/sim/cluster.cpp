@@ -45,6 +45,11 @@ void Cluster::crash(int id, const std::string& why) {
   network_.down(id, now_);
 }
 
+void Cluster::retire(int id) {
+  crash(id, "retired");
+  nodes_[id].state = State::kRetired;
+}
+
 void Cluster::at(Time when, std::function<void()> action) {
   controls_.push_back(std::move(action));
   Event control;
@@ -83,7 +88,7 @@ void Cluster::dispatch(Event& event) {
 void Cluster::on_start(const Event& event) {
   const int id = static_cast<int>(event.node);
   Node& node = nodes_[id];
-  if (node.state == State::kUp) return;
+  if (node.state == State::kUp || node.state == State::kRetired) return;
   node.incarnation = ++node.incarnations;
   node.role = node.spec.make(node.incarnation);
   node.state = State::kUp;

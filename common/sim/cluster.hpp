@@ -75,6 +75,8 @@ class Cluster {
   void boot(int node, Time at);
   // The node's process dies now: its role and everything in flight to it are gone.
   void crash(int node, const std::string& why = "");
+  // The node's process dies now and never comes back (a walker that leaves).
+  void retire(int node);
   // Runs `action` at true time `at`.
   void at(Time when, std::function<void()> action);
   // Stops the loop after the current event.
@@ -101,7 +103,7 @@ class Cluster {
   Time busy(int node) const { return nodes_[node].busy_total; }
 
  private:
-  enum class State : std::uint8_t { kDown, kUp, kDone };
+  enum class State : std::uint8_t { kDown, kUp, kDone, kRetired };
   struct Node {
     NodeSpec spec;
     NodeClock clock;

@@ -70,6 +70,7 @@ int Network::add_endpoint(int host, TopicMask reads, TopicMask writes) {
   const int node = static_cast<int>(endpoints_.size());
   LAMAS_CHECK(node < 0xffff, "fewer than 65535 nodes");
   endpoints_.push_back(Endpoint{host, reads, writes, false, 0});
+  reader_topic_last_.resize(endpoints_.size() * protocol::kNumTopics, Time(0));
   grow(node + 1);
   for (int t = 0; t < protocol::kNumTopics; ++t) {
     if (Has(reads, static_cast<Topic>(t))) readers_of_[t].push_back(node);
@@ -209,15 +210,21 @@ void Network::send(int from, int to, WriterId writer, std::uint64_t serial,
     flags |= kRepaired;
     ++counts_.retransmitted;
   }
+  // A reorder fault holds one sample back: a best-effort one may fall behind
+  // later ones of its own stream, a reliable one holds its stream back.
+  if (rng_.chance(model_.reorder)) at += rng_.between(Time(0), model_.reorder_max);
   Time& last = stream_last_[StreamKey(writer, to)];
   if (qos.reliable) {
     at = std::max(at, last);  // in write order
     last = at;
   } else {
-    if (rng_.chance(model_.reorder)) at += rng_.between(Time(0), model_.reorder_max);
-    if (at < last) ++counts_.reordered;
     last = std::max(last, at);
   }
+  // Reordered: the reader gets it before a sample of the topic sent to it earlier.
+  Time& topic_last = reader_topic_last_[static_cast<std::size_t>(to) * protocol::kNumTopics +
+                                        static_cast<std::size_t>(TopicOfWriter(writer))];
+  if (at < topic_last) ++counts_.reordered;
+  topic_last = std::max(topic_last, at);
   Event delivery;
   delivery.at = at;
   delivery.kind = EventKind::kDeliver;

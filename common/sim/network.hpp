@@ -14,7 +14,9 @@
 //     `dropped`) or died. Keep-all samples are always repaired.
 //   * Order: a reliable writer->reader stream is delivered in write order
 //     (each sample no earlier than the one before it); best-effort samples
-//     may overtake each other (`reordered`).
+//     may overtake each other, and samples of different writers interleave
+//     as their delays fall (`reordered`: a reader gets a sample before one of
+//     the same topic sent to it earlier).
 //   * Duplication: a second copy (reliable: right behind the first, so the
 //     stream stays in order; best-effort: anywhere).
 //   * Partitions between two hosts for a while: best-effort samples are lost,
@@ -172,6 +174,7 @@ class Network {
   std::vector<std::uint8_t> matched_;
   std::vector<std::vector<int>> readers_of_;  // by topic
   std::unordered_map<std::uint64_t, Time> stream_last_;        // (writer, reader) -> last delivery
+  std::vector<Time> reader_topic_last_;                        // (reader, topic) -> last delivery
   struct PairHash {
     std::size_t operator()(const std::pair<WriterId, std::uint64_t>& p) const {
       return static_cast<std::size_t>(Mix64(p.first * 0x9e3779b97f4a7c15ull ^ p.second));

@@ -17,6 +17,12 @@ namespace {
 using protocol::RoleKind;
 using protocol::RunMode;
 
+// What a role publishes in answer to a sample (never to another run's).
+bool Answers(Topic topic) {
+  return topic == Topic::kAction || topic == Topic::kReinforcement || topic == Topic::kTick ||
+         topic == Topic::kTransition;
+}
+
 constexpr Time kSupervisorRestart = Ms(500);  // `lamas launch` restarts a failed role after about this
 constexpr Time kDrain = Sec(60);              // after RunFinished, every role must finish within this
 
@@ -127,7 +133,9 @@ class Schedule : public ClusterHooks {
     referee_ = add("referee", RoleKind::kReferee, [this, lockstep](std::uint32_t incarnation) {
       protocol::RefereeConfig c;
       c.spec = spec_;
-      c.wait_walkers = config_.walkers;
+      // One walker before step 0 (walkers may leave before the run starts; the
+      // run never waits for a fixed count, design section 2).
+      c.wait_walkers = std::min(config_.walkers, 1);
       // Entropy-only steps (no walker for a while) are not the in-process
       // run by design; the simulator's lockstep runs wait for their walkers.
       if (lockstep) c.walker_grace = std::chrono::hours(1);
@@ -293,7 +301,7 @@ class Schedule : public ClusterHooks {
         ++counts.leaves;
         left_[static_cast<std::size_t>(w)] = 1;
         fault("leaves", node);
-        cluster_.crash(node, "leaves");
+        cluster_.retire(node);
       });
     }
   }
@@ -312,8 +320,11 @@ class Schedule : public ClusterHooks {
                             NodeOfWriter(delivery->writer) == static_cast<std::uint32_t>(rogue_);
     if (node == store_) inspect_store(delivery, from_rogue);
     if (from_rogue) {
+      // Periodic work (a shard publication, a heartbeat) may ride on any
+      // input; an answer to the sample (an action, updates, a step) may not.
       for (const protocol::Effect& e : out.effects) {
-        if (const auto* p = std::get_if<Payload>(&e)) {
+        const auto* p = std::get_if<Payload>(&e);
+        if (p != nullptr && Answers(protocol::TopicOf(*p))) {
           return fail("other-run", "a " + std::string(protocol::TopicName(protocol::TopicOf(*delivery->payload))) +
                                        " of another run made " + cluster_.name(node) + " publish a " +
                                        protocol::TopicName(protocol::TopicOf(*p)));
@@ -378,8 +389,13 @@ class Schedule : public ClusterHooks {
     if (const int w = walker_index(node); w >= 0) assignments_.reset(walker_ids_[static_cast<std::size_t>(w)]);
   }
 
+  // Once every role is done, what is still in flight (the last reports to
+  // the monitor) lands, then the schedule ends.
   void on_finished(int) override {
-    if (finished_ && all_finished()) cluster_.stop();
+    if (finished_ && all_finished() && !ending_) {
+      ending_ = true;
+      cluster_.at(cluster_.now() + Sec(1), [this] { cluster_.stop(); });
+    }
   }
 
   void on_role_error(int node, RoleError error, const std::string& what) override {
@@ -517,6 +533,7 @@ class Schedule : public ClusterHooks {
   std::uint64_t last_applied_ = kUnknown;
   std::optional<protocol::RunFinished> finished_;
   Time finished_at_{0};
+  bool ending_ = false;
   Time liveness_deadline_{0};
   std::optional<Failure> failure_;
 };
