@@ -26,6 +26,7 @@ ProbabilityTable::ProbabilityTable(const MarkovGame& game)
     }
   }
   entropy_.resize(num_automata());
+  stale_.assign(num_automata(), 0);
   for (AutomatonId id = 0; id < num_automata(); ++id) {
     entropy_[id] = MaxEntropyBits(num_actions(id));
   }
@@ -37,12 +38,13 @@ ProbabilityTable::ProbabilityTable(const MarkovGame& game)
 // sum updated in each one's own order did not.
 double ProbabilityTable::mean_entropy() const {
   double sum = 0.0;
-  for (double h : entropy_) sum += h;
+  for (AutomatonId id = 0; id < num_automata(); ++id) sum += entropy(id);
   return num_automata() == 0 ? 0.0 : sum / num_automata();
 }
 
-void ProbabilityTable::refresh_entropy(AutomatonId id) {
+void ProbabilityTable::refresh_entropy(AutomatonId id) const {
   entropy_[id] = EntropyBits(probabilities(id));
+  stale_[id] = 0;
 }
 
 void ProbabilityTable::update(AutomatonId id, int action, double beta, const LinearScheme& scheme) {
@@ -60,7 +62,7 @@ void ProbabilityTable::assign(AutomatonId id, std::span<const double> values) {
   }
   LAMAS_CHECK(std::abs(sum - 1.0) <= 1e-9, "probabilities must sum to 1");
   std::copy(values.begin(), values.end(), values_.begin() + offsets_[id]);
-  refresh_entropy(id);
+  stale_[id] = 1;
 }
 
 std::string ProbabilityTable::sha256() const {

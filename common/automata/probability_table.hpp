@@ -46,13 +46,17 @@ class ProbabilityTable {
   std::span<const double> probabilities(AutomatonId id) const {
     return {values_.data() + offsets_[id], static_cast<std::size_t>(num_actions(id))};
   }
-  double entropy(AutomatonId id) const { return entropy_[id]; }
+  double entropy(AutomatonId id) const {
+    if (stale_[id]) refresh_entropy(id);
+    return entropy_[id];
+  }
   double mean_entropy() const;
 
   // Applies one S-model update and refreshes the entropy cache.
   void update(AutomatonId id, int action, double beta, const LinearScheme& scheme);
   // Overwrites one automaton (checkpoints, wire shards); the values must be a
-  // probability vector of the right size.
+  // probability vector of the right size. Its entropy is computed when first
+  // read: a replica overwritten by every shard reads only a few of them.
   void assign(AutomatonId id, std::span<const double> values);
 
   // All probabilities in automaton order, and their offsets (size num_automata+1).
@@ -64,14 +68,15 @@ class ProbabilityTable {
   std::string sha256() const;
 
  private:
-  void refresh_entropy(AutomatonId id);
+  void refresh_entropy(AutomatonId id) const;
 
   int num_agents_;
   std::vector<std::int32_t> slot_of_state_;   // per state: index among non-terminal states or -1
   std::vector<StateId> state_of_slot_;
   std::vector<std::int32_t> offsets_;
   std::vector<double> values_;
-  std::vector<double> entropy_;
+  mutable std::vector<double> entropy_;
+  mutable std::vector<std::uint8_t> stale_;  // per automaton: entropy_ not yet recomputed
 };
 
 }  // namespace lamas
