@@ -18,7 +18,8 @@ ShardRange RangeOfShard(std::uint32_t shard, std::uint32_t total, std::uint32_t 
   return ShardRange{first, std::min(shard_size, total - first)};
 }
 
-ShardView::ShardView(const wire::AutomatonShard& shard) : shard_(&shard) {
+ShardView::ShardView(const wire::AutomatonShard& shard)
+    : shard_(&shard), first_(shard.first_automaton()), count_(shard.count()), values_(shard.probabilities().data()) {
   const auto fail = [&](const std::string& what) {
     throw UsageError("malformed automaton shard " + std::to_string(shard.shard()) + ": " + what);
   };
@@ -41,8 +42,8 @@ ShardView::ShardView(const wire::AutomatonShard& shard) : shard_(&shard) {
 
 std::span<const double> ShardView::probabilities(std::uint32_t automaton) const {
   LAMAS_CHECK(holds(automaton), "automaton within the shard");
-  const std::uint32_t k = automaton - first();
-  return std::span<const double>(shard_->probabilities()).subspan(offsets_[k], offsets_[k + 1] - offsets_[k]);
+  const std::uint32_t k = automaton - first_;
+  return std::span<const double>(values_ + offsets_[k], offsets_[k + 1] - offsets_[k]);
 }
 
 }  // namespace lamas::protocol

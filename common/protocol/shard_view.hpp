@@ -36,8 +36,8 @@ class ShardView {
   // probabilities.size() == sum(num_actions); throws UsageError naming the shard.
   explicit ShardView(const wire::AutomatonShard& shard);
 
-  std::uint32_t first() const { return shard_->first_automaton(); }
-  std::uint32_t count() const { return shard_->count(); }
+  std::uint32_t first() const { return first_; }
+  std::uint32_t count() const { return count_; }
   bool holds(std::uint32_t automaton) const {
     return automaton >= first() && automaton - first() < count();
   }
@@ -46,6 +46,9 @@ class ShardView {
 
  private:
   const wire::AutomatonShard* shard_;
+  std::uint32_t first_;  // the shard's fields, read once (the generated accessors are out of line)
+  std::uint32_t count_;
+  const double* values_;
   std::vector<std::uint32_t> offsets_;  // count + 1 entries
 };
 

@@ -1,5 +1,7 @@
 #include "common/protocol/table_replica.hpp"
 
+#include <optional>
+
 #include <cmath>
 
 #include "common/core/error.hpp"
@@ -43,38 +45,40 @@ TableReplica::TableReplica(const RunSpec& spec)
       received_(NumShards(spec), 0),
       missing_(NumShards(spec)) {}
 
-bool TableReplica::valid(const wire::AutomatonShard& shard) const {
+bool TableReplica::valid(const wire::AutomatonShard& shard, const ShardView& view) const {
   if (shard.run_id() != spec_->run_id || shard.game_hash() != spec_->game_hash) return false;
   if (shard.shard() >= versions_.size() || shard.shard_count() != versions_.size()) return false;
   const ShardRange range =
       RangeOfShard(shard.shard(), spec_->total_automata, spec_->shard_size);
-  if (shard.first_automaton() != range.first || shard.count() != range.count) return false;
-  try {
-    const ShardView view(shard);
-    for (std::uint32_t a = range.first; a < range.first + range.count; ++a) {
-      const auto p = view.probabilities(a);
-      if (static_cast<int>(p.size()) != table_.num_actions(static_cast<AutomatonId>(a))) return false;
-      double sum = 0.0;
-      for (double v : p) {
-        if (!std::isfinite(v) || v < 0.0 || v > 1.0) return false;
-        sum += v;
-      }
-      if (std::abs(sum - 1.0) > 1e-9) return false;
+  if (view.first() != range.first || view.count() != range.count) return false;
+  for (std::uint32_t a = range.first; a < range.first + range.count; ++a) {
+    const auto p = view.probabilities(a);
+    if (static_cast<int>(p.size()) != table_.num_actions(static_cast<AutomatonId>(a))) return false;
+    double sum = 0.0;
+    for (double v : p) {
+      if (!std::isfinite(v) || v < 0.0 || v > 1.0) return false;
+      sum += v;
     }
-  } catch (const UsageError&) {
-    return false;
+    if (std::abs(sum - 1.0) > 1e-9) return false;
   }
   return true;
 }
 
 bool TableReplica::apply(const wire::AutomatonShard& shard) {
-  if (!valid(shard)) {
+  std::optional<ShardView> checked;
+  try {
+    checked.emplace(shard);
+  } catch (const UsageError&) {
+    ++refused_;
+    return false;
+  }
+  const ShardView& view = *checked;
+  if (!valid(shard, view)) {
     ++refused_;
     return false;
   }
   const std::uint32_t s = shard.shard();
   if (received_[s] && shard.version() < versions_[s]) return true;  // an older copy
-  const ShardView view(shard);
   for (std::uint32_t a = view.first(); a < view.first() + view.count(); ++a) {
     table_.assign(static_cast<AutomatonId>(a), view.probabilities(a));
   }

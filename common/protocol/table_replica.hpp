@@ -20,6 +20,7 @@
 
 #include "common/automata/probability_table.hpp"
 #include "common/protocol/run_spec.hpp"
+#include "common/protocol/shard_view.hpp"
 #include "lamas_wire.h"
 
 namespace lamas::protocol {
@@ -55,7 +56,7 @@ class TableReplica {
   const ProbabilityTable& table() const { return table_; }
 
  private:
-  bool valid(const wire::AutomatonShard& shard) const;
+  bool valid(const wire::AutomatonShard& shard, const ShardView& view) const;
 
   const RunSpec* spec_;
   ProbabilityTable table_;
