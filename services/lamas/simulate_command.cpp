@@ -4,6 +4,7 @@
 // `--seed S --schedules 1` replays it alone (with --trace, event by event).
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <cstdlib>
 #include <iostream>
 #include <memory>
@@ -45,7 +46,9 @@ struct Totals {
   double store_busy_seconds = 0.0;
 };
 
-std::string Json(const Totals& t, double wall_seconds, const SimulateOptions& o) {
+double CpuSeconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
+
+std::string Json(const Totals& t, double wall_seconds, double cpu_seconds, const SimulateOptions& o) {
   std::ostringstream out;
   out.precision(6);
   out << "{\"game\":\"" << o.run.game << "\",\"mode\":\"" << o.mode << "\",\"faults_enabled\":\"" << o.faults
@@ -54,8 +57,9 @@ std::string Json(const Totals& t, double wall_seconds, const SimulateOptions& o)
       << ",\"failed\":" << t.schedules - t.passed << ",\"failing_seeds\":[";
   for (std::size_t i = 0; i < t.failing_seeds.size(); ++i) out << (i ? "," : "") << t.failing_seeds[i];
   out << "],\"faults\":" << t.faults.json() << ",\"simulated_seconds\":" << t.simulated_seconds
-      << ",\"wall_seconds\":" << wall_seconds
+      << ",\"wall_seconds\":" << wall_seconds << ",\"cpu_seconds\":" << cpu_seconds
       << ",\"schedules_per_second\":" << (wall_seconds > 0 ? t.schedules / wall_seconds : 0.0)
+      << ",\"schedules_per_cpu_second\":" << (cpu_seconds > 0 ? t.schedules / cpu_seconds : 0.0)
       << ",\"steps\":" << t.steps << ",\"events\":" << t.events
       << ",\"simulated_steps_per_second\":" << (t.run_seconds > 0 ? static_cast<double>(t.steps) / t.run_seconds : 0.0)
       << ",\"store_load\":" << (t.run_seconds > 0 ? t.store_busy_seconds / t.run_seconds : 0.0);
@@ -86,6 +90,7 @@ void RunSimulate(const SimulateOptions& o) {
   (void)protocol::MakeRunSpec(config.game, config.config, request.seed, config.mode, 1);
 
   const auto start = std::chrono::steady_clock::now();
+  const double cpu_start = CpuSeconds();
   Totals totals;
   for (int i = 0; i < o.schedules; ++i) {
     const std::uint64_t seed = request.seed + static_cast<std::uint64_t>(i);
@@ -105,8 +110,9 @@ void RunSimulate(const SimulateOptions& o) {
     if (!r.passed || o.trace) std::cerr << r.report();
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double cpu = CpuSeconds() - cpu_start;
   if (o.json) {
-    std::cout << Json(totals, wall, o) << std::endl;
+    std::cout << Json(totals, wall, cpu, o) << std::endl;
   } else {
     std::cout << totals.passed << " of " << totals.schedules << " schedules passed (" << o.run.game << ", "
               << o.mode << ", faults " << o.faults << ", " << o.walkers << " walkers, " << o.run.episodes
