@@ -101,6 +101,11 @@ class RefereeMachine::Impl {
     started_ = now;
     deadline_ = now + config_.startup_timeout;
     out.publish(ToGameSpec(spec_));
+    // A predecessor that died between the store applying an episode's last
+    // step and its own report never sent that report (FOUND.md, FOUND-4):
+    // the last finished episode's is sent again (an identical report is the
+    // same one to the monitor).
+    if (config_.resume && !episodes_.empty()) out.publish(ReportOf(episodes_.size() - 1, episodes_.back()));
     advance(now, out);
   }
 
@@ -354,17 +359,21 @@ class RefereeMachine::Impl {
     EpisodeMetrics metrics = driver_.finish_episode(replica_.table());
     metrics.la_updates -= std::exchange(la_correction_, 0);
     if (config_.track_nash) nash_.push_back(FollowsNashPath(*spec_.game, GreedyPolicy(*spec_.game, replica_.table())));
+    out.publish(ReportOf(episodes_.size(), metrics));
+    episodes_.push_back(metrics);
+  }
+
+  wire::EpisodeReport ReportOf(std::size_t episode, const EpisodeMetrics& metrics) const {
     wire::EpisodeReport report;
     report.run_id(spec_.run_id);
-    report.episode(static_cast<std::uint32_t>(episodes_.size()));
+    report.episode(static_cast<std::uint32_t>(episode));
     report.steps(static_cast<std::uint32_t>(metrics.steps));
     for (int i = 0; i < spec_.game->num_agents(); ++i) report.rewards().push_back(metrics.reward[i]);
     report.collisions(static_cast<std::uint32_t>(metrics.collisions));
     report.start_entropy(metrics.start_entropy);
     report.general_entropy(metrics.general_entropy);
     report.la_updates(metrics.la_updates);
-    out.publish(std::move(report));
-    episodes_.push_back(metrics);
+    return report;
   }
 
   std::uint64_t final_version() const { return spec_.mode == RunMode::kLockstep ? driver_.step() : kFinalVersion; }
