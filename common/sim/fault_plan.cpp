@@ -75,13 +75,23 @@ FaultPlan MakeFaultPlan(FaultOptions faults, const Topology& topology, Time wind
   }
   if (faults.crash) {
     const bool lockstep = topology.mode == protocol::RunMode::kLockstep;
-    const auto crashes = 1 + rng.below(3);
+    const auto crashes = 1 + rng.below(4);
     for (std::uint64_t i = 0; i < crashes; ++i) {
       PlannedCrash c;
       c.at = in_window();
       c.down_for = rng.between(Ms(50), Ms(1500));
+      // The store and the referee hold the run: half the crashes are theirs.
       do {
-        std::tie(c.target, c.index) = AnyNode(topology, rng);
+        const double u = rng.uniform();
+        if (u < 0.3) {
+          c.target = Target::kStore;
+          c.index = 0;
+        } else if (u < 0.5) {
+          c.target = Target::kReferee;
+          c.index = 0;
+        } else {
+          std::tie(c.target, c.index) = AnyNode(topology, rng);
+        }
       } while (c.target == Target::kReferee && !lockstep);
       c.power_loss = c.target == Target::kStore && !lockstep && rng.chance(0.3);
       note_end(c.at + c.down_for);

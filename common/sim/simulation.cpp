@@ -61,8 +61,9 @@ class Schedule : public ClusterHooks {
 
   FaultPlan MakePlan() {
     const Topology topology{.agents = config_.game->num_agents(), .walkers = config_.walkers, .mode = config_.mode};
-    // Faults fall while the run is going (about a millisecond a step without them).
-    const Time window = std::max(Ms(500), Us(800) * static_cast<std::int64_t>(reference_.steps));
+    // Faults fall while the run is going: about a millisecond a step without
+    // them, several with them (re-announced steps, restarts).
+    const Time window = std::max(Sec(2), Ms(4) * static_cast<std::int64_t>(reference_.steps));
     SimRng plan_rng = rng_.split();
     if (config_.plan) return *config_.plan;
     return MakeFaultPlan(config_.faults, topology, window, plan_rng);
@@ -289,6 +290,7 @@ class Schedule : public ClusterHooks {
     for (std::size_t k = 0; k < plan_.joins.size(); ++k) {
       const int node = walkers_[static_cast<std::size_t>(config_.walkers) + k];
       cluster_.at(plan_.joins[k], [this, node, &counts] {
+        if (finished_) return;  // nothing to join
         ++counts.joins;
         fault("joins", node);
         cluster_.boot(node, cluster_.now());

@@ -72,40 +72,47 @@ struct WalkerFactory : RoleFactory {
   }
 };
 
-void ExpectFound(const SimConfig& config, const std::string& check, std::uint64_t expected_seed) {
+// The first failing seed is `expected_seed`, by `check`, and the same
+// schedule passes with the real machines: the defect is what it finds.
+void ExpectFound(SimConfig config, const std::string& check, std::uint64_t expected_seed) {
   const std::optional<ScheduleResult> found = FirstFailure(config, 1, kBudget);
   ASSERT_TRUE(found) << "the planted defect survived " << kBudget << " schedules";
   EXPECT_EQ(found->check, check) << found->report();
   EXPECT_EQ(found->seed, expected_seed) << found->report();
+  config.factory = nullptr;
+  const ScheduleResult real = RunSchedule(config, RunReference(config), found->seed);
+  EXPECT_TRUE(real.passed) << real.report();
 }
 
 TEST(PlantedDefects, StoreApplyingADuplicatedBatchTwiceIsFound) {
   const StoreFactory<StoreWithoutDeduplication> factory;
   SimConfig config = SmallRun(RunMode::kAsync, ParseFaults("network"));
   config.factory = &factory;
-  ExpectFound(config, "applied-twice", /*expected_seed=*/0);
+  ExpectFound(config, "applied-twice", /*expected_seed=*/1);
 }
 
 TEST(PlantedDefects, RefereeAdvancingBeforeTheLastUpdateOfAStepIsFound) {
   const RefereeFactory factory;
-  SimConfig config = SmallRun(RunMode::kLockstep, ParseFaults("network"));
+  SimConfig config = SmallRun(RunMode::kLockstep, ParseFaults("none"));
   config.factory = &factory;
-  ExpectFound(config, "end-state", /*expected_seed=*/0);
+  ExpectFound(config, "end-state", /*expected_seed=*/1);
 }
 
 TEST(PlantedDefects, RestartedStoreForgettingTheEpisodeLogIsFound) {
   const StoreFactory<ForgetfulStore> factory;
-  SimConfig config = SmallRun(RunMode::kLockstep, ParseFaults("crash"));
+  // A store crash, then a referee crash that resumes from the store's checkpoint.
+  SimConfig config = SmallRun(RunMode::kLockstep, ParseFaults("crash"), /*episodes=*/50);
   config.factory = &factory;
-  ExpectFound(config, "end-state", /*expected_seed=*/0);
+  ExpectFound(config, "reports", /*expected_seed=*/93);
 }
 
 TEST(PlantedDefects, WalkerKeepingStatesItWasReassignedAwayFromIsFound) {
   const WalkerFactory factory;
   SimConfig config = SmallRun(RunMode::kLockstep, ParseFaults("crash"));
   config.factory = &factory;
-  ExpectFound(config, "assignment", /*expected_seed=*/0);
+  ExpectFound(config, "assignment", /*expected_seed=*/4);
 }
 
 }  // namespace
 }  // namespace lamas::sim
+

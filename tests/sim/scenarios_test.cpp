@@ -21,8 +21,8 @@ ScheduleResult RunPlan(SimConfig config, FaultPlan plan, std::uint64_t seed = 1)
 
 TEST(Scenario, WalkerJoiningMidRunKeepsLockstepIdentical) {
   FaultPlan plan;
-  plan.joins = {Ms(300)};
-  plan.last_fault = Ms(300);
+  plan.joins = {Ms(80)};
+  plan.last_fault = Ms(80);
   const ScheduleResult r = RunPlan(SmallRun(RunMode::kLockstep, {}, 20, /*walkers=*/1), plan);
   ASSERT_TRUE(r.passed) << r.report();
   EXPECT_EQ(r.faults.joins, 1u);
@@ -30,8 +30,8 @@ TEST(Scenario, WalkerJoiningMidRunKeepsLockstepIdentical) {
 
 TEST(Scenario, WalkerLeavingMidRunHandsItsGroupsToTheOthers) {
   FaultPlan plan;
-  plan.leaves = {{Ms(200), 1}, {Ms(400), 2}};
-  plan.last_fault = Ms(400);
+  plan.leaves = {{Ms(60), 1}, {Ms(120), 2}};
+  plan.last_fault = Ms(120);
   const ScheduleResult r = RunPlan(SmallRun(RunMode::kLockstep, {}, 20, /*walkers=*/3), plan);
   ASSERT_TRUE(r.passed) << r.report();
   EXPECT_EQ(r.faults.leaves, 2u);
