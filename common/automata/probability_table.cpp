@@ -26,20 +26,25 @@ ProbabilityTable::ProbabilityTable(const MarkovGame& game)
     }
   }
   entropy_.resize(num_automata());
+  stale_.assign(num_automata(), 0);
   for (AutomatonId id = 0; id < num_automata(); ++id) {
     entropy_[id] = MaxEntropyBits(num_actions(id));
-    entropy_sum_ += entropy_[id];
   }
 }
 
+// Summed afresh in automaton order, so the mean is a function of the values
+// alone: a replica filled shard by shard (the networked referee) and the
+// engine's table updated step by step agree to the last bit, which a running
+// sum updated in each one's own order did not.
 double ProbabilityTable::mean_entropy() const {
-  return num_automata() == 0 ? 0.0 : entropy_sum_ / num_automata();
+  double sum = 0.0;
+  for (AutomatonId id = 0; id < num_automata(); ++id) sum += entropy(id);
+  return num_automata() == 0 ? 0.0 : sum / num_automata();
 }
 
-void ProbabilityTable::refresh_entropy(AutomatonId id) {
-  const double h = EntropyBits(probabilities(id));
-  entropy_sum_ += h - entropy_[id];
-  entropy_[id] = h;
+void ProbabilityTable::refresh_entropy(AutomatonId id) const {
+  entropy_[id] = EntropyBits(probabilities(id));
+  stale_[id] = 0;
 }
 
 void ProbabilityTable::update(AutomatonId id, int action, double beta, const LinearScheme& scheme) {
@@ -57,7 +62,7 @@ void ProbabilityTable::assign(AutomatonId id, std::span<const double> values) {
   }
   LAMAS_CHECK(std::abs(sum - 1.0) <= 1e-9, "probabilities must sum to 1");
   std::copy(values.begin(), values.end(), values_.begin() + offsets_[id]);
-  refresh_entropy(id);
+  stale_[id] = 1;
 }
 
 std::string ProbabilityTable::sha256() const {

@@ -106,6 +106,11 @@ class RefereeMachine::Impl {
     started_ = now;
     deadline_ = now + config_.startup_timeout;
     out.publish(ToGameSpec(spec_));
+    // A predecessor that died between the store applying an episode's last
+    // step and its own report never sent that report (FOUND.md, FOUND-4):
+    // the last finished episode's is sent again (an identical report is the
+    // same one to the monitor).
+    if (config_.resume && !episodes_.empty()) out.publish(ReportOf(episodes_.size() - 1, episodes_.back()));
     advance(now, out);
   }
 
@@ -228,12 +233,14 @@ class RefereeMachine::Impl {
   void step_phase(Time now, Outbox& out) {
     switch (phase_) {
       case Phase::kStarting:
+        refuse_store_ahead();
         if (!started_playing()) return;
         if (!resumed_line_.empty()) out.log(resumed_line_);
         loop_start_ = now;
         next_step(now, out);
         return;
       case Phase::kCollecting:
+        refuse_store_ahead();
         if (settle_pending(now)) table_ready_ = now;
         if (missing_ == 0) complete_step(now, out);
         return;
@@ -254,6 +261,19 @@ class RefereeMachine::Impl {
       case Phase::kDone:
         return;
     }
+  }
+
+  // Lockstep: a store past the step this referee plays (starts at, or collects
+  // actions for) applied a step with a Transition a crashed predecessor sent
+  // after the checkpoint this one resumed from was read. No agent answers a
+  // step whose table is gone, but the store's newer checkpoint holds the
+  // position: exit 3 and be restarted to read it (FOUND.md, FOUND-3).
+  void refuse_store_ahead() const {
+    if (spec_.mode != RunMode::kLockstep || !replica_.complete()) return;
+    const std::uint64_t version = replica_.min_version();
+    if (version <= driver_.step() || version == kFinalVersion) return;
+    throw RuntimeFailure("the store is at step " + std::to_string(version) + ", past step " +
+                         std::to_string(driver_.step()) + " where this referee starts; restarting to read its newer checkpoint");
   }
 
   bool started_playing() const {
@@ -344,17 +364,21 @@ class RefereeMachine::Impl {
     EpisodeMetrics metrics = driver_.finish_episode(replica_.table());
     metrics.la_updates -= std::exchange(la_correction_, 0);
     if (config_.track_nash) nash_.push_back(FollowsNashPath(*spec_.game, GreedyPolicy(*spec_.game, replica_.table())));
+    out.publish(ReportOf(episodes_.size(), metrics));
+    episodes_.push_back(metrics);
+  }
+
+  wire::EpisodeReport ReportOf(std::size_t episode, const EpisodeMetrics& metrics) const {
     wire::EpisodeReport report;
     report.run_id(spec_.run_id);
-    report.episode(static_cast<std::uint32_t>(episodes_.size()));
+    report.episode(static_cast<std::uint32_t>(episode));
     report.steps(static_cast<std::uint32_t>(metrics.steps));
     for (int i = 0; i < spec_.game->num_agents(); ++i) report.rewards().push_back(metrics.reward[i]);
     report.collisions(static_cast<std::uint32_t>(metrics.collisions));
     report.start_entropy(metrics.start_entropy);
     report.general_entropy(metrics.general_entropy);
     report.la_updates(metrics.la_updates);
-    out.publish(std::move(report));
-    episodes_.push_back(metrics);
+    return report;
   }
 
   std::uint64_t final_version() const { return spec_.mode == RunMode::kLockstep ? driver_.step() : kFinalVersion; }

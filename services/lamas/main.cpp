@@ -51,6 +51,7 @@ int main(int argc, char** argv) {
 #ifdef LAMAS_WITH_DDS
   lamas::AddLaunchCommand(app);
   lamas::AddMonitorCommand(app);
+  lamas::AddSimulateCommand(app);
 #endif
   lamas::AddReproduceCommand(app);
   if (const std::optional<int> code = BeforeParse(app, std::vector<std::string>(argv + 1, argv + argc))) return *code;
