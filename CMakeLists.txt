@@ -9,6 +9,19 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 option(LAMAS_WITH_DDS "Build the networked system over Fast DDS" ON)
+# Eclipse Cyclone DDS (Debian's cyclonedds-dev, cyclonedds-tools) for the
+# interop tests (tests/interop): ON when its idlc and CMake package are found.
+find_package(CycloneDDS CONFIG QUIET)
+find_program(LAMAS_IDLC idlc)
+if(CycloneDDS_FOUND AND LAMAS_IDLC)
+  set(lamas_cyclone_default ON)
+else()
+  set(lamas_cyclone_default OFF)
+endif()
+option(LAMAS_WITH_CYCLONE "Build the Cyclone DDS interop tests (needs LAMAS_WITH_DDS)" ${lamas_cyclone_default})
+if(LAMAS_WITH_CYCLONE AND NOT (CycloneDDS_FOUND AND LAMAS_IDLC))
+  message(FATAL_ERROR "LAMAS_WITH_CYCLONE needs Cyclone DDS: apt-get install cyclonedds-dev cyclonedds-tools")
+endif()
 option(LAMAS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 if(LAMAS_SANITIZE)
@@ -66,3 +79,6 @@ if(LAMAS_WITH_DDS)
 endif()
 add_subdirectory(services)
 add_subdirectory(tests)
+
+# cmake --install and CPack (cmake/install.cmake).
+include(cmake/install.cmake)

@@ -12,7 +12,11 @@
 #   private/  the CA keys (keep them off the hosts that run lamas)
 # Keys are generated here and never committed; tests generate into a temp dir.
 set -euo pipefail
-here="$(cd "$(dirname "$0")/.." && pwd)"
+# The role table and governance template: deploy/security/ beside scripts/ in
+# the sources, security/ beside this script when installed (share/lamas/).
+self_dir="$(dirname "$(readlink -f "$0")")"
+security_dir="$self_dir/security"
+[[ -f $security_dir/roles.conf ]] || security_dir="$self_dir/../deploy/security"
 [[ $# -eq 1 ]] || { echo "usage: make_certs.sh DIR" >&2; exit 2; }
 out=$1
 if [[ -e $out && -n $(ls -A "$out") ]]; then
@@ -20,8 +24,8 @@ if [[ -e $out && -n $(ls -A "$out") ]]; then
   exit 2
 fi
 days=${LAMAS_CERT_DAYS:-3650}
-roles_conf="$here/deploy/security/roles.conf"
-governance_xml="$here/deploy/security/governance.xml"
+roles_conf="$security_dir/roles.conf"
+governance_xml="$security_dir/governance.xml"
 mkdir -p "$out/private"
 chmod 700 "$out/private"
 cd "$out"

@@ -4,5 +4,3 @@ lamas_add_library(NAME dds
   SRCS dds_error.cpp fresh_identity.cpp participant.cpp profile.cpp qos.cpp reader.cpp writer.cpp waitset_loop.cpp
        signal_stop.cpp zombie_shm.cpp
   DEPS lamas::idl lamas::core fastrtps)
-target_compile_definitions(lamas_dds PRIVATE
-  LAMAS_PROFILES_DIR="${PROJECT_SOURCE_DIR}/deploy/profiles")

@@ -34,7 +34,6 @@ std::vector<fs::path> DefaultCandidates() {
     candidates.push_back(exe_dir / "../share/lamas/profiles" / kDefaultProfileFile);
     candidates.push_back(exe_dir / "profiles" / kDefaultProfileFile);
   }
-  candidates.push_back(fs::path(LAMAS_PROFILES_DIR) / kDefaultProfileFile);
   return candidates;
 }
 
@@ -116,7 +115,6 @@ std::string MakeCertsScript() {
   if (const fs::path exe_dir = ExecutableDir(); !exe_dir.empty()) {
     candidates.push_back(exe_dir / "../share/lamas/make_certs.sh");
   }
-  candidates.push_back(fs::path(LAMAS_PROFILES_DIR) / "../../scripts/make_certs.sh");
   for (const fs::path& candidate : candidates) {
     std::error_code error;
     if (fs::is_regular_file(candidate, error)) return candidate.lexically_normal().string();

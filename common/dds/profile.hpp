@@ -11,9 +11,10 @@
 // Resolution order of ResolveProfile(spec):
 //   1. `spec` (a `--dds-profile` flag), if not empty;
 //   2. the environment variable LAMAS_DDS_PROFILE;
-//   3. loopback.xml next to the executable: <exe dir>/../share/lamas/profiles/,
-//      then <exe dir>/profiles/ (how deploy/ installs it);
-//   4. loopback.xml in the source tree's deploy/profiles/ (builds run in place).
+//   3. loopback.xml next to the executable: <exe dir>/../share/lamas/profiles/
+//      (the installed layout, cmake/install.cmake; the build tree mirrors it
+//      with a link build/share/lamas/profiles -> deploy/profiles), then
+//      <exe dir>/profiles/. No source path is compiled in.
 // A profile may list an environment variable it cannot work without in the
 // participant property "lamas.require_env" (discovery-server.xml needs
 // ROS_DISCOVERY_SERVER); LoadProfile refuses to go on without it.
@@ -66,8 +67,8 @@ struct SecurityFiles {
 // The secure profile's roles, as scripts/make_certs.sh names them.
 inline constexpr std::string_view kSecurityRoles[] = {"referee", "store", "agent", "walker", "monitor"};
 
-// scripts/make_certs.sh: <exe dir>/../share/lamas/make_certs.sh, else the
-// source tree's. Throws DdsError when neither exists.
+// scripts/make_certs.sh as <exe dir>/../share/lamas/make_certs.sh (installed,
+// or the build tree's link to it). Throws DdsError when it does not exist.
 std::string MakeCertsScript();
 
 // Adds the plugins' properties for `security` to `qos` (nothing when its dir
