@@ -3,6 +3,7 @@
 # everything is present), then configures and builds into build/.
 # Usage: scripts/setup.sh            (Release build)
 #        LAMAS_BUILD_DIR=dir LAMAS_CMAKE_ARGS="-DLAMAS_SANITIZE=ON" scripts/setup.sh
+#        LAMAS_SETUP_PACKAGES_ONLY=1 scripts/setup.sh   (packages only: deploy/Dockerfile)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -10,10 +11,12 @@ packages=(
   build-essential cmake pkg-config
   libeigen3-dev libprotobuf-dev protobuf-compiler libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
+  cyclonedds-dev cyclonedds-tools
   python3 python3-matplotlib
   docker-compose iproute2 openssl procps
 )
 scripts/install_missing.sh setup "${packages[@]}"
+[[ -z ${LAMAS_SETUP_PACKAGES_ONLY:-} ]] || exit 0
 
 build_dir=${LAMAS_BUILD_DIR:-build}
 # shellcheck disable=SC2086
