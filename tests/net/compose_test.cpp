@@ -121,12 +121,26 @@ TEST(Compose, EveryServiceUsesTheDiscoveryServerProfile) {
   EXPECT_EQ(env, services.size());
 }
 
-// The image installs what scripts/setup.sh installs by running it on Debian 12.
-TEST(Compose, TheDockerfileBuildsOnDebian12ThroughScriptsSetupSh) {
+// The image is two stages (issue 10): the build stage installs what
+// scripts/setup.sh installs and `cmake --install`s the project into a prefix;
+// the runtime stage holds runtime packages and that prefix in /usr/local, where
+// the compose file's profile paths point.
+TEST(Compose, TheDockerfileBuildsThroughScriptsSetupShAndRunsOnlyTheInstalledTree) {
   const std::string dockerfile = ReadText(std::string(LAMAS_SOURCE_DIR) + "/deploy/Dockerfile");
-  EXPECT_NE(dockerfile.find("\nFROM debian:12\n"), std::string::npos);
-  EXPECT_NE(dockerfile.find("scripts/setup.sh"), std::string::npos);
-  EXPECT_NE(dockerfile.find("/usr/local/share/lamas/profiles"), std::string::npos);
+  const std::size_t build = dockerfile.find("\nFROM debian:12 AS build\n");
+  const std::size_t runtime = dockerfile.find("\nFROM debian:12 AS runtime\n");
+  ASSERT_NE(build, std::string::npos);
+  ASSERT_NE(runtime, std::string::npos);
+  ASSERT_LT(build, runtime);
+  const std::string build_stage = dockerfile.substr(build, runtime - build);
+  const std::string runtime_stage = dockerfile.substr(runtime);
+  EXPECT_NE(build_stage.find("scripts/setup.sh"), std::string::npos);
+  EXPECT_NE(build_stage.find("cmake --install /tmp/build --prefix /opt/lamas"), std::string::npos);
+  EXPECT_NE(runtime_stage.find("COPY --from=build /opt/lamas/ /usr/local/"), std::string::npos);
+  EXPECT_NE(runtime_stage.find("/usr/local/share/lamas/profiles"), std::string::npos);
+  for (const char* build_only : {"setup.sh", "build-essential", "cmake", "-dev"}) {
+    EXPECT_EQ(runtime_stage.find(build_only), std::string::npos) << build_only;
+  }
 }
 
 }  // namespace
