@@ -3,6 +3,7 @@
 #   cmake --install build --prefix P     # P/bin: lamas, lamas-store, lamas-referee, lamas-agent, lamas-walker
 #                                        # P/share/lamas: profiles/, security/, games/, interop/, make_certs.sh
 #   (cd build && cpack -G DEB)           # build/lamas_<version>_amd64.deb, prefix /usr
+#                                        # (cpack builds the whole tree first, like `make install`)
 #
 # The executables find everything relative to themselves (/proc/self/exe):
 # DDS profiles in <exe dir>/../share/lamas/profiles (common/dds/profile.cpp),

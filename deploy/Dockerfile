@@ -2,8 +2,9 @@
 #   build    scripts/setup.sh's Debian packages (their own layer, reused after a
 #            source change), a Release build of the five programs only, and
 #            `cmake --install` into the staging prefix /opt/lamas;
-#   runtime  the runtime packages only (the shared libraries the programs link,
-#            found with dpkg -S, plus fastdds-tools for `fastdds discovery`)
+#   runtime  the runtime packages only (the .deb's Depends, i.e. the packages of
+#            the shared libraries the programs link, found by dpkg-shlibdeps;
+#            fastdds-tools for `fastdds discovery`, openssl for make_certs.sh)
 #            and the installed tree copied to /usr/local: /usr/local/bin/lamas*,
 #            /usr/local/share/lamas/{profiles,security,games,interop}.
 # The programs find their profiles relative to themselves
@@ -28,7 +29,7 @@ FROM debian:12 AS runtime
 ENV DEBIAN_FRONTEND=noninteractive
 RUN apt-get update -q \
  && apt-get install -y -q --no-install-recommends \
-      libfastrtps2.9 libfastcdr1 libprotobuf32 libtinyxml2-9 libssl3 libstdc++6 libgcc-s1 \
+      libfastrtps2.9 libfastcdr1 libprotobuf32 libstdc++6 libgcc-s1 libc6 \
       fastdds-tools openssl \
  && rm -rf /var/lib/apt/lists/*
 COPY --from=build /opt/lamas/ /usr/local/
