@@ -5,6 +5,7 @@
 // store when it writes reinforcement batches of another run.
 #include <chrono>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -56,16 +57,32 @@ std::string InProcessTable(const std::string& flags) {
   return JsonField(train.out, "table_sha256");
 }
 
+struct PeerRun {
+  CommandResult launch;
+  std::string seen;  // the peer's result object
+  int peer_exit = -1;
+};
+
+// Starts cyclone_peer with `peer_args`, waits until its readers exist, then
+// runs `lamas launch` with `flags` beside it.
+PeerRun RunBeside(std::vector<std::string> peer_args, const std::string& flags) {
+  PeerRun run;
+  CyclonePeer peer(std::move(peer_args));
+  if (!peer.ready()) {
+    run.launch.err = "cyclone_peer never printed ready";
+    return run;
+  }
+  run.launch = LaunchRun(flags);
+  run.seen = peer.result(std::chrono::milliseconds(45000), run.peer_exit);
+  return run;
+}
+
 TEST(CycloneInterop, ACycloneParticipantReceivesAndDecodesEveryTopicOfALockstepRun) {
-  CyclonePeer peer({"watch", "40", "20"});
-  ASSERT_TRUE(peer.ready());
   const std::string flags = "--episodes 20 --seed 31";
-  const CommandResult launch = LaunchRun(flags);
+  const auto [launch, seen, peer_exit] = RunBeside({"watch", "40", "20"}, flags);
   ASSERT_EQ(launch.exit_code, 0) << launch.err;
-  int code = -1;
-  const std::string seen = peer.result(std::chrono::milliseconds(45000), code);
   ASSERT_FALSE(seen.empty());
-  EXPECT_EQ(code, 0) << seen;
+  EXPECT_EQ(peer_exit, 0) << seen;
   EXPECT_EQ(JsonField(seen, "errors"), "0") << JsonField(seen, "first_error");
   EXPECT_EQ(JsonField(seen, "run_id"), JsonField(launch.out, "run_id"));
   const long steps = std::stol(JsonField(launch.out, "steps"));
@@ -95,15 +112,11 @@ TEST(CycloneInterop, ACycloneParticipantReceivesAndDecodesEveryTopicOfALockstepR
 
 TEST(CycloneInterop, TheStoreRejectsAndCountsCycloneBatchesWithAWrongRunId) {
   constexpr int kBatches = 5;
-  CyclonePeer peer({"inject", "40", std::to_string(kBatches)});
-  ASSERT_TRUE(peer.ready());
   const std::string flags = "--episodes 150 --seed 32";
-  const CommandResult launch = LaunchRun(flags);
+  const auto [launch, seen, peer_exit] = RunBeside({"inject", "40", std::to_string(kBatches)}, flags);
   ASSERT_EQ(launch.exit_code, 0) << launch.err;
-  int code = -1;
-  const std::string seen = peer.result(std::chrono::milliseconds(45000), code);
   ASSERT_FALSE(seen.empty());
-  EXPECT_EQ(code, 0) << seen;
+  EXPECT_EQ(peer_exit, 0) << seen;
   EXPECT_EQ(JsonField(seen, "store_wrong_run"), std::to_string(kBatches));
   // The referee's summary counts them too, and the table is untouched.
   EXPECT_EQ(JsonField(launch.out, "store_rejected"), std::to_string(kBatches));
