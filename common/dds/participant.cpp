@@ -8,6 +8,7 @@
 
 #include "common/dds/dds_error.hpp"
 #include "common/dds/fresh_identity.hpp"
+#include "common/dds/lossy_transport.hpp"
 
 namespace lamas::dds {
 namespace {
@@ -97,6 +98,7 @@ Participant::Participant(int domain, const ProfileSelection& profile, const Secu
               "DDS participant profile '" + profile.name + "'");
   AddSecurityProperties(security, qos);
   UseFreshShmPort(qos);
+  UseLossyTransportIfAsked(qos);
   auto core = std::make_shared<detail::ParticipantCore>();
   core->participant = RequireEntity(
       CreateFreshParticipant(domain, qos),

@@ -30,6 +30,20 @@ TEST(LockstepParity, OneWalkerProcessGivesTheInProcessTable) { ExpectLaunchMatch
 TEST(LockstepParity, TwoWalkerProcessesGiveTheInProcessTable) { ExpectLaunchMatchesTrain(2, 20, 12); }
 TEST(LockstepParity, FourWalkerProcessesGiveTheInProcessTable) { ExpectLaunchMatchesTrain(4, 20, 13); }
 
+// deploy/profiles/lossy-10.xml: every process drops 10% of the DATA,
+// HEARTBEAT and ACKNACK messages it sends (Fast DDS's test transport);
+// reliable topics repair it, so lockstep still gives the in-process table.
+TEST(LockstepParity, TwoWalkerProcessesUnderTenPercentLossGiveTheInProcessTable) {
+  const std::string flags = QuickRunFlags(20, 15);
+  const std::string train = TrainSummary(flags);
+  const auto launch = Launch(flags + " --mode lockstep --walkers 2 --profile " + std::string(LAMAS_SOURCE_DIR) +
+                             "/deploy/profiles/lossy-10.xml");
+  ASSERT_EQ(launch.exit_code, 0) << launch.err;
+  ASSERT_FALSE(JsonField(train, "table_sha256").empty());
+  EXPECT_EQ(JsonField(launch.out, "table_sha256"), JsonField(train, "table_sha256"));
+  EXPECT_EQ(JsonField(launch.out, "store_rejected"), "0");
+}
+
 // No walker at all: every step goes on entropy only, which is exactly the
 // in-process `entropy` algorithm (the dummies never act; S7 keeps the draws).
 TEST(LockstepParity, ZeroWalkersCompletesEntropyOnlyLikeTheEntropyAlgorithm) {
