@@ -17,13 +17,6 @@ set_target_properties(cyclone_peer PROPERTIES C_STANDARD 11 C_STANDARD_REQUIRED 
 target_include_directories(cyclone_peer PRIVATE ${generated_dir})
 target_compile_options(cyclone_peer PRIVATE -Wall -Wextra)
 target_link_libraries(cyclone_peer PRIVATE CycloneDDS::ddsc m)
-# StoreStats' counters: flat rejected_* members, or (the `config` layout) a
-# sequence of name/value StoreCounter entries. Re-read whenever the IDL changes.
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${wire_idl})
-file(READ ${wire_idl} wire_idl_text)
-if(wire_idl_text MATCHES "struct StoreCounter")
-  target_compile_definitions(cyclone_peer PRIVATE LAMAS_STORE_COUNTERS_SEQUENCE=1)
-endif()
 
 lamas_add_test(NAME interop_test
   SRCS interop_test.cpp

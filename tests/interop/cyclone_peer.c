@@ -23,8 +23,8 @@
  * error, 3 timed out.
  *
  * Only members present in every protocol-3 layout are read (run ids, hashes,
- * sizes, sequences); StoreStats counters are read in either shape (flat
- * rejected_* members or a name/value sequence, LAMAS_STORE_COUNTERS_SEQUENCE). */
+ * sizes, sequences); StoreStats' rejections are its name/value counters
+ * other than duplicates and conflicts (common/protocol/store_core.cpp). */
 #include <inttypes.h>
 #include <math.h>
 #include <stdarg.h>
@@ -223,7 +223,6 @@ static void OnSample(enum Topic topic, const void* sample) {
       const lamas_wire_StoreStats* s = sample;
       SeeRunId(topic, s->run_id);
       if (s->applied > 0 && s->batches == 0) Fail("StoreStats: applied without batches");
-#ifdef LAMAS_STORE_COUNTERS_SEQUENCE
       uint64_t rejected = 0;
       for (uint32_t i = 0; i < s->counters._length; ++i) {
         const char* name = s->counters._buffer[i].name;
@@ -231,13 +230,6 @@ static void OnSample(enum Topic topic, const void* sample) {
         if (strcmp(name, "duplicates") != 0 && strcmp(name, "conflicts") != 0) rejected += s->counters._buffer[i].value;
       }
       g.stats_rejected = rejected;
-#else
-      g.wrong_run = s->rejected_wrong_run;
-      g.stats_rejected = s->rejected_unknown_automaton + s->rejected_action_out_of_range +
-                         s->rejected_non_finite_beta + s->rejected_beta_out_of_range + s->rejected_wrong_run +
-                         s->rejected_wrong_game + s->rejected_malformed_batch + s->rejected_empty_batch +
-                         s->rejected_oversized_batch;
-#endif
       break;
     }
     case kHeartbeat: {
