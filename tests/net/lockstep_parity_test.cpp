@@ -26,9 +26,9 @@ void ExpectLaunchMatchesTrain(int walkers, int episodes, int seed) {
   EXPECT_EQ(JsonField(launch.out, "store_rejected"), "0");
 }
 
-TEST(LockstepParity, OneWalkerProcessGivesTheInProcessTable) { ExpectLaunchMatchesTrain(1, 20, 11); }
+// One and four walkers, walkers joining, leaving and crashing: tests/sim
+// (Simulation.*, Scenario.*) on simulated time; here the real executables.
 TEST(LockstepParity, TwoWalkerProcessesGiveTheInProcessTable) { ExpectLaunchMatchesTrain(2, 20, 12); }
-TEST(LockstepParity, FourWalkerProcessesGiveTheInProcessTable) { ExpectLaunchMatchesTrain(4, 20, 13); }
 
 // deploy/profiles/lossy-10.xml: every process drops 10% of the DATA,
 // HEARTBEAT and ACKNACK messages it sends (Fast DDS's test transport);
@@ -36,7 +36,7 @@ TEST(LockstepParity, FourWalkerProcessesGiveTheInProcessTable) { ExpectLaunchMat
 TEST(LockstepParity, TwoWalkerProcessesUnderTenPercentLossGiveTheInProcessTable) {
   const std::string flags = QuickRunFlags(20, 15);
   const std::string train = TrainSummary(flags);
-  const auto launch = Launch(flags + " --mode lockstep --walkers 2 --profile " + std::string(LAMAS_SOURCE_DIR) +
+  const auto launch = Launch(flags + " --mode lockstep --walkers 2 --dds-profile " + std::string(LAMAS_SOURCE_DIR) +
                              "/deploy/profiles/lossy-10.xml");
   ASSERT_EQ(launch.exit_code, 0) << launch.err;
   ASSERT_FALSE(JsonField(train, "table_sha256").empty());

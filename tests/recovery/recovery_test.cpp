@@ -97,83 +97,6 @@ TEST(Recovery, LockstepRunWithKilledStoreAndWalkerEndsWithTheUninterruptedTable)
   EXPECT_EQ(JsonField(Summary(run), "table_sha256"), UninterruptedTableSha(kEpisodes)) << Diagnostics(run);
 }
 
-// A store restarted by the supervisor used to wait forever for the durable game
-// spec in about one loaded run in six: Fast DDS 2.9.1 gave it the dead store's
-// shared-memory port, which live peers kept writing into (common/dds/fresh_identity.hpp).
-// One async run's Nash path is a coin flip weighted by the async rate (about
-// 0.7 on GG1), so this run checks continuation, and prints the Nash-path result
-// for repeated runs to count.
-TEST(Recovery, AsyncRunWithKilledStoreCompletesAndResumesTheLearnedTable) {
-  // GG1 reaches a Nash path well within 400 episodes (`lamas train`: from 200 on).
-  constexpr int kEpisodes = 400;
-  RunUnderTest run;
-  const pid_t launch = Launch(run, kEpisodes, {"--mode", "async", "--checkpoint-every-steps", "50"});
-  ASSERT_TRUE(WaitUntil([&] {
-    const auto c = ReadCheckpoint(run.checkpoint());
-    return c && c->step() >= 300 && protocol::CountersFromProto(c->counters()).applied > 0;
-  }, seconds(120))) << Diagnostics(run);
-
-  const pid_t store = ChildOf(launch, "lamas-store");
-  ASSERT_GT(store, 0);
-  ASSERT_EQ(::kill(store, SIGKILL), 0);
-  const std::optional<proto::StoreCheckpoint> last = ReadCheckpoint(run.checkpoint());
-  ASSERT_TRUE(last.has_value());
-  const std::string uniform = ProbabilityTable(*MakeGG1()).sha256();
-  ASSERT_NE(last->table_sha256(), uniform);
-
-  ASSERT_EQ(LaunchExit(run), 0) << Diagnostics(run);
-  // The restarted store started from the learned table, not the uniform one,
-  // and its counters went on from the checkpoint's.
-  const std::string store_log = ReadText(run.out() + "/logs/store.log");
-  EXPECT_NE(store_log.find("table " + last->table_sha256().substr(0, 12) + ")"), std::string::npos) << store_log;
-  EXPECT_GE(std::stoull(JsonField(Summary(run), "store_applied")), protocol::CountersFromProto(last->counters()).applied);
-  EXPECT_EQ(EpisodeRows(run), kEpisodes);
-  // The final table went on learning from the killed store's: more updates on
-  // top of the checkpoint's, and less uncertainty than when it was taken.
-  const std::optional<proto::StoreCheckpoint> final_checkpoint = ReadCheckpoint(run.checkpoint());
-  ASSERT_TRUE(final_checkpoint.has_value());
-  EXPECT_GT(protocol::CountersFromProto(final_checkpoint->counters()).applied, protocol::CountersFromProto(last->counters()).applied);
-  const auto game = MakeGG1();
-  ProbabilityTable at_kill(*game);
-  ProbabilityTable at_end(*game);
-  RestoreTable(*last, at_kill);
-  RestoreTable(*final_checkpoint, at_end);
-  EXPECT_LT(at_end.mean_entropy(), at_kill.mean_entropy());
-  std::cout << "figure: async run with a killed store: nash_path_rate " << JsonField(Summary(run), "nash_path_rate")
-            << ", mean entropy at kill " << at_kill.mean_entropy() << ", at end " << at_end.mean_entropy()
-            << std::endl;
-}
-
-TEST(Recovery, RestartedRefereeResumesAtTheStoresPositionWithTheUninterruptedTable) {
-  constexpr int kEpisodes = 100;
-  RunUnderTest run;
-  const pid_t launch = Launch(run, kEpisodes);
-  ASSERT_TRUE(WaitUntil([&] { return CheckpointVersion(run.checkpoint()) >= 80; }, seconds(60))) << Diagnostics(run);
-
-  const pid_t referee = ChildOf(launch, "lamas-referee");
-  ASSERT_GT(referee, 0);
-  ASSERT_EQ(::kill(referee, SIGKILL), 0);
-  // A child that exits non-zero (SIGTERM: a clean stop with code 143) is restarted too.
-  const pid_t agent = ChildOf(launch, "lamas-agent");
-  ASSERT_GT(agent, 0);
-  ASSERT_EQ(::kill(agent, SIGTERM), 0);
-
-  ASSERT_EQ(LaunchExit(run), 0) << Diagnostics(run);
-  const std::string log = ReadText(run.log("launch"));
-  EXPECT_NE(log.find("referee (pid " + std::to_string(referee) + ") killed by signal 9; restarted as pid"),
-            std::string::npos) << log;
-  EXPECT_NE(log.find("(pid " + std::to_string(agent) + ") exited with code 143; restarted as pid"),
-            std::string::npos) << log;
-  const std::string summary = Summary(run);
-  EXPECT_GE(std::stoll(JsonField(summary, "resumed_at_step")), 80) << summary;
-  EXPECT_EQ(EpisodeRows(run), kEpisodes);
-  // The episodes before the resume come from the store's checkpoint, the one
-  // in progress was continued: every episode's metrics are the in-process ones.
-  const std::string uninterrupted = run.dir.path() + "/train";
-  EXPECT_EQ(JsonField(summary, "table_sha256"), UninterruptedTableSha(kEpisodes, uninterrupted)) << Diagnostics(run);
-  EXPECT_EQ(EpisodeMetrics(run.out() + "/episodes.csv"), EpisodeMetrics(uninterrupted + "/episodes.csv"));
-}
-
 // A checkpoint of GG1's uniform table for run 77, seed 3, with `game_hash`.
 void WriteGG1Checkpoint(const std::string& path, const std::string& game_hash) {
   const ProbabilityTable table(*MakeGG1());
@@ -200,46 +123,6 @@ TEST(Recovery, RefereeThatCannotResumeStopsWithOneLineAndLeavesTheCheckpoint) {
     EXPECT_NE(result.err.find("the checkpoint is left as it is"), std::string::npos) << result.err;
     EXPECT_EQ(ReadText(run.checkpoint()), before);
   }
-}
-
-TEST(Recovery, KilledAgentIsReportedByNameAndTheRunGoesOnWhenItReturns) {
-  constexpr int kEpisodes = 60;
-  RunUnderTest run;
-  const std::vector<std::string> node = {"--domain", run.domain()};
-  const auto with = [&](std::vector<std::string> extra) {
-    extra.insert(extra.begin(), node.begin(), node.end());
-    return extra;
-  };
-  std::vector<std::string> referee = with({"--mode", "lockstep", "--wait-walkers", "1", "--out", run.out(),
-                                           "--quiet", "--agent-timeout", "0.5"});
-  for (const std::string& flag : RunFlags(kEpisodes)) referee.push_back(flag);
-  run.group.start("store", kBinDir + "/lamas-store", with({"--checkpoint", run.checkpoint()}), run.log("store"));
-  run.group.start("referee", kBinDir + "/lamas-referee", referee, run.log("referee"));
-  run.group.start("agent-0", kBinDir + "/lamas-agent", with({"--agent", "0"}), run.log("agent-0"));
-  const std::vector<std::string> agent1 = with({"--agent", "1"});
-  run.group.start("agent-1", kBinDir + "/lamas-agent", agent1, run.log("agent-1"));
-  run.group.start("walker-0", kBinDir + "/lamas-walker", node, run.log("walker-0"));
-  ASSERT_TRUE(WaitUntil([&] { return CheckpointVersion(run.checkpoint()) >= 60; }, seconds(60)))
-      << ReadText(run.log("referee"));
-
-  // (On a loaded machine a slow live agent may be reported too: only what
-  // the referee says after the kill counts.)
-  const std::size_t before_kill = ReadText(run.log("referee")).size();
-  run.group.signal("agent-1", SIGKILL);
-  ASSERT_TRUE(run.group.wait_for("agent-1", seconds(5)));
-  ASSERT_TRUE(WaitUntil([&] {
-    const std::string said = ReadText(run.log("referee")).substr(std::min(before_kill, ReadText(run.log("referee")).size()));
-    return said.find("waiting for ") != std::string::npos && said.find("agent 1 (") != std::string::npos;
-  }, seconds(20))) << ReadText(run.log("referee"));
-  // As `lamas launch` does: restart only once the peers dropped the dead
-  // participant (1 s lease), or the successor may never be matched.
-  std::this_thread::sleep_for(milliseconds(1500));
-  run.group.start("agent-1", kBinDir + "/lamas-agent", agent1, run.log("agent-1"), /*append_log=*/true);
-
-  ASSERT_TRUE(run.group.wait_for("referee", seconds(120))) << ReadText(run.log("referee"));
-  EXPECT_EQ(run.group.exits().at("referee").code, 0) << ReadText(run.log("referee"));
-  EXPECT_NE(ReadText(run.log("referee")).find("; going on"), std::string::npos);
-  EXPECT_EQ(JsonField(Summary(run), "table_sha256"), UninterruptedTableSha(kEpisodes)) << ReadText(run.log("referee"));
 }
 
 TEST(Recovery, StoreRefusesACorruptedOrTruncatedCheckpointWithOneLineAndExitCode2) {

@@ -19,6 +19,53 @@ ScheduleResult RunPlan(SimConfig config, FaultPlan plan, std::uint64_t seed = 1)
   return r;
 }
 
+bool Said(const ScheduleResult& r, const std::string& who, const std::string& what) {
+  for (const std::string& line : r.trace) {
+    if (line.find(who) != std::string::npos && line.find("log: ") != std::string::npos &&
+        line.find(what) != std::string::npos) {
+      return true;
+    }
+  }
+  return false;
+}
+
+// (tests/recovery's killed-agent case, in simulated time.) The referee names
+// the missing agent after its 2 s timeout, and the run goes on identically
+// once the agent's restart has read the store's shards.
+TEST(Scenario, AgentCrashingMidRunIsNamedByTheRefereeAndTheRunGoesOnWhenItReturns) {
+  FaultPlan plan;
+  plan.step_crashes = {StepCrash{.step = 30, .target = Target::kAgent, .index = 1, .down_for = Ms(3500)}};
+  SimConfig config = SmallRun(RunMode::kLockstep, {});
+  config.keep_trace = true;
+  const ScheduleResult r = RunPlan(config, plan);
+  ASSERT_TRUE(r.passed) << r.report();
+  EXPECT_EQ(r.faults.crashes, 1u);
+  EXPECT_EQ(r.faults.restarts, 1u);
+  EXPECT_TRUE(Said(r, "referee", "waiting for agent 1 (")) << r.report();
+  EXPECT_TRUE(Said(r, "referee", "; going on")) << r.report();
+}
+
+// (tests/net's killed-walker case.) A walker down for longer than its 1 s
+// lease loses its groups to the others and gets some back when it returns;
+// lockstep stays the in-process run throughout.
+TEST(Scenario, WalkerCrashingForLongerThanItsLeaseIsReassignedAwayFromAndBack) {
+  FaultPlan plan;
+  plan.step_crashes = {StepCrash{.step = 20, .target = Target::kWalker, .index = 0, .down_for = Ms(2500)}};
+  SimConfig config = SmallRun(RunMode::kLockstep, {});
+  config.keep_trace = true;
+  const ScheduleResult r = RunPlan(config, plan);
+  ASSERT_TRUE(r.passed) << r.report();
+  EXPECT_EQ(r.faults.crashes, 1u);
+  std::size_t assignments = 0;
+  for (const std::string& line : r.trace) {
+    if (line.find("store#") != std::string::npos && line.find("publishes assignment") != std::string::npos) {
+      ++assignments;
+    }
+  }
+  // 3 walkers at the start, 2 after the lease, 3 after the return: at least 3 + 2 + 3.
+  EXPECT_GE(assignments, 8u) << r.report();
+}
+
 TEST(Scenario, WalkerJoiningMidRunKeepsLockstepIdentical) {
   FaultPlan plan;
   plan.joins = {Ms(80)};
