@@ -48,11 +48,12 @@ struct Totals {
 
 double CpuSeconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
 
-std::string Json(const Totals& t, double wall_seconds, double cpu_seconds, const SimulateOptions& o) {
+std::string Json(const Totals& t, double wall_seconds, double cpu_seconds, const SimulateOptions& o,
+                 const TrainRequest& request) {
   std::ostringstream out;
   out.precision(6);
   out << "{\"game\":\"" << o.run.game << "\",\"mode\":\"" << o.mode << "\",\"faults_enabled\":\"" << o.faults
-      << "\",\"walkers\":" << o.walkers << ",\"episodes\":" << o.run.episodes << ",\"seed\":" << o.run.seed
+      << "\",\"walkers\":" << o.walkers << ",\"episodes\":" << request.config.episodes << ",\"seed\":" << request.seed
       << ",\"schedules\":" << t.schedules << ",\"passed\":" << t.passed
       << ",\"failed\":" << t.schedules - t.passed << ",\"failing_seeds\":[";
   for (std::size_t i = 0; i < t.failing_seeds.size(); ++i) out << (i ? "," : "") << t.failing_seeds[i];
@@ -71,7 +72,9 @@ std::string Json(const Totals& t, double wall_seconds, double cpu_seconds, const
 void RunSimulate(const SimulateOptions& o) {
   if (o.walkers < 0) throw UsageError("--walkers must be >= 0");
   if (o.schedules < 1) throw UsageError("--schedules must be >= 1");
-  const TrainRequest request = ToTrainRequest(o.run);
+  RunFlags run = o.run;
+  run.given.try_emplace("episodes", "50");  // a schedule is short unless asked
+  const TrainRequest request = ToTrainRequest(run);
   sim::SimConfig config;
   config.game = request.game;
   config.config = request.config;
@@ -112,10 +115,10 @@ void RunSimulate(const SimulateOptions& o) {
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const double cpu = CpuSeconds() - cpu_start;
   if (o.json) {
-    std::cout << Json(totals, wall, cpu, o) << std::endl;
+    std::cout << Json(totals, wall, cpu, o, request) << std::endl;
   } else {
     std::cout << totals.passed << " of " << totals.schedules << " schedules passed (" << o.run.game << ", "
-              << o.mode << ", faults " << o.faults << ", " << o.walkers << " walkers, " << o.run.episodes
+              << o.mode << ", faults " << o.faults << ", " << o.walkers << " walkers, " << request.config.episodes
               << " episodes) in " << wall << " s (" << totals.schedules / wall << " schedules/s, "
               << totals.simulated_seconds << " simulated s)\n"
               << "faults: " << totals.faults.json() << "\n";
@@ -133,7 +136,6 @@ void RunSimulate(const SimulateOptions& o) {
 
 void AddSimulateCommand(CLI::App& app) {
   auto o = std::make_shared<SimulateOptions>();
-  o->run.episodes = 50;
   CLI::App* simulate = app.add_subcommand(
       "simulate", "run the networked topology in one process under seeded fault schedules (deterministic)");
   AddRunFlags(*simulate, o->run, /*with_runs=*/false);

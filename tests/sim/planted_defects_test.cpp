@@ -100,10 +100,11 @@ TEST(PlantedDefects, RefereeAdvancingBeforeTheLastUpdateOfAStepIsFound) {
 
 TEST(PlantedDefects, RestartedStoreForgettingTheEpisodeLogIsFound) {
   const StoreFactory<ForgetfulStore> factory;
-  // A store crash, then a referee crash that resumes from the store's checkpoint.
+  // A store crash, then a referee crash that resumes from the store's
+  // checkpoint: the referee finishes, the store and every other role never do.
   SimConfig config = SmallRun(RunMode::kLockstep, ParseFaults("crash"), /*episodes=*/50);
   config.factory = &factory;
-  ExpectFound(config, "reports", /*expected_seed=*/93);
+  ExpectFound(config, "liveness", /*expected_seed=*/118);
 }
 
 TEST(PlantedDefects, WalkerKeepingStatesItWasReassignedAwayFromIsFound) {
