@@ -107,7 +107,7 @@ class RefereeMachine::Impl {
     deadline_ = now + config_.startup_timeout;
     out.publish(ToGameSpec(spec_));
     // A predecessor that died between the store applying an episode's last
-    // step and its own report never sent that report (FOUND.md, FOUND-4):
+    // step and its own report never sent that report (docs/simulator-defects.md, FOUND-4):
     // the last finished episode's is sent again (an identical report is the
     // same one to the monitor).
     if (config_.resume && !episodes_.empty()) out.publish(ReportOf(episodes_.size() - 1, episodes_.back()));
@@ -267,7 +267,7 @@ class RefereeMachine::Impl {
   // actions for) applied a step with a Transition a crashed predecessor sent
   // after the checkpoint this one resumed from was read. No agent answers a
   // step whose table is gone, but the store's newer checkpoint holds the
-  // position: exit 3 and be restarted to read it (FOUND.md, FOUND-3).
+  // position: exit 3 and be restarted to read it (docs/simulator-defects.md, FOUND-3).
   void refuse_store_ahead() const {
     if (spec_.mode != RunMode::kLockstep || !replica_.complete()) return;
     const std::uint64_t version = replica_.min_version();

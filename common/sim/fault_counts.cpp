@@ -50,4 +50,17 @@ std::string FaultCounts::json() const {
   return out + "}";
 }
 
+std::string FaultCounts::text() const {
+  FaultCounts copy = *this;
+  std::string out;
+  ForEach(copy, [&](const char* name, std::uint64_t& v) {
+    if (v == 0) return;
+    if (!out.empty()) out += ", ";
+    std::string kind = name;
+    for (char& ch : kind) ch = ch == '_' ? ' ' : ch;
+    out += std::to_string(v) + " " + kind;
+  });
+  return out.empty() ? "none" : out;
+}
+
 }  // namespace lamas::sim

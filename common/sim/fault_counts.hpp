@@ -26,6 +26,9 @@ struct FaultCounts {
   std::uint64_t total() const;
   // {"delayed":1,...} in the order above.
   std::string json() const;
+  // "500 delayed, 143 dropped, ..." (kinds that happened, in the order above;
+  // "none" when nothing did), for people.
+  std::string text() const;
 };
 
 }  // namespace lamas::sim

@@ -117,15 +117,20 @@ void RunSimulate(const SimulateOptions& o) {
   if (o.json) {
     std::cout << Json(totals, wall, cpu, o, request) << std::endl;
   } else {
+    char figures[160];
+    std::snprintf(figures, sizeof figures, "%.1f s wall, %.0f schedules/s, %.0f simulated s", wall,
+                  wall > 0 ? totals.schedules / wall : 0.0, totals.simulated_seconds);
     std::cout << totals.passed << " of " << totals.schedules << " schedules passed (" << o.run.game << ", "
               << o.mode << ", faults " << o.faults << ", " << o.walkers << " walkers, " << request.config.episodes
-              << " episodes) in " << wall << " s (" << totals.schedules / wall << " schedules/s, "
-              << totals.simulated_seconds << " simulated s)\n"
-              << "faults: " << totals.faults.json() << "\n";
+              << " episodes; seeds " << request.seed << ".." << request.seed + static_cast<std::uint64_t>(o.schedules) - 1
+              << ") in " << figures << "\n"
+              << (totals.passed == totals.schedules ? "faults survived: " : "faults: ") << totals.faults.text()
+              << "\n";
     if (totals.schedules == 1) std::cout << "table_sha256: " << totals.table_sha256 << "\n";
     for (std::uint64_t seed : totals.failing_seeds) {
-      std::cout << "failed: seed " << seed << " (replay: lamas simulate ... --seed " << seed
-                << " --schedules 1 --trace)\n";
+      std::cout << "failed: seed " << seed << "; replay: lamas simulate --game " << o.run.game << " --mode " << o.mode
+                << " --walkers " << o.walkers << " --episodes " << request.config.episodes << " --faults " << o.faults
+                << " --seed " << seed << " --schedules 1 --trace\n";
     }
   }
   std::cout.flush();

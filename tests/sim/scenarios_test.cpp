@@ -15,7 +15,9 @@ ScheduleResult RunPlan(SimConfig config, FaultPlan plan, std::uint64_t seed = 1)
   config.plan = std::move(plan);
   const Reference reference = RunReference(config);
   ScheduleResult r = RunSchedule(config, reference, seed);
-  if (r.passed) EXPECT_EQ(r.table_sha256, reference.table_sha256);
+  if (r.passed) {
+    EXPECT_EQ(r.table_sha256, reference.table_sha256);
+  }
   return r;
 }
 

@@ -91,7 +91,8 @@ FigureEntry EpisodeFigure(const ScalingResults& r, int game, const std::string& 
     csv += std::to_string(cells.front()->checkpoint_episodes[k]);
     for (const ScalingCell* c : cells) {
       const MeanCi m = AtCheckpoint(*c, trace, k);
-      csv += "," + ShortNumber(m.mean) + "," + ShortNumber(m.lo) + "," + ShortNumber(m.hi);
+      // (appended piecewise: "," + std::string&& trips GCC 12's -Wrestrict)
+      for (const double x : {m.mean, m.lo, m.hi}) csv.append(",").append(ShortNumber(x));
     }
     csv += "\n";
   }
@@ -126,7 +127,11 @@ FigureEntry LadderFigure(const ScalingResults& r, const std::string& what, const
           states = c.runs.front().states;
         }
       }
-      csv += m ? "," + ShortNumber(m->mean) + "," + ShortNumber(m->lo) + "," + ShortNumber(m->hi) : std::string(",,,");
+      if (!m) {
+        csv += ",,,";
+        continue;
+      }
+      for (const double x : {m->mean, m->lo, m->hi}) csv.append(",").append(ShortNumber(x));
     }
     csv += "\n";
     f.ticks.emplace_back(static_cast<int>(g), r.scale.games[g].name + "\n(" + std::to_string(states) + ")");
