@@ -5,6 +5,7 @@
 #include <cstdint>
 
 #include "common/core/error.hpp"
+#include "common/protocol/report_history.hpp"
 
 namespace lamas::dds {
 namespace {
@@ -34,7 +35,10 @@ constexpr std::array<TopicPolicy, static_cast<std::size_t>(TopicKind::kBench) + 
     /*kWalkerHeartbeat=*/
     {.keyed = true, .reliable = false, .max_instances = 1024, .liveliness_lease = milliseconds(1000)},
     /*kWalkerAssignment=*/{.keyed = true, .durable = true, .max_instances = 1024},
-    /*kEpisodeReport=*/{.durable = true, .depth = 256, .max_samples_per_instance = 256},
+    /*kEpisodeReport=*/
+    {.durable = true,
+     .depth = protocol::kEpisodeReportHistory,
+     .max_samples_per_instance = protocol::kEpisodeReportHistory},
     /*kBench=*/{.keep_all = true, .max_samples_per_instance = 256},
 }};
 

@@ -27,6 +27,7 @@
 #include "common/core/error.hpp"
 #include "common/protocol/machines.hpp"
 #include "common/protocol/referee_report.hpp"
+#include "common/protocol/report_history.hpp"
 #include "common/protocol/run_position.hpp"
 #include "common/protocol/spec_gate.hpp"
 #include "common/protocol/stall_notice.hpp"
@@ -106,11 +107,18 @@ class RefereeMachine::Impl {
     started_ = now;
     deadline_ = now + config_.startup_timeout;
     out.publish(ToGameSpec(spec_));
-    // A predecessor that died between the store applying an episode's last
-    // step and its own report never sent that report (docs/simulator-defects.md, FOUND-4):
-    // the last finished episode's is sent again (an identical report is the
-    // same one to the monitor).
-    if (config_.resume && !episodes_.empty()) out.publish(ReportOf(episodes_.size() - 1, episodes_.back()));
+    // A predecessor's last reports may never have reached every reader: it
+    // died between the store applying an episode's last step and its report
+    // (docs/simulator-defects.md, FOUND-4), or with a report published but
+    // not yet repaired to a reader that lost it (FOUND-5). The finished
+    // episodes' reports are sent again, as many as the topic's durable
+    // history keeps, so the new writer's history is what the old one's was
+    // (an identical report is the same one to its readers).
+    if (config_.resume) {
+      const std::size_t keep = kEpisodeReportHistory;
+      const std::size_t first = episodes_.size() > keep ? episodes_.size() - keep : 0;
+      for (std::size_t e = first; e < episodes_.size(); ++e) out.publish(ReportOf(e, episodes_[e]));
+    }
     advance(now, out);
   }
 

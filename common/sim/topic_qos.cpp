@@ -4,6 +4,8 @@
 #include <functional>
 #include <string_view>
 
+#include "common/protocol/report_history.hpp"
+
 namespace lamas::sim {
 namespace {
 
@@ -23,7 +25,7 @@ const std::array<TopicQos, protocol::kNumTopics> kQos = {{
     /*kStoreStats=*/kState,
     /*kHeartbeat=*/{.keyed = true, .reliable = false, .liveliness_lease = Ms(1000)},
     /*kAssignment=*/{.keyed = true, .durable = true},
-    /*kEpisodeReport=*/{.durable = true, .depth = 256},
+    /*kEpisodeReport=*/{.durable = true, .depth = protocol::kEpisodeReportHistory},
 }};
 
 template <std::size_t N>

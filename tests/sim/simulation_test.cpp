@@ -55,12 +55,12 @@ TEST(Simulation, AsyncKeepsEveryInvariantUnderAllFaults) {
   }
 }
 
-// The schedules that found FOUND-1..4 (docs/simulator-defects.md), as
+// The schedules that found FOUND-1..5 (docs/simulator-defects.md), as
 // `lamas simulate --faults all --episodes 50 --walkers 3 --seed S --schedules 1`
 // runs them: the run's seed is the schedule's.
 TEST(Simulation, SeedsThatFoundDefectsPass) {
   const std::pair<const char*, std::uint64_t> found[] = {{"gg1", 1},   {"gg1", 27}, {"gg1", 34}, {"gg1", 159},
-                                                         {"gg1", 613}, {"gg2", 4},  {"gg2", 7}};
+                                                         {"gg1", 613}, {"gg1", 3270}, {"gg2", 4},  {"gg2", 7}};
   for (const auto& [game, seed] : found) {
     SimConfig config = SmallRun(RunMode::kLockstep, ParseFaults("all"), /*episodes=*/50);
     config.game = LoadGame(game);

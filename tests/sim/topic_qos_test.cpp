@@ -17,7 +17,9 @@ TEST(SimTopicQos, MatchesTheDdsPoliciesOfEveryTopic) {
     EXPECT_EQ(sim.reliable, real.reliable);
     EXPECT_EQ(sim.durable, real.durable);
     EXPECT_EQ(sim.keep_all, real.keep_all);
-    if (!real.keep_all) EXPECT_EQ(sim.depth, real.depth);
+    if (!real.keep_all) {
+      EXPECT_EQ(sim.depth, real.depth);
+    }
     EXPECT_EQ(sim.liveliness_lease, Time(real.liveliness_lease));
   }
 }
