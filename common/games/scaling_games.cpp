@@ -77,10 +77,11 @@ proto::MarkovGameDef RandomGameDefinition(const RandomGameSpec& spec) {
   std::vector<int> next;
   for (int s = 0; s < spec.states; ++s) {
     proto::State* state = def.add_states();
-    state->set_name("s" + std::to_string(s));
+    // (names appended, not prefixed: "s" + std::string&& trips GCC 12's -Wrestrict)
+    state->set_name(std::string("s").append(std::to_string(s)));
     for (int i = 0; i < spec.agents; ++i) {
       proto::AgentActions* actions = state->add_agent_actions();
-      for (int a = 0; a < spec.actions; ++a) actions->add_names("a" + std::to_string(a));
+      for (int a = 0; a < spec.actions; ++a) actions->add_names(std::string("a").append(std::to_string(a)));
     }
     std::fill(joint.begin(), joint.end(), 0);
     for (int j = 0;; ++j) {  // joint actions, agent n-1 fastest
