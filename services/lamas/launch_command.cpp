@@ -2,6 +2,7 @@
 // machine, supervised until the run ends or Ctrl-C.
 #include "services/lamas/launch_command.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <filesystem>
 #include <fstream>
@@ -24,6 +25,9 @@
 #include "common/protocol/run_spec.hpp"
 #include "services/lamas/cli_words.hpp"
 #include "services/lamas/commands.hpp"
+#include "services/lamas/launch_checks.hpp"
+#include "services/lamas/launch_resume.hpp"
+#include "services/lamas/launch_summary.hpp"
 
 namespace lamas {
 namespace {
@@ -115,15 +119,6 @@ class LaunchProgress {
   ProgressBar bar_;
   long shown_ = 0;
 };
-
-std::string LastLine(const std::string& path) {
-  std::ifstream in(path);
-  std::string line, last;
-  while (std::getline(in, line)) {
-    if (!line.empty()) last = line;
-  }
-  return last;
-}
 
 using RestartCounts = std::map<std::string, int>;
 
@@ -218,7 +213,7 @@ int Supervise(const LaunchOptions& o, const std::vector<ChildCommand>& plan, con
     for (const net::ChildExit& e : group.reap()) {
       const auto done = restarts.find(e.name);
       const ChildFate fate = DecideChildFate(e, done == restarts.end() ? 0 : done->second, o.max_restarts);
-      const std::string why = LastLine(logs + "/" + e.name + ".log");
+      const std::string why = RoleErrorLine(logs + "/" + e.name + ".log");
       const std::string what = e.name + " " + HowItEnded(e) + (why.empty() ? "" : ": " + why);
       switch (fate) {
         case ChildFate::kRestart: {
@@ -252,16 +247,16 @@ void RunLaunch(LaunchOptions o) {
     warnings.push_back("--walker-pace has no effect with --mode lockstep");
   }
   for (const std::string& warning : warnings) std::cerr << "lamas launch: warning: " << warning << "\n";
-  if (!o.out.empty() && !o.dry_run) ProveWritable(o.out);
+  CheckLaunchInputs(o);  // before any process starts
   TempDir temp;
   if (o.out.empty() && !o.dry_run) {
     char pattern[] = "/tmp/lamas-launch-XXXXXX";
     if (::mkdtemp(pattern) == nullptr) throw UsageError("cannot create a temporary directory");
     temp.path = o.out = pattern;
   }
-  if (o.secure && o.security.empty()) {  // fresh keys for this run only
+  if (o.secure && o.security.empty()) {  // fresh keys for this run only (kept for its resumption)
     o.security = o.out + "/security";
-    if (!o.dry_run) net::MakeSecurityDir(o.security);
+    if (!o.dry_run && !(o.resuming && fs::exists(o.security))) net::MakeSecurityDir(o.security);
   }
   const std::vector<ChildCommand> plan = LaunchPlan(o, request.game->num_agents());
   if (o.dry_run) {
@@ -272,9 +267,12 @@ void RunLaunch(LaunchOptions o) {
   fs::create_directories(logs);
   // A new run: a checkpoint left by an earlier launch into this directory
   // must not be resumed by this one's store or referee.
-  for (const std::string& stale : {LaunchCheckpointPath(o.out), LaunchCheckpointPath(o.out) + ".prev"}) {
-    std::error_code ignored;
-    fs::remove(stale, ignored);
+  if (!o.resuming) {
+    for (const std::string& stale : {LaunchCheckpointPath(o.out), LaunchCheckpointPath(o.out) + ".prev"}) {
+      std::error_code ignored;
+      fs::remove(stale, ignored);
+    }
+    if (temp.path.empty()) SaveLaunchArgs(o.out, o.given_args);
   }
   dds::SignalStop signals([] {});
   net::ProcessGroup group;
@@ -297,15 +295,92 @@ void RunLaunch(LaunchOptions o) {
   if (!group.stop_all(milliseconds(5000)) || !clean) net::CleanZombieShm();
   if (code != 0) {
     if (code > 128) {
-      std::cerr << "lamas launch: interrupted; stopped every process\n";
+      if (temp.path.empty()) {
+        std::cerr << KeepInterruptedWork(o.out, request, mode, code - 128);
+      } else {
+        std::cerr << "lamas launch: interrupted; stopped every process (nothing kept: no --out)\n";
+      }
       throw Interrupted{code - 128};
     }
     throw UsageError("lamas-referee exited with code " + std::to_string(code) + ": " +
-                     LastLine(logs + "/referee.log"));
+                     RoleErrorLine(logs + "/referee.log"));
   }
   const std::string summary = AmendSummary(o.out, group, restarts);
-  if (o.json) std::cout << summary << std::endl;
-  if (!o.quiet && !o.json) std::cerr << "done; outputs in " << (temp.path.empty() ? o.out : "(none: no --out)") << "\n";
+  if (o.json) {
+    std::cout << summary << std::endl;
+  } else if (!o.quiet) {
+    std::cout << LaunchHumanSummary({&request, o.walkers, summary, restarts, temp.path.empty() ? o.out : ""});
+  }
+}
+
+}  // namespace
+
+namespace {
+
+// Every flag of `lamas launch` but --resume, into `o`; returns --security's option.
+CLI::Option* AddLaunchFlags(CLI::App& launch, const std::shared_ptr<LaunchOptions>& o) {
+  AddRunFlags(launch, o->run, /*with_runs=*/false);
+  launch.add_option("--mode", o->mode, "lockstep (bit-identical to lamas train) | async")->capture_default_str();
+  launch.add_option("--walkers", o->walkers, "dummy-walker processes")->capture_default_str()->check(AtLeast(0));
+  launch.add_option("--max-staleness", o->max_staleness,
+                     "async: steps the agents' own updates may lag in the table they act on (default 0)")
+      ->check(AtLeast(0));
+  launch.add_option("--walker-pace", o->walker_pace,
+                     "async: sweeps over its groups each walker may make per real step (0: no cap)")
+      ->capture_default_str()
+      ->check(AtLeast(0));
+  launch.add_option("--domain", o->domain, "DDS domain id")->capture_default_str()->check(InRange(0, 232));
+  launch.add_option("--dds-profile,--profile", o->profile,
+                     "Fast DDS XML profile for every process (default: loopback)");
+  CLI::Option* secure = launch.add_option(
+      "--security,--secure", o->security,
+      "DDS Security for every process with the keys in DIR (scripts/make_certs.sh DIR); without DIR, "
+      "fresh keys in OUT/security");
+  secure->expected(0, 1)->type_name("[DIR]");
+  launch.add_option("--out", o->out, "write episodes.csv, summary.json, policy.txt/.tsv and logs/ here");
+  launch.add_flag("--json", o->json, "print the summary as one JSON object on stdout");
+  launch.add_flag("--quiet", o->quiet, "no progress bar or messages");
+  launch.add_flag("--dry-run", o->dry_run, "print each process's command line and exit");
+  launch.add_option("--max-restarts", o->max_restarts,
+                     "restart a child that dies (signal or non-zero exit other than 2) at most this often")
+      ->capture_default_str()
+      ->check(AtLeast(0));
+  launch.add_option("--restart-delay", o->restart_delay_s,
+                     "seconds before a dead child is restarted (a little over the DDS lease, so its peers "
+                     "have dropped the dead participant)")
+      ->capture_default_str()
+      ->check(AtLeast(0));
+  launch.add_option("--checkpoint-every-steps", o->checkpoint_every_steps,
+                     "the store's checkpoint interval in steps (default: lockstep 1, async 0)")
+      ->check(AtLeast(0));
+  launch.add_option("--checkpoint-every-seconds", o->checkpoint_every_seconds,
+                     "the store's checkpoint interval in seconds (default: lockstep 0, async 1)")
+      ->check(AtLeast(0));
+  launch.add_option("--checkpoint-sync-seconds", o->checkpoint_sync_seconds,
+                     "fsync the store's checkpoint at most this often (default 1; 0: every one)")
+      ->check(AtLeast(0));
+  return secure;
+}
+
+// The options of the launch whose outputs are in given.resume, read back
+// from its launch.args; --quiet and --json may be given again.
+LaunchOptions ResumedLaunch(const LaunchOptions& given) {
+  CLI::App parser;
+  auto o = std::make_shared<LaunchOptions>();
+  const CLI::Option* secure = AddLaunchFlags(parser, o);
+  std::vector<std::string> args = LoadLaunchArgs(given.resume);
+  std::reverse(args.begin(), args.end());  // CLI11 takes them last first
+  try {
+    parser.parse(args);
+  } catch (const CLI::ParseError& e) {
+    throw UsageError("--resume " + given.resume + ": " + LaunchArgsPath(given.resume) + " does not parse: " + e.what());
+  }
+  o->secure = secure->count() > 0;
+  o->out = given.resume;
+  o->resuming = true;
+  o->quiet = o->quiet || given.quiet;
+  o->json = o->json || given.json;
+  return *o;
 }
 
 }  // namespace
@@ -313,48 +388,24 @@ void RunLaunch(LaunchOptions o) {
 void AddLaunchCommand(CLI::App& app) {
   auto o = std::make_shared<LaunchOptions>();
   CLI::App* launch = app.add_subcommand("launch", "run the networked system (store, referee, agents, walkers) here");
-  AddRunFlags(*launch, o->run, /*with_runs=*/false);
-  launch->add_option("--mode", o->mode, "lockstep (bit-identical to lamas train) | async")->capture_default_str();
-  launch->add_option("--walkers", o->walkers, "dummy-walker processes")->capture_default_str()->check(AtLeast(0));
-  launch->add_option("--max-staleness", o->max_staleness,
-                     "async: steps the agents' own updates may lag in the table they act on (default 0)")
-      ->check(AtLeast(0));
-  launch->add_option("--walker-pace", o->walker_pace,
-                     "async: sweeps over its groups each walker may make per real step (0: no cap)")
-      ->capture_default_str()
-      ->check(AtLeast(0));
-  launch->add_option("--domain", o->domain, "DDS domain id")->capture_default_str()->check(InRange(0, 232));
-  launch->add_option("--dds-profile,--profile", o->profile,
-                     "Fast DDS XML profile for every process (default: loopback)");
-  CLI::Option* secure = launch->add_option(
-      "--security,--secure", o->security,
-      "DDS Security for every process with the keys in DIR (scripts/make_certs.sh DIR); without DIR, "
-      "fresh keys in OUT/security");
-  secure->expected(0, 1)->type_name("[DIR]");
-  launch->add_option("--out", o->out, "write episodes.csv, summary.json, policy.txt/.tsv and logs/ here");
-  launch->add_flag("--json", o->json, "print the summary as one JSON object on stdout");
-  launch->add_flag("--quiet", o->quiet, "no progress bar or messages");
-  launch->add_flag("--dry-run", o->dry_run, "print each process's command line and exit");
-  launch->add_option("--max-restarts", o->max_restarts,
-                     "restart a child that dies (signal or non-zero exit other than 2) at most this often")
-      ->capture_default_str()
-      ->check(AtLeast(0));
-  launch->add_option("--restart-delay", o->restart_delay_s,
-                     "seconds before a dead child is restarted (a little over the DDS lease, so its peers "
-                     "have dropped the dead participant)")
-      ->capture_default_str()
-      ->check(AtLeast(0));
-  launch->add_option("--checkpoint-every-steps", o->checkpoint_every_steps,
-                     "the store's checkpoint interval in steps (default: lockstep 1, async 0)")
-      ->check(AtLeast(0));
-  launch->add_option("--checkpoint-every-seconds", o->checkpoint_every_seconds,
-                     "the store's checkpoint interval in seconds (default: lockstep 0, async 1)")
-      ->check(AtLeast(0));
-  launch->add_option("--checkpoint-sync-seconds", o->checkpoint_sync_seconds,
-                     "fsync the store's checkpoint at most this often (default 1; 0: every one)")
-      ->check(AtLeast(0));
-  launch->callback([o, secure] {
+  const CLI::Option* secure = AddLaunchFlags(*launch, o);
+  launch->add_option("--resume", o->resume,
+                     "continue the interrupted launch whose outputs are in DIR, with its flags (DIR/launch.args)")
+      ->type_name("DIR");
+  launch->callback([o, secure, launch] {
+    if (!o->resume.empty()) {
+      const std::vector<std::string> others = GivenLaunchArgs(*launch);
+      for (const std::string& flag : others) {
+        if (flag != "--quiet" && flag != "--json") {
+          throw UsageError("--resume takes the flags of the launch it continues; " + flag + " cannot be given again");
+        }
+      }
+      if (launch->get_option("--out")->count() > 0) throw UsageError("--resume DIR is the output directory; drop --out");
+      RunLaunch(ResumedLaunch(*o));
+      return;
+    }
     o->secure = secure->count() > 0;
+    o->given_args = GivenLaunchArgs(*launch);
     RunLaunch(*o);
   });
 }

@@ -53,6 +53,9 @@ struct LaunchOptions {
   double checkpoint_every_seconds = -1;
   double checkpoint_sync_seconds = -1;  // -1: the store's default
   int max_staleness = -1;               // -1: the agents' default
+  std::string resume;                   // --resume DIR (launch_resume.hpp)
+  bool resuming = false;                // the options were read back from DIR/launch.args
+  std::vector<std::string> given_args;  // the flags as given, kept in OUT/launch.args
 };
 
 struct ChildCommand {
