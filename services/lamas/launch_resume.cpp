@@ -55,8 +55,11 @@ std::vector<std::string> GivenLaunchArgs(const CLI::App& sub) {
       args.push_back(name);
       continue;
     }
-    if (option->results().empty()) args.push_back(name);  // --security without DIR
-    for (const std::string& value : option->results()) args.insert(args.end(), {name, value});
+    if (option->results().empty()) args.push_back(name);
+    for (const std::string& value : option->results()) {
+      args.push_back(name);
+      if (!value.empty()) args.push_back(value);  // --security without DIR reads as ""
+    }
   }
   return args;
 }

@@ -9,5 +9,17 @@ endif()
 
 # The field table and the supervisor's decisions, in process.
 if(LAMAS_WITH_DDS)
-  lamas_add_test(NAME lamas_cli_unit_test SRCS run_config_test.cpp supervision_test.cpp DEPS lamas_cli)
+  lamas_add_test(NAME lamas_cli_unit_test SRCS run_config_test.cpp supervision_test.cpp launch_checks_test.cpp
+    DEPS lamas_cli lamas::test_support)
+endif()
+
+# `lamas launch` as a user meets it: its checks before any process starts, and
+# the summary at the end of a short real run.
+if(LAMAS_WITH_DDS)
+  lamas_add_test(NAME launch_cli_test SRCS launch_cli_test.cpp DEPS lamas::test_support lamas_dds_test_support
+    LABELS cli)
+  target_compile_definitions(launch_cli_test PRIVATE
+    LAMAS_BIN="$<TARGET_FILE:lamas>"
+    LAMAS_PROFILES_DIR="${PROJECT_SOURCE_DIR}/deploy/profiles")
+  add_dependencies(launch_cli_test lamas lamas-store lamas-referee lamas-agent lamas-walker)
 endif()

@@ -1,0 +1,113 @@
+// Tests of the real `lamas launch` as a user meets it (issue 11): what it
+// checks before any process starts (one line naming its own flag, exit 2, no
+// colour codes), --resume of a directory that holds no launch, and the human
+// summary at the end of a run.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+
+#include "tests/dds/support.hpp"
+#include "tests/support/command_runner.hpp"
+
+namespace lamas {
+namespace {
+
+using testing::JsonField;
+using testing::ReadText;
+using testing::RunCommand;
+using testing::TempDir;
+
+const std::string kLamas = LAMAS_BIN;
+const std::string kProfiles = LAMAS_PROFILES_DIR;
+
+int LineCount(const std::string& text) { return static_cast<int>(std::count(text.begin(), text.end(), '\n')); }
+
+// `lamas launch ARGS --out OUT` is refused with exit 2 and one line starting
+// with `start`, and no role was started (no OUT/logs).
+void ExpectLaunchRefusal(const std::string& args, const std::string& start) {
+  TempDir dir;
+  const std::string out = dir.path() + "/out";
+  const auto r = RunCommand(kLamas + " launch --episodes 5 --quiet " + args + " --out " + out);
+  EXPECT_EQ(r.exit_code, 2) << args << "\n" << r.err;
+  EXPECT_EQ(LineCount(r.err), 1) << args << "\n" << r.err;
+  EXPECT_EQ(r.err.rfind(start, 0), 0u) << args << "\n" << r.err;
+  EXPECT_EQ(r.out, "") << args;
+  EXPECT_EQ(r.err.find('\x1b'), std::string::npos) << "colour codes in: " << r.err;
+  EXPECT_FALSE(std::filesystem::exists(out + "/logs")) << args << ": a role was started";
+}
+
+TEST(LaunchCli, AnOutDirectoryThatCannotBeCreatedIsRefusedBeforeAnyProcessStarts) {
+  TempDir dir;
+  const std::string file = dir.path() + "/a-file";
+  testing::WriteText(file, "x");
+  const auto r = RunCommand(kLamas + " launch --episodes 5 --quiet --out " + file + "/out");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_EQ(r.err, "lamas: --out " + file + "/out: cannot create the directory: Not a directory\n");
+}
+
+TEST(LaunchCli, AMissingDdsProfileIsRefusedByTheLauncherNamingItsFlag) {
+  ExpectLaunchRefusal("--dds-profile /nonexistent/p.xml",
+                      "lamas: --dds-profile: DDS profile file '/nonexistent/p.xml' does not exist");
+  ExpectLaunchRefusal("--profile /nonexistent/p.xml",  // the old name
+                      "lamas: --dds-profile: DDS profile file '/nonexistent/p.xml' does not exist");
+}
+
+TEST(LaunchCli, ADdsProfileThatDoesNotParseIsOneLineWithoutFastDdsColourCodes) {
+  TempDir dir;
+  testing::WriteText(dir.path() + "/broken.xml", "<dds><profiles><participant");
+  ExpectLaunchRefusal("--dds-profile " + dir.path() + "/broken.xml",
+                      "lamas: --dds-profile: DDS profile file '" + dir.path() + "/broken.xml' does not parse");
+}
+
+TEST(LaunchCli, ADdsProfileWithoutTheParticipantProfileIsRefusedNamingIt) {
+  TempDir dir;
+  std::string xml = ReadText(kProfiles + "/loopback.xml");
+  const std::string name = "profile_name=\"lamas_participant\"";
+  ASSERT_NE(xml.find(name), std::string::npos);
+  xml.replace(xml.find(name), name.size(), "profile_name=\"another_participant\"");
+  testing::WriteText(dir.path() + "/other.xml", xml);
+  ExpectLaunchRefusal("--dds-profile " + dir.path() + "/other.xml",
+                      "lamas: --dds-profile: DDS profile file '" + dir.path() +
+                          "/other.xml' has no participant profile 'lamas_participant'");
+}
+
+TEST(LaunchCli, ASecurityDirectoryWithoutTheKeysIsRefusedByTheLauncherNamingItsFlag) {
+  TempDir dir;
+  ExpectLaunchRefusal("--security " + dir.path(), "lamas: --security: " + dir.path() + "/identity_ca.pem does not exist");
+  ExpectLaunchRefusal("--secure " + dir.path(), "lamas: --security: " + dir.path() + "/identity_ca.pem does not exist");
+}
+
+TEST(LaunchCli, ResumeOfADirectoryWithoutALaunchIsARefusal) {
+  TempDir dir;
+  const auto r = RunCommand(kLamas + " launch --resume " + dir.path());
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_EQ(r.err, "lamas: --resume " + dir.path() + ": no launch to resume there (" + dir.path() +
+                       "/launch.args is missing)\n");
+  const auto more = RunCommand(kLamas + " launch --resume " + dir.path() + " --walkers 3");
+  EXPECT_EQ(more.exit_code, 2) << more.err;
+  EXPECT_EQ(more.err, "lamas: --resume takes the flags of the launch it continues; --walkers cannot be given again\n");
+}
+
+TEST(LaunchCli, LaunchEndsWithAHumanSummaryOfTheNetworkedRun) {
+  TempDir dir;
+  const std::string domain = std::to_string(dds::testing::ProcessDomain());
+  const std::string flags = " --game gg1 --seed 4 --episodes 20";
+  const auto r = RunCommand(kLamas + " launch --domain " + domain + " --walkers 2" + flags + " --out " + dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out.rfind("gg1, proposed: 1 run x 20 episodes, seed 4", 0), 0u) << r.out;
+  for (const char* line : {"\nNash path    ", "95% CI", "\nto Nash      ", "\nNashConv     mean ", "\nspeed        ",
+                           " M LA updates/s over DDS\n", "\nmemory       peak ", " processes)\n",
+                           "\nnetwork      lockstep, ", " steps/s, agent round trip p50 ", " ms (p99 ",
+                           "\nwalkers      2 took part (2 asked for); restarts: none\n", "\ntable        sha256 ",
+                           "\noutputs      "}) {
+    EXPECT_NE(r.out.find(line), std::string::npos) << line << " in\n" << r.out;
+  }
+  EXPECT_NE(r.out.find("\noutputs      " + dir.path() + " (episodes.csv, summary.json"), std::string::npos) << r.out;
+  const std::string sha = JsonField(RunCommand(kLamas + " train --runs 1 --json" + flags).out, "table_sha256");
+  ASSERT_EQ(sha.size(), 64u);
+  EXPECT_NE(r.out.find("\ntable        sha256 " + sha + "\n"), std::string::npos) << r.out;
+}
+
+}  // namespace
+}  // namespace lamas
