@@ -3,5 +3,5 @@
 # services/CMakeLists.txt when LAMAS_WITH_DDS is on.
 lamas_add_library(NAME net
   SRCS service.cpp net_node.cpp role_host.cpp automata_store.cpp referee.cpp
-       real_agent.cpp dummy_walker.cpp process_group.cpp monitor_view.cpp
+       real_agent.cpp dummy_walker.cpp process_group.cpp monitor_view.cpp nash_watch.cpp
   DEPS lamas::protocol lamas::dds lamas::experiments lamas::games lamas::algorithms lamas::persistence CLI11::CLI11)

@@ -10,7 +10,7 @@ lamas_target_defaults(lamas-hostile)
 target_link_libraries(lamas-hostile PRIVATE lamas_wire_test_support lamas::experiments CLI11::CLI11)
 
 lamas_add_test(NAME wire_test
-  SRCS bad_input_test.cpp monitor_rejections_test.cpp store_checks_test.cpp
+  SRCS bad_input_test.cpp monitor_rejections_test.cpp monitor_view_test.cpp store_checks_test.cpp
   DEPS lamas_net_test_support lamas_wire_test_support lamas::games
   LABELS wire)
 add_dependencies(wire_test lamas-hostile lamas lamas-store lamas-referee lamas-agent lamas-walker)
