@@ -13,11 +13,12 @@ if(LAMAS_WITH_DDS)
     DEPS lamas_cli lamas::test_support)
 endif()
 
-# `lamas launch` as a user meets it: its checks before any process starts, and
-# the summary at the end of a short real run.
+# `lamas launch` and `lamas monitor` as a user meets them: the launcher's checks
+# before any process starts, the summary at the end of a short real run, and
+# the monitor's plain-text views.
 if(LAMAS_WITH_DDS)
-  lamas_add_test(NAME launch_cli_test SRCS launch_cli_test.cpp DEPS lamas::test_support lamas_dds_test_support
-    LABELS cli)
+  lamas_add_test(NAME launch_cli_test SRCS launch_cli_test.cpp monitor_cli_test.cpp
+    DEPS lamas::test_support lamas_dds_test_support lamas::net LABELS cli)
   target_compile_definitions(launch_cli_test PRIVATE
     LAMAS_BIN="$<TARGET_FILE:lamas>"
     LAMAS_PROFILES_DIR="${PROJECT_SOURCE_DIR}/deploy/profiles")
