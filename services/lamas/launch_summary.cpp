@@ -110,7 +110,8 @@ std::string LaunchHumanSummary(const LaunchSummaryInput& in) {
   text << SummaryLabel("walkers") << static_cast<int>(dds.number("walkers_max")) << " took part ("
        << in.walkers_asked << " asked for); restarts: " << Restarts(in.restarts) << "\n";
   if (dds.has_number("resumed_at_step") && dds.number("resumed_at_step") >= 0) {
-    text << SummaryLabel("resumed") << "at step " << static_cast<long long>(dds.number("resumed_at_step")) << "\n";
+    text << SummaryLabel("resumed") << "at step " << static_cast<long long>(dds.number("resumed_at_step"))
+         << " (the Nash path is judged from there on)\n";
   }
   text << SummaryLabel("table") << "sha256 " << summary.text("table_sha256") << "\n";
   text << SummaryLabel("outputs")
