@@ -363,7 +363,7 @@ CLI::Option* AddLaunchFlags(CLI::App& launch, const std::shared_ptr<LaunchOption
 }
 
 // The options of the launch whose outputs are in given.resume, read back
-// from its launch.args; --quiet and --json may be given again.
+// from its launch.args; --quiet, --json and --dry-run may be given again.
 LaunchOptions ResumedLaunch(const LaunchOptions& given) {
   CLI::App parser;
   auto o = std::make_shared<LaunchOptions>();
@@ -376,10 +376,12 @@ LaunchOptions ResumedLaunch(const LaunchOptions& given) {
     throw UsageError("--resume " + given.resume + ": " + LaunchArgsPath(given.resume) + " does not parse: " + e.what());
   }
   o->secure = secure->count() > 0;
+  RefuseFinishedRun(given.resume, ToTrainRequest(o->run).config.episodes);
   o->out = given.resume;
   o->resuming = true;
   o->quiet = o->quiet || given.quiet;
   o->json = o->json || given.json;
+  o->dry_run = given.dry_run;
   return *o;
 }
 

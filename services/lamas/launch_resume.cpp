@@ -80,6 +80,15 @@ std::vector<std::string> LoadLaunchArgs(const std::string& out) {
   return args;
 }
 
+void RefuseFinishedRun(const std::string& out, std::int64_t episodes) {
+  std::string why;
+  const std::optional<proto::StoreCheckpoint> c = LoadLatestCheckpoint(LaunchCheckpointPath(out), &why);
+  if (c && c->episodes_size() >= episodes) {
+    throw UsageError("--resume " + out + ": the run there has finished (" + std::to_string(c->episodes_size()) + " of " +
+                     std::to_string(episodes) + " episodes); nothing to resume");
+  }
+}
+
 std::string ResumeCommand(const std::string& out) {
   return ShellWord(net::ExecutableDir() + "/lamas") + " launch --resume " + ShellWord(out);
 }

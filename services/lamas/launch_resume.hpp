@@ -15,6 +15,7 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,11 @@ std::string LaunchArgsPath(const std::string& out);  // OUT/launch.args
 void SaveLaunchArgs(const std::string& out, const std::vector<std::string>& args);
 // Throws UsageError (--resume) when OUT holds no launch to resume.
 std::vector<std::string> LoadLaunchArgs(const std::string& out);
+
+// Throws UsageError (--resume) when the store's checkpoint in OUT holds every
+// one of the run's `episodes`: the run there has finished, nothing is left to
+// resume (and its outputs are not to be overwritten).
+void RefuseFinishedRun(const std::string& out, std::int64_t episodes);
 
 // "<dir of lamas>/lamas launch --resume OUT".
 std::string ResumeCommand(const std::string& out);

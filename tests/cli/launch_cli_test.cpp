@@ -89,6 +89,18 @@ TEST(LaunchCli, ResumeOfADirectoryWithoutALaunchIsARefusal) {
   EXPECT_EQ(more.err, "lamas: --resume takes the flags of the launch it continues; --walkers cannot be given again\n");
 }
 
+TEST(LaunchCli, ResumeOfAFinishedRunIsARefusalThatLeavesItsOutputs) {
+  TempDir dir;
+  const std::string domain = std::to_string(dds::testing::ProcessDomain());
+  const auto run = RunCommand(kLamas + " launch --domain " + domain + " --walkers 1 --episodes 5 --quiet --out " + dir.path());
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const std::string summary = ReadText(dir.path() + "/summary.json");
+  const auto r = RunCommand(kLamas + " launch --resume " + dir.path());
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_EQ(r.err, "lamas: --resume " + dir.path() + ": the run there has finished (5 of 5 episodes); nothing to resume\n");
+  EXPECT_EQ(ReadText(dir.path() + "/summary.json"), summary);
+}
+
 TEST(LaunchCli, LaunchEndsWithAHumanSummaryOfTheNetworkedRun) {
   TempDir dir;
   const std::string domain = std::to_string(dds::testing::ProcessDomain());

@@ -59,6 +59,19 @@ TEST(MonitorView, SaysFinishedWithTheFinalFiguresOnceTheLastEpisodeIsIn) {
   EXPECT_NE(text.find("\ntime         4 s seen by this monitor; finished\n"), std::string::npos) << text;
 }
 
+TEST(MonitorView, ANewRunAfterAFinishedOneIsShownFromItsStart) {  // what --follow relies on
+  MonitorView view;
+  view.on_game_spec(protocol::ToGameSpec(Gg1Spec(2)));
+  for (std::uint32_t e = 0; e < 2; ++e) view.on_episode(Report(e, 100, 100), e);
+  ASSERT_TRUE(view.finished());
+  protocol::RunSpec next = Gg1Spec(2);
+  next.run_id = 8;
+  view.on_game_spec(protocol::ToGameSpec(next));
+  EXPECT_FALSE(view.finished());
+  EXPECT_EQ(view.run_id(), std::optional<std::uint64_t>(8));
+  EXPECT_NE(view.render(3).find("\nepisode      0 / 2\n"), std::string::npos) << view.render(3);
+}
+
 TEST(MonitorView, JudgesTheGreedyPolicyOfTheStoresShards) {
   const protocol::RunSpec spec = Gg1Spec(10);
   MonitorView view;
