@@ -264,7 +264,9 @@ void RunLaunch(LaunchOptions o) {
     return;
   }
   const std::string logs = o.out + "/logs";
-  fs::create_directories(logs);
+  if (std::error_code error; !fs::create_directories(logs, error) && error) {
+    throw UsageError("--out " + o.out + ": cannot create " + logs + ": " + error.message());
+  }
   // A new run: a checkpoint left by an earlier launch into this directory
   // must not be resumed by this one's store or referee.
   if (!o.resuming) {
@@ -278,6 +280,7 @@ void RunLaunch(LaunchOptions o) {
   net::ProcessGroup group;
   int code = 1;
   RestartCounts restarts;
+  const auto started = std::chrono::steady_clock::now();
   try {
     code = Supervise(o, plan, logs, group, signals, request.config.episodes, restarts);
   } catch (...) {
@@ -296,7 +299,8 @@ void RunLaunch(LaunchOptions o) {
   if (code != 0) {
     if (code > 128) {
       if (temp.path.empty()) {
-        std::cerr << KeepInterruptedWork(o.out, request, mode, code - 128);
+        std::cerr << KeepInterruptedWork(o.out, request, mode, code - 128,
+                                         std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
       } else {
         std::cerr << "lamas launch: interrupted; stopped every process (nothing kept: no --out)\n";
       }

@@ -94,7 +94,7 @@ std::string ResumeCommand(const std::string& out) {
 }
 
 std::string KeepInterruptedWork(const std::string& out, const TrainRequest& request, protocol::RunMode mode,
-                                int signal) {
+                                int signal, double wall_seconds) {
   const std::string by = signal == SIGINT ? "SIGINT" : signal == SIGTERM ? "SIGTERM" : "signal " + std::to_string(signal);
   std::string why;
   std::optional<proto::StoreCheckpoint> c = LoadLatestCheckpoint(LaunchCheckpointPath(out), &why);
@@ -108,7 +108,7 @@ std::string KeepInterruptedWork(const std::string& out, const TrainRequest& requ
   std::vector<EpisodeMetrics> episodes;
   for (const proto::EpisodeRecord& r : c->episodes()) episodes.push_back(protocol::FromRecord(r, spec.game->num_agents()));
   RunOutcome outcome = protocol::FinishOutcome(*spec.game, std::move(episodes), {}, table);
-  TrainReport report = protocol::MakeTrainReport(spec, std::move(outcome), /*wall_seconds=*/0.0, /*track_nash=*/false);
+  TrainReport report = protocol::MakeTrainReport(spec, std::move(outcome), wall_seconds, /*track_nash=*/false);
   report.interrupted = true;
   WriteTrainOutputs(out, report, InterruptedJson(*c, request, out));
   std::string text = "lamas launch: interrupted by " + by + "; stopped every process. Kept in " + out + ": " +

@@ -46,7 +46,8 @@ std::string ResumeCommand(const std::string& out);
 // there and returns what to tell the user (lines ending in "\n"): what was
 // kept, and the command that resumes. Never throws for a missing checkpoint
 // (nothing had been checkpointed yet: it says so).
+// `wall_seconds`: how long the launch ran.
 std::string KeepInterruptedWork(const std::string& out, const TrainRequest& request, protocol::RunMode mode,
-                                int signal);
+                                int signal, double wall_seconds);
 
 }  // namespace lamas
