@@ -322,45 +322,45 @@ void RunLaunch(LaunchOptions o) {
 namespace {
 
 // Every flag of `lamas launch` but --resume, into `o`; returns --security's option.
-CLI::Option* AddLaunchFlags(CLI::App& launch, const std::shared_ptr<LaunchOptions>& o) {
-  AddRunFlags(launch, o->run, /*with_runs=*/false);
-  launch.add_option("--mode", o->mode, "lockstep (bit-identical to lamas train) | async")->capture_default_str();
-  launch.add_option("--walkers", o->walkers, "dummy-walker processes")->capture_default_str()->check(AtLeast(0));
-  launch.add_option("--max-staleness", o->max_staleness,
+CLI::Option* AddLaunchFlags(CLI::App* launch, const std::shared_ptr<LaunchOptions>& o) {
+  AddRunFlags(*launch, o->run, /*with_runs=*/false);
+  launch->add_option("--mode", o->mode, "lockstep (bit-identical to lamas train) | async")->capture_default_str();
+  launch->add_option("--walkers", o->walkers, "dummy-walker processes")->capture_default_str()->check(AtLeast(0));
+  launch->add_option("--max-staleness", o->max_staleness,
                      "async: steps the agents' own updates may lag in the table they act on (default 0)")
       ->check(AtLeast(0));
-  launch.add_option("--walker-pace", o->walker_pace,
+  launch->add_option("--walker-pace", o->walker_pace,
                      "async: sweeps over its groups each walker may make per real step (0: no cap)")
       ->capture_default_str()
       ->check(AtLeast(0));
-  launch.add_option("--domain", o->domain, "DDS domain id")->capture_default_str()->check(InRange(0, 232));
-  launch.add_option("--dds-profile,--profile", o->profile,
+  launch->add_option("--domain", o->domain, "DDS domain id")->capture_default_str()->check(InRange(0, 232));
+  launch->add_option("--dds-profile,--profile", o->profile,
                      "Fast DDS XML profile for every process (default: loopback)");
-  CLI::Option* secure = launch.add_option(
+  CLI::Option* secure = launch->add_option(
       "--security,--secure", o->security,
       "DDS Security for every process with the keys in DIR (scripts/make_certs.sh DIR); without DIR, "
       "fresh keys in OUT/security");
   secure->expected(0, 1)->type_name("[DIR]");
-  launch.add_option("--out", o->out, "write episodes.csv, summary.json, policy.txt/.tsv and logs/ here");
-  launch.add_flag("--json", o->json, "print the summary as one JSON object on stdout");
-  launch.add_flag("--quiet", o->quiet, "no progress bar or messages");
-  launch.add_flag("--dry-run", o->dry_run, "print each process's command line and exit");
-  launch.add_option("--max-restarts", o->max_restarts,
+  launch->add_option("--out", o->out, "write episodes.csv, summary.json, policy.txt/.tsv and logs/ here");
+  launch->add_flag("--json", o->json, "print the summary as one JSON object on stdout");
+  launch->add_flag("--quiet", o->quiet, "no progress bar or messages");
+  launch->add_flag("--dry-run", o->dry_run, "print each process's command line and exit");
+  launch->add_option("--max-restarts", o->max_restarts,
                      "restart a child that dies (signal or non-zero exit other than 2) at most this often")
       ->capture_default_str()
       ->check(AtLeast(0));
-  launch.add_option("--restart-delay", o->restart_delay_s,
+  launch->add_option("--restart-delay", o->restart_delay_s,
                      "seconds before a dead child is restarted (a little over the DDS lease, so its peers "
                      "have dropped the dead participant)")
       ->capture_default_str()
       ->check(AtLeast(0));
-  launch.add_option("--checkpoint-every-steps", o->checkpoint_every_steps,
+  launch->add_option("--checkpoint-every-steps", o->checkpoint_every_steps,
                      "the store's checkpoint interval in steps (default: lockstep 1, async 0)")
       ->check(AtLeast(0));
-  launch.add_option("--checkpoint-every-seconds", o->checkpoint_every_seconds,
+  launch->add_option("--checkpoint-every-seconds", o->checkpoint_every_seconds,
                      "the store's checkpoint interval in seconds (default: lockstep 0, async 1)")
       ->check(AtLeast(0));
-  launch.add_option("--checkpoint-sync-seconds", o->checkpoint_sync_seconds,
+  launch->add_option("--checkpoint-sync-seconds", o->checkpoint_sync_seconds,
                      "fsync the store's checkpoint at most this often (default 1; 0: every one)")
       ->check(AtLeast(0));
   return secure;
@@ -371,7 +371,7 @@ CLI::Option* AddLaunchFlags(CLI::App& launch, const std::shared_ptr<LaunchOption
 LaunchOptions ResumedLaunch(const LaunchOptions& given) {
   CLI::App parser;
   auto o = std::make_shared<LaunchOptions>();
-  const CLI::Option* secure = AddLaunchFlags(parser, o);
+  const CLI::Option* secure = AddLaunchFlags(&parser, o);
   std::vector<std::string> args = LoadLaunchArgs(given.resume);
   std::reverse(args.begin(), args.end());  // CLI11 takes them last first
   try {
@@ -394,7 +394,7 @@ LaunchOptions ResumedLaunch(const LaunchOptions& given) {
 void AddLaunchCommand(CLI::App& app) {
   auto o = std::make_shared<LaunchOptions>();
   CLI::App* launch = app.add_subcommand("launch", "run the networked system (store, referee, agents, walkers) here");
-  const CLI::Option* secure = AddLaunchFlags(*launch, o);
+  const CLI::Option* secure = AddLaunchFlags(launch, o);
   launch->add_option("--resume", o->resume,
                      "continue the interrupted launch whose outputs are in DIR, with its flags (DIR/launch.args)")
       ->type_name("DIR");
