@@ -16,6 +16,7 @@ namespace {
 constexpr double kWindowSeconds = 5.0;
 constexpr double kWalkerTimeoutSeconds = 1.5;
 constexpr std::size_t kSparklineWidth = 60;
+constexpr double kSameArrivalSeconds = 0.02;
 
 std::string Fixed(double value, int digits) {
   char buffer[64];
@@ -105,7 +106,14 @@ void MonitorView::on_episode(const wire::EpisodeReport& report, double now_s) {
   total_steps_ += report.steps();
   if (first_episode_s_ < 0) first_episode_s_ = now_s;
   last_episode_s_ = now_s;
-  progress_.push_back({now_s, total_steps_, static_cast<double>(last_episode_ + 1)});
+  // Reports that arrive together (the durable history a late monitor gets
+  // at once) are one point: they say where the run is, not how fast it goes.
+  const Progress point{now_s, total_steps_, static_cast<double>(last_episode_ + 1)};
+  if (!progress_.empty() && now_s - progress_.back().at_s < kSameArrivalSeconds) {
+    progress_.back() = point;
+  } else {
+    progress_.push_back(point);
+  }
   while (progress_.size() > 2 && now_s - progress_.front().at_s > kWindowSeconds) progress_.pop_front();
 }
 

@@ -88,6 +88,32 @@ TEST(MonitorCli, EndsWithFinishedAndTheFinalFiguresWhenTheRunEnds) {
       << "in-process nash_path_rate " << rate << ":\n" << last;
 }
 
+TEST(MonitorCli, OnceOnARunningRunShowsEveryAgentsRewardWithItsScaleTheNashPathAndTheTimeLeft) {
+  Processes p;
+  p.group.start("launch", kLamas, {"launch", "--domain", Domain(), "--quiet", "--episodes", "100000", "--out", p.out()},
+                p.log("launch"));
+  // Learning has begun once the store has checkpointed an episode.
+  ASSERT_TRUE(WaitUntil([&] { return std::filesystem::exists(p.out() + "/store.ckpt.episodes") &&
+                                     std::filesystem::file_size(p.out() + "/store.ckpt.episodes") > 0; },
+                        seconds(120)))
+      << ReadText(p.log("launch"));
+  const auto r = RunCommand(kLamas + " monitor --domain " + Domain() + " --once");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("  game gg1  proposed  lockstep\n"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(" / 100000\n"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\ntime left    "), std::string::npos) << r.out;
+  for (const char* agent : {"\nreward a1    ", "\nreward a2    "}) {
+    const auto at = r.out.find(agent);
+    ASSERT_NE(at, std::string::npos) << agent << " in " << r.out;
+    EXPECT_NE(r.out.find(" .. \u2588 ", at), std::string::npos) << "no scale: " << r.out;
+  }
+  EXPECT_NE(r.out.find("\nNash path    "), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("finished"), std::string::npos) << r.out;
+  p.group.signal("launch", SIGINT);
+  ASSERT_TRUE(p.group.wait_for("launch", seconds(60)));
+  EXPECT_EQ(p.group.exits().at("launch").code, 130) << ReadText(p.log("launch"));
+}
+
 TEST(MonitorCli, OnceOnASecureRunWithoutSecuritySaysTheRunIsProbablySecure) {
   Processes p;
   p.group.start("launch", kLamas,

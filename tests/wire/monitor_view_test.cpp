@@ -48,6 +48,17 @@ TEST(MonitorView, ShowsTheTimeLeftFromTheEpisodesPerSecond) {
   EXPECT_FALSE(view.finished());
 }
 
+TEST(MonitorView, HistoryThatArrivesAtOnceDoesNotCountAsSpeed) {
+  MonitorView view;
+  view.on_game_spec(protocol::ToGameSpec(Gg1Spec(100)));
+  for (std::uint32_t e = 0; e < 40; ++e) view.on_episode(Report(e, 0, 0), 1.0);  // a late monitor's history
+  EXPECT_FALSE(view.steps_per_second().has_value());
+  view.on_episode(Report(40, 0, 0), 2.0);  // then one episode of 10 steps a second later
+  ASSERT_TRUE(view.steps_per_second().has_value());
+  EXPECT_DOUBLE_EQ(*view.steps_per_second(), 10.0);
+  EXPECT_NE(view.render(2.0).find("\ntime left    59 s\n"), std::string::npos) << view.render(2.0);
+}
+
 TEST(MonitorView, SaysFinishedWithTheFinalFiguresOnceTheLastEpisodeIsIn) {
   MonitorView view;
   view.on_game_spec(protocol::ToGameSpec(Gg1Spec(3)));
