@@ -19,6 +19,9 @@
 // e.g. a checkpoint of another game) is never retried, since the same
 // arguments would be refused again: the launch reports it and exits 2. A child
 // still failing after its restarts ends the launch with exit 3.
+// Before any process starts the launcher checks its inputs (launch_checks.hpp);
+// a run ends with a human summary (launch_summary.hpp); Ctrl-C keeps the work
+// and `--resume OUT` continues it (launch_resume.hpp).
 //
 //   LaunchOptions options;  // --game gg1 --walkers 4 ...
 //   for (const ChildCommand& c : LaunchPlan(options, /*num_agents=*/2)) std::cout << c.line() << "\n";
