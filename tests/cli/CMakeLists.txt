@@ -9,5 +9,18 @@ endif()
 
 # The field table and the supervisor's decisions, in process.
 if(LAMAS_WITH_DDS)
-  lamas_add_test(NAME lamas_cli_unit_test SRCS run_config_test.cpp supervision_test.cpp DEPS lamas_cli)
+  lamas_add_test(NAME lamas_cli_unit_test SRCS run_config_test.cpp supervision_test.cpp launch_checks_test.cpp
+    DEPS lamas_cli lamas::test_support)
+endif()
+
+# `lamas launch` and `lamas monitor` as a user meets them: the launcher's checks
+# before any process starts, the summary at the end of a short real run, and
+# the monitor's plain-text views.
+if(LAMAS_WITH_DDS)
+  lamas_add_test(NAME launch_cli_test SRCS launch_cli_test.cpp monitor_cli_test.cpp
+    DEPS lamas::test_support lamas_dds_test_support lamas::net LABELS cli)
+  target_compile_definitions(launch_cli_test PRIVATE
+    LAMAS_BIN="$<TARGET_FILE:lamas>"
+    LAMAS_PROFILES_DIR="${PROJECT_SOURCE_DIR}/deploy/profiles")
+  add_dependencies(launch_cli_test lamas lamas-store lamas-referee lamas-agent lamas-walker)
 endif()
