@@ -63,6 +63,8 @@ class MarkovGame {
   virtual std::string state_name(StateId s) const = 0;
   // A human-readable picture of the state (an ASCII board for grid games).
   virtual std::string render(StateId s) const { return state_name(s); }
+  // What render()'s symbols mean, one or more lines ("" when it is plain text).
+  virtual std::string render_legend() const { return ""; }
   virtual RewardBounds reward_bounds(int agent) const = 0;
 
   // Replaces `out` with every outcome of `joint` in non-terminal `s`; the

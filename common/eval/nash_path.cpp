@@ -226,6 +226,18 @@ std::vector<std::vector<int>> PolicyPaths(const MarkovGame& game, const JointPol
   return RollOut(*grid, policy, max_steps).cells;
 }
 
+std::string RenderPolicyLegend(const MarkovGame& game) {
+  const auto* grid = dynamic_cast<const GridGame*>(&game);
+  if (grid == nullptr) return "";
+  const GridSpec& spec = grid->spec();
+  std::string text =
+      "legend: a digit is an agent whose greedy path from the start steps on the cell (in the order they first "
+      "do); a letter is that agent's goal (a is agent 1's)";
+  if (std::count(spec.walls.begin(), spec.walls.end(), true) > 0) text += "; # wall";
+  if (std::count(spec.barriers.begin(), spec.barriers.end(), true) > 0) text += "; ^ barrier";
+  return text + "; . off every path\n";
+}
+
 std::string RenderPolicy(const MarkovGame& game, const JointPolicy& policy) {
   if (const auto* grid = dynamic_cast<const GridGame*>(&game)) return RenderGrid(*grid, policy);
   return RenderStates(game, policy);

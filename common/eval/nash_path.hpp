@@ -29,5 +29,7 @@ std::vector<std::vector<int>> PolicyPaths(const MarkovGame& game, const JointPol
 // An ASCII board with each agent's path drawn (digits = agent number, in step
 // order), for reports; a one-line-per-state listing for non-grid games.
 std::string RenderPolicy(const MarkovGame& game, const JointPolicy& policy);
+// What RenderPolicy's symbols mean ("" where it draws no board).
+std::string RenderPolicyLegend(const MarkovGame& game);
 
 }  // namespace lamas

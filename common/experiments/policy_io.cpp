@@ -87,9 +87,18 @@ JointPolicy PolicyFromTsv(const MarkovGame& game, const std::string& text, const
   return policy;
 }
 
-std::string PolicyBoards(const MarkovGame& game, const JointPolicy& policy) {
+std::string PolicyBoards(const MarkovGame& game, const JointPolicy& policy, std::size_t max_boards) {
   std::ostringstream out;
-  for (StateId s : NonTerminalStates(game)) {
+  out << game.render_legend();
+  if (!game.render_legend().empty()) out << "\n";
+  const std::vector<StateId> states = NonTerminalStates(game);
+  std::size_t shown = 0;
+  for (StateId s : states) {
+    if (shown++ == max_boards) {
+      out << "... and " << states.size() - max_boards << " more states: policy.tsv has every state's actions "
+          << "(lamas train --full writes every board here)\n";
+      break;
+    }
     out << "state " << game.state_name(s) << ":";
     for (int i = 0; i < game.num_agents(); ++i) {
       out << "  agent " << i + 1 << " " << game.action_name(s, i, policy.action(s, i));

@@ -5,6 +5,7 @@
 // wrong game.
 #pragma once
 
+#include <cstddef>
 #include <string>
 
 #include "common/core/markov_game.hpp"
@@ -16,7 +17,10 @@ std::string PolicyToTsv(const MarkovGame& game, const JointPolicy& policy);
 // Throws UsageError naming the line on any mismatch.
 JointPolicy PolicyFromTsv(const MarkovGame& game, const std::string& text, const std::string& source);
 
-// Every non-terminal state's board with each agent's greedy action, for policy.txt.
-std::string PolicyBoards(const MarkovGame& game, const JointPolicy& policy);
+// The game's legend, then the board of each non-terminal state with each
+// agent's greedy action, for policy.txt: the first `max_boards`, then a line
+// saying how many more there are.
+std::string PolicyBoards(const MarkovGame& game, const JointPolicy& policy,
+                         std::size_t max_boards = static_cast<std::size_t>(-1));
 
 }  // namespace lamas

@@ -145,7 +145,8 @@ std::string EpisodesCsv(const TrainReport& report) {
   return out.str();
 }
 
-void WriteTrainOutputs(const std::string& dir, const TrainReport& report, const std::string& extra_json) {
+void WriteTrainOutputs(const std::string& dir, const TrainReport& report, const std::string& extra_json,
+                       bool full_policy) {
   std::error_code error;
   std::filesystem::create_directories(dir, error);
   if (error) throw UsageError("cannot create --out directory " + dir + ": " + error.message());
@@ -156,8 +157,8 @@ void WriteTrainOutputs(const std::string& dir, const TrainReport& report, const 
   WriteFile(base / "summary.json", IndentJson(SummaryJson(report, extra_json)) + "\n");
   WriteFile(base / "policy.tsv", PolicyToTsv(game, policy));
   WriteFile(base / "policy.txt", "Greedy joint policy of run 0 on " + game.name() + "\n\n" +
-                                     RenderPolicy(game, policy) + "\n\nEvery state:\n\n" +
-                                     PolicyBoards(game, policy));
+                                     RenderPolicy(game, policy) + RenderPolicyLegend(game) + "\nEvery state:\n\n" +
+                                     PolicyBoards(game, policy, full_policy ? SIZE_MAX : kPolicyBoards));
 }
 
 }  // namespace lamas

@@ -5,6 +5,7 @@
 // same policy in a form `lamas evaluate` reads back).
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -40,9 +41,12 @@ void ProveWritable(const std::string& dir, const std::string& flag = "--out");
 std::string SummaryJson(const TrainReport& report, const std::string& extra_json = "");
 
 std::string EpisodesCsv(const TrainReport& report);
+// policy.txt draws at most this many state boards unless `full_policy`.
+inline constexpr std::size_t kPolicyBoards = 64;
+
 // summary.json is SummaryJson indented. Throws UsageError when the directory
 // cannot be created or written.
 void WriteTrainOutputs(const std::string& dir, const TrainReport& report,
-                       const std::string& extra_json = "");
+                       const std::string& extra_json = "", bool full_policy = false);
 
 }  // namespace lamas

@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <array>
 #include <bit>
+#include <set>
 #include <unordered_map>
 
 #include "common/core/error.hpp"
@@ -354,6 +355,21 @@ std::string GridGame::render(StateId s) const {
     }
   }
   return board;
+}
+
+std::string GridGame::render_legend() const {
+  const int n = spec_.num_agents;
+  const auto range = [n](char first) {
+    return n == 1 ? std::string(1, first) : std::string(1, first) + (n == 2 ? ", " : "-") + char(first + n - 1);
+  };
+  std::string text = "legend: " + range('1') + " agents; " + range('a') + " their goals (a is agent 1's)";
+  if (std::set<int>(spec_.goals.begin(), spec_.goals.end()).size() < spec_.goals.size()) text += "; + a shared goal";
+  text += "; * agents in one cell";
+  if (std::count(spec_.walls.begin(), spec_.walls.end(), true) > 0) text += "; # wall";
+  if (std::count(spec_.barriers.begin(), spec_.barriers.end(), true) > 0) {
+    text += "; ^ barrier (moving across it may fail)";
+  }
+  return text + "; . empty\n";
 }
 
 RewardBounds GridGame::reward_bounds(int agent) const {

@@ -82,6 +82,7 @@ class GridGame : public MarkovGame {
   std::string action_name(StateId s, int agent, int action) const override;
   std::string state_name(StateId s) const override;  // "(0 2)"
   std::string render(StateId s) const override;      // ASCII board, top row first
+  std::string render_legend() const override;
   RewardBounds reward_bounds(int agent) const override;
   void outcomes(StateId s, std::span<const int> joint, std::vector<Outcome>& out) const override;
   Outcome sample(StateId s, std::span<const int> joint, double u) const override;

@@ -13,14 +13,16 @@ namespace {
 
 void ListGames() {
   std::cout << std::left << std::setw(14) << "game" << std::setw(8) << "agents" << std::setw(8)
-            << "states" << std::setw(8) << "tuples" << "summary\n";
+            << "states" << std::setw(14) << "non-terminal" << std::setw(8) << "tuples" << "summary\n";
   for (const GameEntry& entry : BuiltinGames().entries()) {
     const GamePtr game = entry.make();
     std::cout << std::setw(14) << entry.name << std::setw(8) << game->num_agents() << std::setw(8)
-              << NonTerminalStates(*game).size() << std::setw(8) << CountStateActionTuples(*game)
-              << entry.summary << "\n";
+              << game->num_states() << std::setw(14) << NonTerminalStates(*game).size() << std::setw(8)
+              << CountStateActionTuples(*game) << entry.summary << "\n";
   }
-  std::cout << "\nAlso: --game FILE.textproto (a general Markov game) or --game FILE.grid (a grid layout).\n";
+  std::cout << "\nstates: every state of the game; non-terminal: those where the agents act (an automaton per\n"
+               "agent each); tuples: (non-terminal state, joint action) pairs.\n"
+               "Also: --game FILE.textproto (a general Markov game) or --game FILE.grid (a grid layout).\n";
 }
 
 void Describe(const std::string& spec) {
@@ -28,7 +30,7 @@ void Describe(const std::string& spec) {
   const std::vector<StateId> states = NonTerminalStates(*game);
   std::cout << "game " << game->name() << "\n"
             << "agents " << game->num_agents() << "\n"
-            << "states " << game->num_states() << " (" << states.size() << " non-terminal)\n"
+            << "states " << game->num_states() << ", non-terminal " << states.size() << "\n"
             << "state-action tuples " << CountStateActionTuples(*game) << "\n"
             << "automata " << states.size() * game->num_agents() << "\n"
             << "max dummy agents " << MaxDummyStates(*game) * game->num_agents() << "\n"
@@ -37,7 +39,8 @@ void Describe(const std::string& spec) {
     std::cout << "agent " << i + 1 << " rewards in [" << game->reward_bounds(i).min << ", "
               << game->reward_bounds(i).max << "]\n";
   }
-  std::cout << "hash " << GameHash(*game) << "\n\n" << game->render(game->start_state()) << "\n";
+  std::cout << "hash " << GameHash(*game) << "\n\nstart:\n" << game->render(game->start_state())
+            << game->render_legend() << "\n";
 }
 
 }  // namespace

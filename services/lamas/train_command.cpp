@@ -19,6 +19,7 @@ struct TrainOptions {
   bool json = false;
   bool quiet = false;
   bool no_track = false;
+  bool full_policy = false;
 };
 
 // SIGINT and SIGTERM during the computation: the runs stop between episodes.
@@ -63,7 +64,7 @@ void RunTrain(const TrainOptions& options) {
   }
   const bool interrupted = g_stop.load();
   const bool written = !options.out.empty() && !report.runs.empty();
-  if (written) WriteTrainOutputs(options.out, report);
+  if (written) WriteTrainOutputs(options.out, report, "", options.full_policy);
   if (interrupted) {
     const int signal = g_signal.load();
     std::cerr << "lamas train: interrupted by " << (signal == SIGINT ? "SIGINT" : "SIGTERM") << "; ";
@@ -91,6 +92,7 @@ void AddTrainCommand(CLI::App& app) {
   AddRunFlags(*train, options->run, /*with_runs=*/true);
   train->add_option("--out", options->out, "write episodes.csv, summary.json, policy.txt/.tsv here");
   train->add_flag("--json", options->json, "print the summary as one JSON object on stdout");
+  train->add_flag("--full", options->full_policy, "policy.txt draws every state's board, not only the first 64");
   train->add_flag("--quiet", options->quiet, "no progress bar or messages");
   train->add_flag("--no-track-nash", options->no_track,
                   "skip judging the greedy policy after every episode (faster for big games)");

@@ -246,7 +246,47 @@ TEST(LamasCli, GamesListsTheBuiltInsWithTheirSizes) {
   EXPECT_NE(r.out.find("382"), std::string::npos);
   const auto d = RunCommand(kLamas + " describe --game gg2");
   ASSERT_EQ(d.exit_code, 0) << d.err;
-  EXPECT_NE(d.out.find("56 non-terminal"), std::string::npos) << d.out;
+  EXPECT_NE(d.out.find("states 73, non-terminal 56"), std::string::npos) << d.out;
+}
+
+TEST(LamasCli, GamesAndDescribeCountTheSameStatesAndSayWhichTheyAre) {
+  const auto g = RunCommand(kLamas + " games");
+  ASSERT_EQ(g.exit_code, 0) << g.err;
+  EXPECT_NE(g.out.find("states  non-terminal"), std::string::npos) << g.out;
+  EXPECT_NE(g.out.find("gg1           2       74      57"), std::string::npos) << g.out;
+  EXPECT_NE(g.out.find("non-terminal: those where the agents act"), std::string::npos) << g.out;
+  const auto d = RunCommand(kLamas + " describe --game gg1");
+  ASSERT_EQ(d.exit_code, 0) << d.err;
+  EXPECT_NE(d.out.find("states 74, non-terminal 57"), std::string::npos) << d.out;
+}
+
+TEST(LamasCli, DescribeAndPolicyTxtBoardsHaveALegend) {
+  const auto d = RunCommand(kLamas + " describe --game gg2");
+  ASSERT_EQ(d.exit_code, 0) << d.err;
+  EXPECT_NE(d.out.find("legend: 1, 2 agents; a, b their goals (a is agent 1's); + a shared goal"),
+            std::string::npos) << d.out;
+  EXPECT_NE(d.out.find("^ barrier"), std::string::npos) << d.out;
+  TempDir dir;
+  ASSERT_EQ(RunCommand(kLamas + " train --game gg2 --episodes 5 --quiet --out " + dir.path()).exit_code, 0);
+  const std::string policy = ReadText(dir.path() + "/policy.txt");
+  EXPECT_NE(policy.find("legend: a digit is an agent whose greedy path"), std::string::npos) << policy;
+  EXPECT_NE(policy.find("Every state:\n\nlegend: 1, 2 agents"), std::string::npos) << policy;
+}
+
+TEST(LamasCli, PolicyTxtOfALargeGameDrawsTheFirstBoardsAndFullDrawsThemAll) {
+  TempDir dir;
+  const std::string game = std::string(LAMAS_EXAMPLES_DIR) + "/corridor5x5.grid";
+  ASSERT_EQ(RunCommand(kLamas + " train --game " + game + " --episodes 2 --quiet --out " + dir.path()).exit_code, 0);
+  const std::string bounded = ReadText(dir.path() + "/policy.txt");
+  EXPECT_NE(bounded.find("more states: policy.tsv has every state's actions"), std::string::npos) << bounded.size();
+  std::size_t boards = 0;
+  for (std::size_t at = bounded.find("\nstate "); at != std::string::npos; at = bounded.find("\nstate ", at + 1)) ++boards;
+  EXPECT_EQ(boards, 64u);
+  ASSERT_EQ(RunCommand(kLamas + " train --game " + game + " --episodes 2 --quiet --full --out " + dir.path()).exit_code,
+            0);
+  const std::string full = ReadText(dir.path() + "/policy.txt");
+  EXPECT_EQ(full.find("more states:"), std::string::npos);
+  EXPECT_GT(full.size(), bounded.size());
 }
 
 TEST(LamasCli, EvaluateRejectsAPolicyFromAnotherGame) {

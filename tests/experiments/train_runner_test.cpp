@@ -55,7 +55,9 @@ TEST(TrainRunner, EpisodesToNashIsWhenThePathIsReachedAndKept) {
     for (std::size_t e = run.episodes_to_nash - 1; e < run.nash_after_episode.size(); ++e) {
       EXPECT_TRUE(run.nash_after_episode[e]);
     }
-    if (run.episodes_to_nash >= 2) EXPECT_FALSE(run.nash_after_episode[run.episodes_to_nash - 2]);
+    if (run.episodes_to_nash >= 2) {
+      EXPECT_FALSE(run.nash_after_episode[run.episodes_to_nash - 2]);
+    }
   }
 }
 
