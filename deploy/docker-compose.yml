@@ -6,11 +6,15 @@
 #
 # Every lamas service's command is exactly the command line `lamas launch`
 # gives that role (tests/net/compose_test.cpp checks it against
-#   lamas launch --dry-run --domain 0 --walkers 8 --episodes 1000 --out /data/out
+#   lamas launch --dry-run --domain 0 --run gg1 --walkers 8 --episodes 1000 --out /data/out
 #                --profile /usr/local/share/lamas/profiles/discovery-server.xml).
-# The referee waits for 8 walkers before step 0: scale the walkers to at
-# least 8 (more are welcome, and walkers may join or leave at any time; the
-# store reassigns their dummy states). The outputs land in deploy/out/.
+# Any number of walkers works, 0 included (`--scale walker=N`), and the count
+# may change during the run: step 0 starts with whichever walkers are there
+# after the referee's start grace (2 s), the store reassigns dummy states as
+# walkers join and leave, and in lockstep it computes the dummies itself while
+# no walker is live, so the table is the in-process one whatever N is. The run
+# is named `gg1` (its DDS partition): another run on the same domain needs
+# another --run. The outputs land in deploy/out/.
 version: "2.4"
 
 x-lamas: &lamas
@@ -33,16 +37,16 @@ services:
   store:
     <<: *lamas
     volumes: ["./out:/data/out"]
-    command: ["lamas-store", "--domain", "0",
+    command: ["lamas-store", "--domain", "0", "--run", "gg1",
               "--dds-profile", "/usr/local/share/lamas/profiles/discovery-server.xml",
               "--checkpoint", "/data/out/store.ckpt"]
 
   referee:
     <<: *lamas
     volumes: ["./out:/data/out"]
-    command: ["lamas-referee", "--domain", "0",
+    command: ["lamas-referee", "--domain", "0", "--run", "gg1",
               "--dds-profile", "/usr/local/share/lamas/profiles/discovery-server.xml",
-              "--mode", "lockstep", "--wait-walkers", "8",
+              "--mode", "lockstep",
               # the run: `lamas train`'s flags; those at their defaults are left out
               # (proposed, 1000 episodes, a 0.05, b 0, K 1, dummies max), as lamas launch does
               "--game", "gg1", "--seed", "1",
@@ -50,19 +54,19 @@ services:
 
   agent-0:
     <<: *lamas
-    command: ["lamas-agent", "--domain", "0",
+    command: ["lamas-agent", "--domain", "0", "--run", "gg1",
               "--dds-profile", "/usr/local/share/lamas/profiles/discovery-server.xml",
               "--agent", "0"]
 
   agent-1:
     <<: *lamas
-    command: ["lamas-agent", "--domain", "0",
+    command: ["lamas-agent", "--domain", "0", "--run", "gg1",
               "--dds-profile", "/usr/local/share/lamas/profiles/discovery-server.xml",
               "--agent", "1"]
 
   walker:
     <<: *lamas
-    command: ["lamas-walker", "--domain", "0",
+    command: ["lamas-walker", "--domain", "0", "--run", "gg1",
               "--dds-profile", "/usr/local/share/lamas/profiles/discovery-server.xml"]
 
 networks:

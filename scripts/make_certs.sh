@@ -69,7 +69,8 @@ XML
     echo "        <$kind><topics>"
     local t
     for t in $topics; do echo "          <topic>$t</topic>"; done
-    echo "        </topics></$kind>"
+    # Every run's DDS partition (common/net/run_directory.hpp): lamas.NAME.
+    echo "        </topics><partitions><partition>lamas.*</partition></partitions></$kind>"
   done
   cat <<XML
       </allow_rule>

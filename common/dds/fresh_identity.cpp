@@ -68,7 +68,8 @@ bool UseFreshShmPort(fdds::DomainParticipantQos& qos) {
   return true;
 }
 
-fdds::DomainParticipant* CreateFreshParticipant(int domain, fdds::DomainParticipantQos qos) {
+fdds::DomainParticipant* CreateFreshParticipant(int domain, fdds::DomainParticipantQos qos,
+                                                fdds::DomainParticipantListener* listener) {
   fdds::DomainParticipantFactory* factory = fdds::DomainParticipantFactory::get_instance();
   // Created disabled: Fast DDS has computed the prefix it would use, and the
   // QoS may still change before enable().
@@ -77,7 +78,8 @@ fdds::DomainParticipant* CreateFreshParticipant(int domain, fdds::DomainParticip
   const bool autoenable = factory_qos.entity_factory().autoenable_created_entities;
   factory_qos.entity_factory().autoenable_created_entities = false;
   factory->set_qos(factory_qos);
-  fdds::DomainParticipant* participant = factory->create_participant(static_cast<fdds::DomainId_t>(domain), qos);
+  fdds::DomainParticipant* participant = factory->create_participant(static_cast<fdds::DomainId_t>(domain), qos, listener,
+                                                                         fdds::StatusMask::none());
   factory_qos.entity_factory().autoenable_created_entities = autoenable;
   factory->set_qos(factory_qos);
   if (participant == nullptr) return nullptr;

@@ -20,6 +20,7 @@
 #include <cstdint>
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 
 namespace lamas::dds {
@@ -34,7 +35,9 @@ bool UseFreshShmPort(eprosima::fastdds::dds::DomainParticipantQos& qos);
 
 // create_participant with a GUID prefix no earlier process had; nullptr when
 // Fast DDS refuses the QoS (e.g. security plugins refusing the files).
+// `listener` (may be null) hears every discovery from the start.
 eprosima::fastdds::dds::DomainParticipant* CreateFreshParticipant(
-    int domain, eprosima::fastdds::dds::DomainParticipantQos qos);
+    int domain, eprosima::fastdds::dds::DomainParticipantQos qos,
+    eprosima::fastdds::dds::DomainParticipantListener* listener = nullptr);
 
 }  // namespace lamas::dds

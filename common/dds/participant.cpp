@@ -89,6 +89,9 @@ Participant::Participant(int domain, const ProfileSelection& profile)
     : Participant(domain, profile, SecurityFiles{}) {}
 
 Participant::Participant(int domain, const ProfileSelection& profile, const SecurityFiles& security)
+    : Participant(domain, profile, security, Seat{}) {}
+
+Participant::Participant(int domain, const ProfileSelection& profile, const SecurityFiles& security, const Seat& seat)
     : domain_(domain) {
   CheckDomain(domain);
   ApplyLogLevelFromEnvironment();
@@ -99,9 +102,10 @@ Participant::Participant(int domain, const ProfileSelection& profile, const Secu
   AddSecurityProperties(security, qos);
   UseFreshShmPort(qos);
   UseLossyTransportIfAsked(qos);
+  if (!seat.user_data.empty()) qos.user_data().data_vec({seat.user_data.begin(), seat.user_data.end()});
   auto core = std::make_shared<detail::ParticipantCore>();
   core->participant = RequireEntity(
-      CreateFreshParticipant(domain, qos),
+      CreateFreshParticipant(domain, qos, seat.listener),
       security.dir.empty()
           ? "DDS participant from profile '" + profile.name + "' in " + profile.file
           : "secure DDS participant (role '" + security.role + "', " + security.dir +
@@ -110,6 +114,19 @@ Participant::Participant(int domain, const ProfileSelection& profile, const Secu
 }
 
 Participant::Participant(int domain) : Participant(domain, ResolveProfile()) {}
+
+void Participant::set_partition(const std::string& name) {
+  fdds::PublisherQos pub;
+  core_->publisher->get_qos(pub);
+  pub.partition().clear();
+  pub.partition().push_back(name.c_str());
+  CheckReturn(core_->publisher->set_qos(pub), "DDS partition '" + name + "' on the publisher");
+  fdds::SubscriberQos sub;
+  core_->subscriber->get_qos(sub);
+  sub.partition().clear();
+  sub.partition().push_back(name.c_str());
+  CheckReturn(core_->subscriber->set_qos(sub), "DDS partition '" + name + "' on the subscriber");
+}
 
 Participant::Participant(int domain, const fdds::DomainParticipantQos& qos) : domain_(domain) {
   CheckDomain(domain);

@@ -19,6 +19,7 @@
 #include <string_view>
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
@@ -59,6 +60,12 @@ struct TopicCore {
 
 }  // namespace detail
 
+// What a participant says about itself in discovery, and who hears about the others.
+struct Seat {
+  std::string user_data;
+  eprosima::fastdds::dds::DomainParticipantListener* listener = nullptr;
+};
+
 class Participant {
  public:
   // From the XML participant profile `profile` (throws UsageError when the
@@ -68,6 +75,9 @@ class Participant {
   // is empty); throws DdsError, e.g. when the certificate or permissions are
   // refused by the plugins.
   Participant(int domain, const ProfileSelection& profile, const SecurityFiles& security);
+  // The same, announcing `seat.user_data` in discovery (every peer sees it),
+  // and, with `seat.listener`, telling it every participant discovered.
+  Participant(int domain, const ProfileSelection& profile, const SecurityFiles& security, const Seat& seat);
   // From the default profile: ResolveProfile() (profile.hpp).
   explicit Participant(int domain);
   // From explicit QoS (tools and tests that build QoS in code).
@@ -79,6 +89,10 @@ class Participant {
   Participant& operator=(const Participant&) = delete;
 
   int domain() const { return domain_; }
+  // Puts the participant's publisher and subscriber in DDS partition `name`
+  // (before any writer or reader is created): endpoints match only those of
+  // the same partition ("lamas.*"-style wildcards match several).
+  void set_partition(const std::string& name);
   eprosima::fastdds::dds::DomainParticipant& native() const { return *core_->participant; }
   const std::shared_ptr<detail::ParticipantCore>& core() const { return core_; }
 

@@ -2,6 +2,6 @@
 # components whose game logic is common/algorithms. Added from
 # services/CMakeLists.txt when LAMAS_WITH_DDS is on.
 lamas_add_library(NAME net
-  SRCS service.cpp net_node.cpp role_host.cpp automata_store.cpp referee.cpp
+  SRCS service.cpp net_node.cpp run_directory.cpp role_host.cpp automata_store.cpp referee.cpp
        real_agent.cpp dummy_walker.cpp process_group.cpp monitor_view.cpp
   DEPS lamas::protocol lamas::dds lamas::experiments lamas::games lamas::algorithms lamas::persistence CLI11::CLI11)

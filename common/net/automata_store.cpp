@@ -6,6 +6,7 @@
 
 #include "common/core/error.hpp"
 #include "common/net/net_node.hpp"
+#include "common/net/run_directory.hpp"
 #include "common/net/role_host.hpp"
 #include "common/persistence/checkpoint.hpp"
 #include "common/persistence/checkpoint_table.hpp"
@@ -111,6 +112,9 @@ RunEnd AutomataStore::run() {
   config.checkpoint_sync_seconds = options_.checkpoint_sync_seconds;
   config.verbose = options_.verbose;
   const std::uint64_t logged = config.resume ? config.resume->checkpoint.episodes_in_log() : 0;
+  if (options_.node.run.empty()) options_.node.run = JoinOnlyRun(options_.node, stop_, "lamas-store");
+  if (options_.node.run.empty()) return RunEnd::kStopped;
+  CheckRunName(options_.node.run);
   NetNode node(options_.node);
   StoreMachine store(std::move(config));
   CheckpointFiles files(options_.checkpoint, logged, store);

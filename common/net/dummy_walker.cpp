@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "common/net/net_node.hpp"
+#include "common/net/run_directory.hpp"
 #include "common/net/role_host.hpp"
 #include "common/protocol/machines.hpp"
 
@@ -33,6 +34,9 @@ DummyWalker::DummyWalker(WalkerOptions options, StopSource& stop) : options_(std
 }
 
 RunEnd DummyWalker::run() {
+  if (options_.node.run.empty()) options_.node.run = JoinOnlyRun(options_.node, stop_, "lamas-walker " + options_.id);
+  if (options_.node.run.empty()) return RunEnd::kStopped;
+  CheckRunName(options_.node.run);
   NetNode node(options_.node);
   WalkerConfig config;
   config.id = options_.id;

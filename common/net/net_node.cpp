@@ -6,13 +6,28 @@
 
 #include "common/dds/profile.hpp"
 #include "common/dds/waitset_loop.hpp"
+#include "common/net/run_directory.hpp"
 
 namespace lamas::protocol {}
 namespace lamas::net {
 using namespace lamas::protocol;  // NOLINT: the roles are built on the protocol core
 
+namespace {
+
+// A participant of run `options.run` (every run when it is empty: a monitor),
+// its endpoints in that run's partition; created before any topic.
+dds::Participant RunParticipant(const NodeOptions& options) {
+  dds::Seat seat;
+  if (!options.run.empty()) seat.user_data = RunUserData(options.run);
+  dds::Participant participant(options.domain, dds::ResolveProfile(options.profile), SecurityFor(options), seat);
+  participant.set_partition(options.run.empty() ? RunPartition("*") : RunPartition(options.run));
+  return participant;
+}
+
+}  // namespace
+
 NetNode::NetNode(const NodeOptions& options)
-    : participant(options.domain, dds::ResolveProfile(options.profile), SecurityFor(options)),
+    : participant(RunParticipant(options)),
       game_spec(participant),
       tick(participant),
       action(participant),

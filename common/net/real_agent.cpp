@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "common/net/net_node.hpp"
+#include "common/net/run_directory.hpp"
 #include "common/net/role_host.hpp"
 #include "common/protocol/machines.hpp"
 #include "common/protocol/referee_report.hpp"
@@ -31,6 +32,9 @@ void AddAgentFlags(CLI::App& app, AgentOptions& options) {
 RealAgent::RealAgent(AgentOptions options, StopSource& stop) : options_(std::move(options)), stop_(stop) {}
 
 RunEnd RealAgent::run() {
+  if (options_.node.run.empty()) options_.node.run = JoinOnlyRun(options_.node, stop_, "lamas-agent");
+  if (options_.node.run.empty()) return RunEnd::kStopped;
+  CheckRunName(options_.node.run);
   NetNode node(options_.node);
   AgentConfig config;
   config.agent = options_.agent;

@@ -9,6 +9,7 @@
 #include "common/experiments/progress.hpp"
 #include "common/experiments/train_outputs.hpp"
 #include "common/net/net_node.hpp"
+#include "common/net/run_directory.hpp"
 #include "common/net/role_host.hpp"
 #include "common/persistence/checkpoint.hpp"
 #include "common/protocol/machines.hpp"
@@ -21,11 +22,16 @@ using namespace lamas::protocol;  // NOLINT: the roles are built on the protocol
 void AddRefereeFlags(CLI::App& app, RefereeOptions& options) {
   AddNodeFlags(app, options.node);
   app.add_option("--run-id", options.run_id, "the run's identifier (0: a fresh one)");
-  app.add_option("--wait-walkers", options.wait_walkers, "walkers that must hold groups before step 0")
+  app.add_option("--wait-walkers", options.wait_walkers,
+                 "walkers that must hold groups before step 0 (0: whoever is there after --start-grace)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--start-grace", options.start_grace_s,
+                 "with --wait-walkers 0: seconds step 0 waits for the walkers present to be assigned")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
   app.add_option("--walker-grace", options.walker_grace_s,
-                 "seconds without any walker before a step goes on entropy-only")
+                 "async: seconds without any walker before a step goes on entropy-only")
       ->capture_default_str();
   app.add_option("--retick-ms", options.retick_ms, "re-announce a stalled step this often")
       ->capture_default_str()
@@ -80,6 +86,7 @@ RunEnd Referee::run() {
   RefereeConfig config;
   config.spec = MakeRunSpec(options_.game, options_.config, options_.seed, options_.mode, options_.run_id);
   config.wait_walkers = options_.wait_walkers;
+  config.start_grace = std::chrono::duration_cast<Time>(std::chrono::duration<double>(options_.start_grace_s));
   config.walker_grace = std::chrono::duration_cast<Time>(std::chrono::duration<double>(options_.walker_grace_s));
   config.retick = std::chrono::milliseconds(options_.retick_ms);
   config.startup_timeout = std::chrono::seconds(options_.startup_timeout_s);
@@ -87,6 +94,9 @@ RunEnd Referee::run() {
   config.agent_give_up = std::chrono::duration_cast<Time>(std::chrono::duration<double>(options_.agent_give_up_s));
   config.track_nash = options_.track_nash;
   if (resumable) config.resume = Resumed{std::move(*resumable)};
+  if (options_.node.run.empty()) options_.node.run = FreshRunName();
+  CheckRunName(options_.node.run);
+  config.run_name = options_.node.run;
   NetNode node(options_.node);
   RefereeMachine referee(std::move(config));
   const RunSpec& spec = referee.spec();

@@ -72,6 +72,9 @@ void AddNodeFlags(CLI::App& app, NodeOptions& options) {
   app.add_option("--security-role", options.security_role,
                  "whose certificate and permissions to use (default: " + DefaultSecurityRole() + ")")
       ->check(CLI::IsMember(roles));
+  app.add_option("--run", options.run,
+                 "the run's name, its DDS partition (default: the only run on the domain; the referee: a fresh name)")
+      ->type_name("NAME");
 }
 
 std::string DefaultSecurityRole() {

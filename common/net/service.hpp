@@ -67,6 +67,9 @@ struct NodeOptions {
   std::string profile;        // "" = the default (common/dds/profile.hpp)
   std::string security;       // "" = no DDS Security; else a scripts/make_certs.sh directory
   std::string security_role;  // "" = DefaultSecurityRole()
+  // The run's name: its DDS partition (run_directory.hpp). "" = the only run
+  // on the domain (the referee: a fresh name); a monitor sees every run.
+  std::string run;
 };
 void AddNodeFlags(CLI::App& app, NodeOptions& options);
 

@@ -43,8 +43,10 @@ struct Resumed {
 
 struct RefereeConfig {
   RunSpec spec;                       // run_id set (never 0)
-  int wait_walkers = 0;               // walkers that must hold groups before step 0
-  Time walker_grace = std::chrono::seconds(5);  // no walker this long: steps go on entropy-only
+  std::string run_name;               // its name on the domain (the summary's "run")
+  int wait_walkers = 0;               // walkers that must hold groups before step 0 (0: see start_grace)
+  Time start_grace = std::chrono::seconds(2);   // wait_walkers 0: step 0 waits this long for walkers
+  Time walker_grace = std::chrono::seconds(5);  // async: no walker this long, steps go on entropy-only
   Time retick = milliseconds(500);    // a stalled step is re-announced this often
   Time startup_timeout = std::chrono::seconds(120);  // RuntimeFailure when peers never come
   Time agent_timeout = std::chrono::seconds(2);      // a silent agent is reported
@@ -140,6 +142,8 @@ class StoreMachine : public Role {
   const ProbabilityTable* table() const;
   std::uint64_t updates_applied() const;  // every reinforcement applied to the table
   std::uint64_t updates_rejected() const;
+  // Lockstep: dummy updates it computed itself because no walker was live.
+  std::uint64_t own_dummy_updates() const;
 
  protected:
   // A batch not applied before (async: by source, incarnation and batch

@@ -13,8 +13,11 @@
 //             ends on the store's final table
 // A stalled step is announced again every `retick`; an agent that does not
 // answer is reported after agent_timeout and the run fails (RuntimeFailure)
-// after agent_give_up. With no walker for walker_grace, steps go on without
-// dummies (entropy only). Configured with the store's checkpoint (`resume`),
+// after agent_give_up. Step 0 waits for wait_walkers walkers, or (0, the
+// default) for start_grace, so that the walkers present take part from the
+// start. Lockstep dummies always act (the store computes the groups no walker
+// holds); async steps go on without dummies (entropy only) after walker_grace
+// with no walker. Configured with the store's checkpoint (`resume`),
 // a lockstep referee continues that run at its position.
 #include <cstdio>
 #include <map>
@@ -61,7 +64,10 @@ class WalkerPresence {
     }
     latest_[a.walker().to_string()] = {a.epoch(), !a.dummy_states().empty()};
     epoch_ = std::max(epoch_, a.epoch());
+    if (!a.dummy_states().empty()) took_part_.insert(a.walker().to_string());
   }
+  // Distinct walkers that held groups at some time in the run.
+  int took_part() const { return static_cast<int>(took_part_.size()); }
   int count() const {
     int n = 0;
     for (const auto& [walker, entry] : latest_) n += entry.first == epoch_ && entry.second ? 1 : 0;
@@ -73,6 +79,7 @@ class WalkerPresence {
   std::uint64_t epoch_ = 0;
   WriterId store_ = 0;
   std::set<WriterId> stores_;
+  std::set<std::string> took_part_;
 };
 
 enum class Phase { kStarting, kCollecting, kAwaitingTable, kFinalTable, kFinalStats, kDone };
@@ -147,6 +154,8 @@ class RefereeMachine::Impl {
   Time next_timer() const {
     switch (phase_) {
       case Phase::kStarting:
+        if (config_.wait_walkers == 0 && now_ < started_ + config_.start_grace) return started_ + config_.start_grace;
+        return deadline_ + std::chrono::milliseconds(1);
       case Phase::kFinalTable: return deadline_ + std::chrono::milliseconds(1);
       case Phase::kCollecting:
       case Phase::kAwaitingTable: return sent_ + config_.retick;
@@ -194,6 +203,7 @@ class RefereeMachine::Impl {
     }
     const int walkers = walkers_.count();
     figures_.walkers_max = std::max(figures_.walkers_max, walkers);
+    figures_.walkers_distinct = walkers_.took_part();
     if (walkers > 0) {
       ever_walkers_ = true;
       last_walkers_ = now;
@@ -242,7 +252,7 @@ class RefereeMachine::Impl {
     switch (phase_) {
       case Phase::kStarting:
         refuse_store_ahead();
-        if (!started_playing()) return;
+        if (!started_playing(now)) return;
         if (!resumed_line_.empty()) out.log(resumed_line_);
         loop_start_ = now;
         next_step(now, out);
@@ -284,10 +294,17 @@ class RefereeMachine::Impl {
                          std::to_string(driver_.step()) + " where this referee starts; restarting to read its newer checkpoint");
   }
 
-  bool started_playing() const {
+  bool started_playing(Time now) const {
     const int n = spec_.game->num_agents();
-    const int walkers = spec_.dummy_groups > 0 ? std::min(config_.wait_walkers, spec_.dummy_groups) : 0;
-    return replica_.at_version(driver_.step()) && agent_writers_ >= n && walkers_.count() >= walkers;
+    return replica_.at_version(driver_.step()) && agent_writers_ >= n && walkers_ready(now);
+  }
+
+  // --wait-walkers N: N walkers hold groups; otherwise whoever is there once
+  // start_grace has passed.
+  bool walkers_ready(Time now) const {
+    if (spec_.dummy_groups == 0) return true;
+    if (config_.wait_walkers > 0) return walkers_.count() >= std::min(config_.wait_walkers, spec_.dummy_groups);
+    return now - started_ >= config_.start_grace;
   }
 
   std::string waiting_for() const {
@@ -300,7 +317,7 @@ class RefereeMachine::Impl {
 
   bool dummies_may_act(Time now) const {
     if (spec_.dummy_groups == 0) return false;
-    if (walkers_.count() > 0) return true;
+    if (spec_.mode == RunMode::kLockstep || walkers_.count() > 0) return true;
     return ever_walkers_ && now - last_walkers_ < config_.walker_grace;
   }
 
@@ -370,7 +387,6 @@ class RefereeMachine::Impl {
 
   void end_episode(Outbox& out) {
     EpisodeMetrics metrics = driver_.finish_episode(replica_.table());
-    metrics.la_updates -= std::exchange(la_correction_, 0);
     if (config_.track_nash) nash_.push_back(FollowsNashPath(*spec_.game, GreedyPolicy(*spec_.game, replica_.table())));
     out.publish(ReportOf(episodes_.size(), metrics));
     episodes_.push_back(metrics);
@@ -400,6 +416,7 @@ class RefereeMachine::Impl {
   void finish(Time now, Outbox& out) {
     figures_.steps = driver_.step();
     figures_.wait_walkers = config_.wait_walkers;
+    figures_.run_name = config_.run_name;
     RunFinished finished;
     finished.episodes = episodes_;
     finished.nash = nash_;
@@ -436,13 +453,6 @@ class RefereeMachine::Impl {
       out.log("step " + std::to_string(pending_->tick.step()) + ": waiting for the store's table at version " +
               std::to_string(pending_->tick.step() + 1) + " (replica " + replica_.describe() + ", " +
               std::to_string(walkers_.count()) + " walker(s) assigned)");
-    }
-    if (pending_->tick.dummies_act() && !dummies_may_act(now)) {
-      out.log("no walker for " + std::to_string(Secs(config_.walker_grace)) + " s; step " +
-              std::to_string(pending_->tick.step()) + " goes on without dummies (entropy only)");
-      la_correction_ += StepUpdates(spec_, layout_, pending_->tick) - spec_.game->num_agents();
-      pending_->tick.dummies_act(false);
-      ++figures_.entropy_only_steps;
     }
     out.publish(pending_->tick);
     out.publish(pending_->transition);
@@ -495,7 +505,6 @@ class RefereeMachine::Impl {
   std::vector<int> joint_;
   std::vector<Time> heard_;         // per agent: its last answer to an announced step
   int missing_ = 0;
-  std::int64_t la_correction_ = 0;  // updates counted for dummies that did not act after all
   Time now_{};
   Time started_{};
   Time loop_start_{};

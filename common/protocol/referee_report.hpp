@@ -20,8 +20,10 @@
 namespace lamas::protocol {
 
 struct NetFigures {
+  std::string run_name;           // the run's name on the domain ("" in the simulator)
   int wait_walkers = 0;
   int walkers_max = 0;            // most walkers holding groups at once
+  int walkers_distinct = 0;       // distinct walkers that held groups during the run
   std::uint64_t steps = 0;
   double loop_seconds = 0.0;      // from step 0's Tick to the final table
   std::uint64_t entropy_only_steps = 0;  // steps whose dummies did not act (no walkers)

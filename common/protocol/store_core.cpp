@@ -23,6 +23,7 @@ const std::vector<CounterField>& CounterFields() {
       {"oversized_batch", &C::oversized_batch, true},
       {"duplicates", &C::duplicates, false},
       {"conflicts", &C::conflicts, false},
+      {"own_dummy_updates", &C::own_dummy_updates, false},
   };
   return fields;
 }
@@ -216,6 +217,18 @@ void LockstepCollector::on_batch(const wire::ReinforcementBatch& batch, StoreCou
       hold(update, counters);
     }
   }
+}
+
+std::size_t LockstepCollector::hold_computed(std::span<const PendingUpdate> updates) {
+  std::size_t added = 0;
+  for (const PendingUpdate& u : updates) {
+    if (slot_[u.automaton] >= 0) continue;
+    slot_[u.automaton] = static_cast<std::int32_t>(held_.size());
+    held_.push_back({u.automaton, u.action, u.beta});
+    held_expected_ += wanted_[u.automaton];
+    ++added;
+  }
+  return added;
 }
 
 void LockstepCollector::resume_at(std::uint64_t step) {

@@ -20,6 +20,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <utility>
 #include <vector>
 
@@ -45,6 +46,7 @@ struct StoreCounters {
   std::uint64_t oversized_batch = 0;   // more than BatchLimit(spec) reinforcements
   std::uint64_t duplicates = 0;  // lockstep: already held, or of a step already applied
   std::uint64_t conflicts = 0;   // a duplicate with different values (a bug somewhere)
+  std::uint64_t own_dummy_updates = 0;  // lockstep: computed by the store (no walker live)
 
   std::uint64_t rejected() const;
 };
@@ -110,6 +112,10 @@ class LockstepCollector {
   // dummies_act off (no walkers left), which shrinks the expected set.
   void on_tick(const wire::Tick& tick);
   void on_batch(const wire::ReinforcementBatch& batch, StoreCounters& counters);
+  // Updates the store computed itself for the current step (no walker holds
+  // their groups): held like a batch's, except that an automaton already held
+  // keeps its update. Returns how many were new.
+  std::size_t hold_computed(std::span<const PendingUpdate> updates);
   std::size_t expected() const { return tick_ ? expected_.size() : 0; }
   std::size_t held_expected() const { return held_expected_; }
   // Applies and advances when every expected update is held.

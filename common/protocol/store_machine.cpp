@@ -3,7 +3,10 @@
 // applies the reinforcement batches of agents and walkers (store_core.hpp:
 // checked, counted, never a crash), and assigns dummy groups to live walkers.
 //   lockstep  holds step t's updates until all are in, applies them in
-//             LaLearner's order, republishes every shard at version t + 1
+//             LaLearner's order, republishes every shard at version t + 1;
+//             with no walker live it computes the acting dummy groups'
+//             updates itself (S7: whoever computes a group computes the
+//             same), so a step never depends on which walkers exist
 //   async     applies batches as they arrive (each (source, incarnation,
 //             batch) once), republishes changed shards every publish_period;
 //             after the final EpisodeReport it drains what is still in flight
@@ -19,6 +22,7 @@
 #include <set>
 #include <utility>
 
+#include "common/algorithms/episode_driver.hpp"
 #include "common/persistence/checkpoint_schedule.hpp"
 #include "common/persistence/checkpoint_table.hpp"
 #include "common/protocol/assignment.hpp"
@@ -123,6 +127,7 @@ class StoreMachine::Impl {
     table_.emplace(*spec().game);
     layout_.emplace(spec());
     collector_.emplace(spec(), *layout_, *table_);
+    K_.emplace(spec().config);
     position_.emplace(spec());
     changed_.assign(NumShards(spec()), 0);
     roster_.emplace(std::chrono::duration_cast<std::chrono::milliseconds>(config_.walker_timeout));
@@ -154,6 +159,7 @@ class StoreMachine::Impl {
     logged_ = position_->finished().size();
     version_ = c.version();
     if (lockstep()) collector_->resume_at(c.version());
+    covered_step_ = ~0ull;
     if (schedule_) schedule_->mark(position_->step(), AsTimePoint(now));
     resumed_ = true;
     out.log("resumed run " + std::to_string(spec().run_id) + " at version " + std::to_string(version_) +
@@ -229,7 +235,7 @@ class StoreMachine::Impl {
   void advance(Time now, Outbox& out) {
     now_ = now;
     if (lockstep()) {
-      while (apply_lockstep(now, out)) {
+      while (cover_unwalked(), apply_lockstep(now, out)) {
       }
       report_wait(now, out);
     } else {
@@ -263,6 +269,19 @@ class StoreMachine::Impl {
       collector_->on_tick(next->second);
     }
     return true;
+  }
+
+  // Lockstep: with no walker live, the current step's acting dummy groups are
+  // computed here, from the table at the step's start (the store's own).
+  // Walkers that join later send the same updates: harmless duplicates.
+  void cover_unwalked() {
+    if (roster_->size() > 0 || !collector_->has_tick() || covered_step_ == collector_->step()) return;
+    const wire::Tick& tick = *collector_->tick();
+    covered_step_ = collector_->step();
+    const std::vector<int> acting = layout_->acting(tick.old_state(), tick.dummies_act());
+    own_.clear();
+    DummyUpdates(spec(), *table_, *layout_, K_->at(tick.episode()), tick.step(), acting, own_);
+    counters_.own_dummy_updates += collector_->hold_computed(own_);
   }
 
   // A stalled step: what it waits for (a walker's or an agent's updates, the
@@ -445,6 +464,9 @@ class StoreMachine::Impl {
   std::optional<RunPosition> position_;
   std::optional<CheckpointSchedule> schedule_;
   std::optional<WalkerRoster> roster_;
+  std::optional<KByEpisode> K_;
+  std::vector<PendingUpdate> own_;       // lockstep: the updates cover_unwalked computed
+  std::uint64_t covered_step_ = ~0ull;   // ... and the step they are of
   StoreCounters counters_;
   std::vector<std::uint8_t> changed_;
   std::map<std::uint64_t, wire::Tick> ticks_of_;
@@ -488,6 +510,7 @@ const RunSpec* StoreMachine::spec() const { return impl_->spec_or_null(); }
 const ProbabilityTable* StoreMachine::table() const { return impl_->table(); }
 std::uint64_t StoreMachine::updates_applied() const { return impl_->counters().applied; }
 std::uint64_t StoreMachine::updates_rejected() const { return impl_->counters().rejected(); }
+std::uint64_t StoreMachine::own_dummy_updates() const { return impl_->counters().own_dummy_updates; }
 
 bool StoreMachine::fresh_batch(const wire::ReinforcementBatch& batch) {
   // Batches of one source incarnation arrive in order (one reliable stream):

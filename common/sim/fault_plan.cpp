@@ -103,7 +103,7 @@ FaultPlan MakeFaultPlan(FaultOptions faults, const Topology& topology, Time wind
       note_end(plan.joins.back());
     }
     std::vector<int> may_leave;
-    for (int w = 1; w < topology.walkers; ++w) may_leave.push_back(w);
+    for (int w = 0; w < topology.walkers; ++w) may_leave.push_back(w);
     const auto leaves = std::min<std::uint64_t>(rng.below(3), may_leave.size());
     for (std::uint64_t i = 0; i < leaves; ++i) {
       const auto k = static_cast<std::size_t>(rng.below(may_leave.size()));

@@ -86,8 +86,8 @@ struct FaultPlan {
   Time last_fault{0};               // the end of the last fault (a heal, a restart)
 };
 
-// Walker 0 never leaves, so a lockstep run always gets its dummies computed;
-// only lockstep referees crash (async runs do not resume: run_spec.hpp);
+// Any walker may leave, every one of them too (a lockstep store then computes
+// the dummies itself); only lockstep referees crash (async runs do not resume: run_spec.hpp);
 // power losses only hit async stores (a lockstep store that lost a step it
 // published cannot continue the run by design).
 FaultPlan MakeFaultPlan(FaultOptions faults, const Topology& topology, Time window, SimRng& rng);

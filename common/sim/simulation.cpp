@@ -134,12 +134,9 @@ class Schedule : public ClusterHooks {
     referee_ = add("referee", RoleKind::kReferee, [this, lockstep](std::uint32_t incarnation) {
       protocol::RefereeConfig c;
       c.spec = spec_;
-      // One walker before step 0 (walkers may leave before the run starts; the
-      // run never waits for a fixed count, design section 2).
-      c.wait_walkers = std::min(config_.walkers, 1);
-      // Entropy-only steps (no walker for a while) are not the in-process
-      // run by design; the simulator's lockstep runs wait for their walkers.
-      if (lockstep) c.walker_grace = std::chrono::hours(1);
+      // Whoever is there after the start grace (design section 2: a run never
+      // waits for a fixed walker count; lockstep stores compute the groups of
+      // missing walkers themselves).
       c.track_nash = false;
       if (lockstep && incarnation > 1) {
         if (std::optional<protocol::Resumed> r = disk_.resumable()) c.resume = std::move(*r);
@@ -349,10 +346,12 @@ class Schedule : public ClusterHooks {
       return fail("other-run", "the store applied " + std::to_string(applied - last_applied_) +
                                    " update(s) on a sample of another run");
     }
-    if (applied > batches_.bound()) {
+    const std::uint64_t own = store_machine_->own_dummy_updates();
+    if (applied > batches_.bound() + own) {
       return fail("applied-twice", "the store applied " + std::to_string(applied) + " updates, but only " +
                                        std::to_string(batches_.bound()) +
-                                       " distinct valid reinforcements of this run reached it");
+                                       " distinct valid reinforcements of this run reached it (and it computed " +
+                                       std::to_string(own) + " itself)");
     }
     last_applied_ = applied;
     if (const ProbabilityTable* table = store_machine_->table()) {
@@ -485,6 +484,9 @@ class Schedule : public ClusterHooks {
     }
     if (store_machine_ != nullptr && cluster_.up(store_) ) r.store_applied = store_machine_->updates_applied();
     if (store_machine_ != nullptr && cluster_.done(store_)) r.store_applied = store_machine_->updates_applied();
+    if (store_machine_ != nullptr && (cluster_.up(store_) || cluster_.done(store_))) {
+      r.store_own_dummy_updates = store_machine_->own_dummy_updates();
+    }
     if (failure_) {
       r.check = failure_->check;
       r.message = failure_->message;

@@ -99,6 +99,7 @@ struct ScheduleResult {
   std::uint64_t events = 0;
   std::uint64_t steps = 0;          // real steps the referee played
   std::uint64_t store_applied = 0;  // updates the store applied (its last incarnation)
+  std::uint64_t store_own_dummy_updates = 0;  // ... of them computed by the store itself (no walker live)
   std::string table_sha256;         // the referee's final table
   Time finished_at{0};              // when the referee finished the run
   Time store_busy{0};               // the store's simulated processing time (CostModel)

@@ -21,6 +21,7 @@
 #include "common/experiments/progress.hpp"
 #include "common/net/net_node.hpp"
 #include "common/net/process_group.hpp"
+#include "common/net/run_directory.hpp"
 #include "common/protocol/run_spec.hpp"
 #include "services/lamas/cli_words.hpp"
 #include "services/lamas/commands.hpp"
@@ -51,6 +52,7 @@ ChildFate DecideChildFate(const net::ChildExit& e, int restarts_so_far, int max_
 
 std::vector<ChildCommand> LaunchPlan(const LaunchOptions& o, int num_agents) {
   std::vector<std::string> node = {"--domain", std::to_string(o.domain)};
+  if (!o.run_name.empty()) node.insert(node.end(), {"--run", o.run_name});
   if (!o.profile.empty()) node.insert(node.end(), {"--dds-profile", o.profile});
   if (!o.security.empty()) node.insert(node.end(), {"--security", o.security});
   const auto with_node = [&](std::vector<std::string> extra) {
@@ -72,7 +74,7 @@ std::vector<ChildCommand> LaunchPlan(const LaunchOptions& o, int num_agents) {
     store.insert(store.end(), {"--checkpoint-sync-seconds", Number(o.checkpoint_sync_seconds)});
   }
   plan.push_back({"store", "lamas-store", store});
-  std::vector<std::string> referee = {"--mode", o.mode, "--wait-walkers", std::to_string(o.walkers)};
+  std::vector<std::string> referee = {"--mode", o.mode};
   const std::vector<std::string> run = RunConfigArgs(o.run.game, ParseSeed(o.run.seed), ConfigAsGiven(o.run));
   referee.insert(referee.end(), run.begin(), run.end());
   if (!o.out.empty()) referee.insert(referee.end(), {"--out", o.out});
@@ -95,7 +97,7 @@ namespace {
 class LaunchProgress {
  public:
   LaunchProgress(const LaunchOptions& o, int episodes)
-      : node_(net::NodeOptions{o.domain, o.profile, o.security, /*security_role=*/""}), reports_(node_.episode_report),
+      : node_(net::NodeOptions{o.domain, o.profile, o.security, /*security_role=*/"", o.run_name}), reports_(node_.episode_report),
         bar_("episodes", episodes, true) {
     loop_.attach(reports_);
   }
@@ -263,6 +265,9 @@ void RunLaunch(LaunchOptions o) {
     o.security = o.out + "/security";
     if (!o.dry_run) net::MakeSecurityDir(o.security);
   }
+  if (!o.run_name.empty()) net::CheckRunName(o.run_name);
+  if (o.run_name.empty() && !o.dry_run) o.run_name = net::FreshRunName();
+  if (!o.dry_run) net::RefuseRunInUse(net::NodeOptions{o.domain, o.profile, o.security, "", o.run_name});
   const std::vector<ChildCommand> plan = LaunchPlan(o, request.game->num_agents());
   if (o.dry_run) {
     for (const ChildCommand& c : plan) std::cout << c.line() << "\n";
@@ -324,6 +329,8 @@ void AddLaunchCommand(CLI::App& app) {
       ->capture_default_str()
       ->check(AtLeast(0));
   launch->add_option("--domain", o->domain, "DDS domain id")->capture_default_str()->check(InRange(0, 232));
+  launch->add_option("--run", o->run_name, "the run's name on the domain, its DDS partition (default: a fresh one)")
+      ->type_name("NAME");
   launch->add_option("--dds-profile,--profile", o->profile,
                      "Fast DDS XML profile for every process (default: loopback)");
   CLI::Option* secure = launch->add_option(

@@ -5,12 +5,13 @@
 // deploy/docker-compose.yml can be checked against it:
 //   lamas-store    --domain D --checkpoint DIR/store.ckpt [--checkpoint-every-steps N]
 //                  [--checkpoint-every-seconds S] [--checkpoint-sync-seconds S]
-//   lamas-referee  --domain D --mode M --wait-walkers W <run flags> --out DIR --quiet
-//                  --resume-from DIR/store.ckpt
+//   lamas-referee  --domain D --mode M <run flags> --out DIR --quiet
+//                  --resume-from DIR/store.ckpt   (step 0: whichever walkers are there)
 //   lamas-agent    --domain D --agent i [--max-staleness S]   (one per real agent)
 //   lamas-walker   --domain D [--sweeps-per-step R] (W of them; R only when not 1)
-// plus `--dds-profile FILE` on each when a profile is given, and `--security DIR`
-// with --secure (deploy/security/).
+// plus `--run NAME` on each (the run's DDS partition; a launch refuses a name
+// already in use on the domain, exit 2), `--dds-profile FILE` on each when a
+// profile is given, and `--security DIR` with --secure (deploy/security/).
 // Supervision is compose's `restart: on-failure` (issue 5) with the error kinds
 // of common/core/error.hpp (DecideChildFate): a child that dies from a signal
 // or exits non-zero - 3, a RuntimeFailure, or 1 - is started again with the
@@ -40,6 +41,7 @@ struct LaunchOptions {
   int walkers = 2;
   double walker_pace = 1.0;  // async: walkers' --sweeps-per-step (0: no cap)
   int domain = 0;
+  std::string run_name;  // --run: the run's name on the domain ("" = a fresh one)
   std::string profile;  // "" = the services' default (loopback)
   bool secure = false;   // --secure [DIR]: every child gets --security DIR
   std::string security;  // "" with secure: fresh keys in OUT/security

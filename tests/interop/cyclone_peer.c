@@ -338,12 +338,18 @@ int main(int argc, char** argv) {
 
   const dds_entity_t participant = Check(dds_create_participant(domain, NULL, NULL), "participant");
   const dds_entity_t waitset = Check(dds_create_waitset(participant), "waitset");
+  /* The run's DDS partition (common/net/run_directory.hpp): `lamas launch --run interop`. */
+  dds_qos_t* in_run = dds_create_qos();
+  dds_qset_partition1(in_run, "lamas.interop");
+  const dds_entity_t subscriber = Check(dds_create_subscriber(participant, in_run, NULL), "subscriber");
+  const dds_entity_t publisher = Check(dds_create_publisher(participant, in_run, NULL), "publisher");
+  dds_delete_qos(in_run);
   dds_entity_t topics[kTopics];
   dds_entity_t readers[kTopics];
   for (int t = 0; t < kTopics; ++t) {
     topics[t] = Check(dds_create_topic(participant, kTopicTable[t].type, kTopicTable[t].name, NULL, NULL), "topic");
     dds_qos_t* qos = ReaderQos(t);
-    readers[t] = Check(dds_create_reader(participant, topics[t], qos, NULL), "reader");
+    readers[t] = Check(dds_create_reader(subscriber, topics[t], qos, NULL), "reader");
     dds_delete_qos(qos);
     Check(dds_set_status_mask(readers[t], DDS_DATA_AVAILABLE_STATUS), "status mask");
     Check(dds_waitset_attach(waitset, readers[t], t), "attach");
@@ -355,7 +361,7 @@ int main(int argc, char** argv) {
     dds_qset_reliability(qos, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
     dds_qset_durability(qos, DDS_DURABILITY_VOLATILE);
     dds_qset_history(qos, DDS_HISTORY_KEEP_ALL, 0);
-    writer = Check(dds_create_writer(participant, topics[kReinforcement], qos, NULL), "writer");
+    writer = Check(dds_create_writer(publisher, topics[kReinforcement], qos, NULL), "writer");
     dds_delete_qos(qos);
   }
   printf("ready\n");

@@ -17,7 +17,8 @@ namespace {
 
 using std::chrono::seconds;
 
-const std::string kRunFlags = "--game gg1 --algorithm proposed --mode lockstep --walkers 2";
+// The run's DDS partition is lamas.interop, the one cyclone_peer joins.
+const std::string kRunFlags = "--game gg1 --algorithm proposed --mode lockstep --walkers 2 --run interop";
 
 std::string Lamas(const std::string& command) { return std::string(LAMAS_BIN_DIR) + "/lamas " + command; }
 

@@ -8,7 +8,7 @@ target_link_libraries(lamas_net_test_support PUBLIC lamas::net lamas::test_suppo
 target_compile_definitions(lamas_net_test_support PRIVATE LAMAS_BIN_DIR="$<TARGET_FILE_DIR:lamas>")
 
 lamas_add_test(NAME net_test
-  SRCS lockstep_parity_test.cpp refusal_test.cpp compose_test.cpp
+  SRCS lockstep_parity_test.cpp refusal_test.cpp compose_test.cpp run_isolation_test.cpp
        netns_test.cpp async_quality_test.cpp
   DEPS lamas_net_test_support lamas::games
   LABELS net)

@@ -76,7 +76,7 @@ std::map<std::string, ComposeService> ComposeConfig() {
 
 // The command lines of `lamas launch` for the compose run, one per role.
 std::set<std::string> LaunchCommands() {
-  const auto r = RunCommand(Bin("lamas") + " launch --dry-run --domain 0 --walkers 8 --episodes 1000 --out /data/out "
+  const auto r = RunCommand(Bin("lamas") + " launch --dry-run --domain 0 --run gg1 --walkers 8 --episodes 1000 --out /data/out "
                             "--profile " + kProfile);
   EXPECT_EQ(r.exit_code, 0) << r.err;
   std::set<std::string> lines;

@@ -23,7 +23,9 @@ void ExpectLaunchMatchesTrain(int walkers, int episodes, int seed) {
   EXPECT_EQ(JsonField(launch.out, "table_sha256"), JsonField(train, "table_sha256"));
   EXPECT_EQ(JsonField(launch.out, "nash_path_rate"), JsonField(train, "nash_path_rate"));
   EXPECT_EQ(JsonField(launch.out, "la_updates"), JsonField(train, "la_updates"));
-  EXPECT_EQ(JsonField(launch.out, "walkers_max"), std::to_string(walkers));
+  // Step 0 starts with whichever walkers are there after the start grace;
+  // any that are not yet are computed by the store, so only the table is exact.
+  EXPECT_LE(std::stoi(JsonField(launch.out, "walkers_max")), walkers);
   EXPECT_EQ(JsonField(launch.out, "entropy_only_steps"), "0");
   EXPECT_EQ(JsonField(launch.out, "store_rejected"), "0");
 }
@@ -50,16 +52,20 @@ TEST(LockstepParity, TwoWalkerProcessesUnderTenPercentLossGiveTheInProcessTable)
   EXPECT_EQ(JsonField(launch.out, "store_rejected"), "0");
 }
 
-// No walker at all: every step goes on entropy only, which is exactly the
-// in-process `entropy` algorithm (the dummies never act; S7 keeps the draws).
-TEST(LockstepParity, ZeroWalkersCompletesEntropyOnlyLikeTheEntropyAlgorithm) {
-  const auto launch = Launch(QuickRunFlags(15, 14) + " --mode lockstep --walkers 0");
+// No walker at all: the store computes every dummy group itself (S7: who
+// computes a group never changes what it computes), so the run is the
+// in-process proposed one, stigmergy included (issue 10, item 4).
+TEST(LockstepParity, ZeroWalkersGiveTheInProcessProposedTable) {
+  const std::string flags = QuickRunFlags(15, 14);
+  const auto launch = Launch(flags + " --mode lockstep --walkers 0");
   ASSERT_EQ(launch.exit_code, 0) << launch.err;
-  const std::string steps = JsonField(launch.out, "steps");
-  EXPECT_NE(steps, "0");
-  EXPECT_EQ(JsonField(launch.out, "entropy_only_steps"), steps);
-  const std::string entropy = TrainSummary("--game gg1 --algorithm entropy --episodes 15 --seed 14");
-  EXPECT_EQ(JsonField(launch.out, "table_sha256"), JsonField(entropy, "table_sha256"));
+  EXPECT_NE(JsonField(launch.out, "steps"), "0");
+  EXPECT_EQ(JsonField(launch.out, "entropy_only_steps"), "0");
+  EXPECT_EQ(JsonField(launch.out, "walkers_distinct"), "0");
+  EXPECT_NE(JsonField(launch.out, "store_own_dummy_updates"), "0");
+  const std::string train = TrainSummary(flags);
+  EXPECT_EQ(JsonField(launch.out, "table_sha256"), JsonField(train, "table_sha256"));
+  EXPECT_EQ(JsonField(launch.out, "la_updates"), JsonField(train, "la_updates"));
 }
 
 }  // namespace

@@ -43,7 +43,9 @@ Topology::~Topology() {
 }
 
 void Topology::start(const std::string& name, const std::string& program, std::vector<std::string> args) {
-  args.insert(args.begin(), {"--domain", std::to_string(domain_)});
+  // One named run (its DDS partition); the tests' own participants (NodeOn:
+  // every run's partition) reach it.
+  args.insert(args.begin(), {"--domain", std::to_string(domain_), "--run", "topology"});
   group_.start(name, Bin(program), args, dir_.path() + "/" + name + ".log");
 }
 

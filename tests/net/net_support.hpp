@@ -4,7 +4,8 @@
 // ctest -j runs never talk to each other), `lamas train` / `lamas launch`
 // summaries, and a Topology that starts the lamas-* services one by one (their
 // logs in a temporary directory) and stops every one of them, by pid, when it
-// goes out of scope, also when an assertion fails.
+// goes out of scope, also when an assertion fails. Its services are one run,
+// named "topology".
 //
 //   Topology t;
 //   t.start_store();
@@ -29,7 +30,7 @@ namespace lamas::net::testing {
 
 std::string Bin(const std::string& program);  // an executable of the build
 int Domain();                                  // this process's DDS domain id
-NodeOptions NodeOn(int domain);                // the default profile on `domain`
+NodeOptions NodeOn(int domain);                // the default profile on `domain`, every run's partition
 
 // The run flags every quick test shares: GG1, proposed, few episodes.
 std::string QuickRunFlags(int episodes, int seed);

@@ -86,6 +86,29 @@ TEST(Scenario, WalkerLeavingMidRunHandsItsGroupsToTheOthers) {
   EXPECT_EQ(r.faults.leaves, 2u);
 }
 
+// Item 4 of issue 10: a run never depends on which walkers exist. With none
+// at all the store computes every dummy group itself: the in-process
+// proposed run (RunPlan compares the table; the metrics are checked too).
+TEST(Scenario, ZeroWalkersLockstepIsTheInProcessProposedRun) {
+  const ScheduleResult r = RunPlan(SmallRun(RunMode::kLockstep, {}, 20, /*walkers=*/0), FaultPlan{});
+  ASSERT_TRUE(r.passed) << r.report();
+  EXPECT_GT(r.store_own_dummy_updates, 0u);
+}
+
+// Every walker leaves mid-run and another joins later: the steps between are
+// computed by the store, those after by the newcomer; the table is the same.
+TEST(Scenario, EveryWalkerLeavingAndOneJoiningLaterKeepsLockstepIdentical) {
+  FaultPlan plan;
+  plan.leaves = {{Ms(60), 0}, {Ms(90), 1}};
+  plan.joins = {Ms(2500)};
+  plan.last_fault = Ms(2500);
+  const ScheduleResult r = RunPlan(SmallRun(RunMode::kLockstep, {}, 40, /*walkers=*/2), plan);
+  ASSERT_TRUE(r.passed) << r.report();
+  EXPECT_EQ(r.faults.leaves, 2u);
+  EXPECT_EQ(r.faults.joins, 1u);
+  EXPECT_GT(r.store_own_dummy_updates, 0u);
+}
+
 TEST(Scenario, StoreCrashingRightAfterTheCheckpointOfAStepResumesIdentically) {
   FaultPlan plan;
   plan.step_crashes = {StepCrash{.step = 40, .target = Target::kStore}};
