@@ -136,7 +136,9 @@ class Schedule : public ClusterHooks {
       c.spec = spec_;
       // Whoever is there after the start grace (design section 2: a run never
       // waits for a fixed walker count; lockstep stores compute the groups of
-      // missing walkers themselves).
+      // missing walkers themselves). 200 ms, not production's 2 s: the walkers
+      // boot within 50 ms, and the plan's faults fall in the run, not before it.
+      c.start_grace = Ms(200);
       c.track_nash = false;
       if (lockstep && incarnation > 1) {
         if (std::optional<protocol::Resumed> r = disk_.resumable()) c.resume = std::move(*r);

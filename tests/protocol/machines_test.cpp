@@ -142,6 +142,9 @@ TEST(RoleMachines, LockstepRunOverAnInstantWireWithTwoWalkersEndsWithTheInProces
 
 TEST(RoleMachines, LockstepRunWithThreeWalkersEndsWithTheSameTable) { ExpectLockstepRunMatchesTrain(3); }
 
+// The store computes every dummy group while no walker is live (issue 10, item 4).
+TEST(RoleMachines, LockstepRunWithNoWalkerEndsWithTheSameTable) { ExpectLockstepRunMatchesTrain(0); }
+
 // --- the store, one input at a time ------------------------------------------
 
 class AsyncStore : public ::testing::Test {

@@ -98,12 +98,15 @@ TEST(Scenario, ZeroWalkersLockstepIsTheInProcessProposedRun) {
 // Every walker leaves mid-run and another joins later: the steps between are
 // computed by the store, those after by the newcomer; the table is the same.
 TEST(Scenario, EveryWalkerLeavingAndOneJoiningLaterKeepsLockstepIdentical) {
+  // Step 0 comes after the simulator's 200 ms start grace; the store drops
+  // the leavers after their 1 s lease; the run takes about 1.75 s.
   FaultPlan plan;
-  plan.leaves = {{Ms(60), 0}, {Ms(90), 1}};
-  plan.joins = {Ms(2500)};
-  plan.last_fault = Ms(2500);
-  const ScheduleResult r = RunPlan(SmallRun(RunMode::kLockstep, {}, 40, /*walkers=*/2), plan);
+  plan.leaves = {{Ms(300), 0}, {Ms(350), 1}};
+  plan.joins = {Ms(1500)};
+  plan.last_fault = Ms(1500);
+  const ScheduleResult r = RunPlan(SmallRun(RunMode::kLockstep, {}, 100, /*walkers=*/2), plan);
   ASSERT_TRUE(r.passed) << r.report();
+  ASSERT_GT(r.finished_at, Ms(1500)) << "the run ended before the join";
   EXPECT_EQ(r.faults.leaves, 2u);
   EXPECT_EQ(r.faults.joins, 1u);
   EXPECT_GT(r.store_own_dummy_updates, 0u);
