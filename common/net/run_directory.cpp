@@ -13,6 +13,8 @@
 
 #include "common/core/error.hpp"
 #include "common/dds/participant.hpp"
+#include "common/dds/reader.hpp"
+#include "lamas_wire.h"
 
 namespace lamas::net {
 namespace {
@@ -97,14 +99,28 @@ class RunDirectory::Listener : public fdds::DomainParticipantListener {
   std::uint64_t changes_ = 0;
 };
 
+// A participant that hears about every lamas participant. Its GameSpec
+// reader (in every run's partition) is what makes a Discovery Server tell it
+// of the others: a server's clients learn of the participants they share a
+// topic with, and every role reads or writes GameSpec.
 struct RunDirectoryParticipant {
+  RunDirectoryParticipant(const NodeOptions& options, fdds::DomainParticipantListener* listener)
+      : participant(Open(options, listener)), game_spec(participant), reader(game_spec) {}
+
+  static dds::Participant Open(const NodeOptions& options, fdds::DomainParticipantListener* listener) {
+    dds::Participant p(options.domain, dds::ResolveProfile(options.profile), SecurityFor(options),
+                       dds::Seat{.user_data = "", .listener = listener});
+    p.set_partition(RunPartition("*"));
+    return p;
+  }
+
   dds::Participant participant;
+  dds::Topic<wire::GameSpec> game_spec;
+  dds::Reader<wire::GameSpec> reader;
 };
 
 RunDirectory::RunDirectory(const NodeOptions& options) : listener_(std::make_unique<Listener>()) {
-  participant_ = std::make_unique<RunDirectoryParticipant>(RunDirectoryParticipant{
-      dds::Participant(options.domain, dds::ResolveProfile(options.profile), SecurityFor(options),
-                       dds::Seat{.user_data = "", .listener = listener_.get()})});
+  participant_ = std::make_unique<RunDirectoryParticipant>(options, listener_.get());
 }
 
 // The participant goes first: no callback may reach a destroyed listener.
