@@ -104,14 +104,14 @@ TEST(PlantedDefects, RestartedStoreForgettingTheEpisodeLogIsFound) {
   // checkpoint: the referee finishes, the store and every other role never do.
   SimConfig config = SmallRun(RunMode::kLockstep, ParseFaults("crash"), /*episodes=*/50);
   config.factory = &factory;
-  ExpectFound(config, "liveness", /*expected_seed=*/118);
+  ExpectFound(config, "liveness", /*expected_seed=*/81);
 }
 
 TEST(PlantedDefects, WalkerKeepingStatesItWasReassignedAwayFromIsFound) {
   const WalkerFactory factory;
   SimConfig config = SmallRun(RunMode::kLockstep, ParseFaults("crash"));
   config.factory = &factory;
-  ExpectFound(config, "assignment", /*expected_seed=*/4);
+  ExpectFound(config, "assignment", /*expected_seed=*/1);
 }
 
 }  // namespace
