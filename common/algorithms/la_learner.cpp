@@ -37,14 +37,15 @@ LaLearner::LaLearner(GamePtr game, const RunConfig& config, LaVariant variant, s
 ActorMove LaLearner::step(std::int64_t& updates) {
   const StateId state = driver_.state();
   const std::uint64_t t = driver_.step();  // the randomness key
-  params_.K = driver_.K();
+  params_.entropy.set_K(driver_.K());
   pending_.clear();
   RewardHistory* history = history_ ? &*history_ : nullptr;
-  const ActorMove real = PlayActor(*game_, table_, rng_, t, /*actor=*/0, state);
+  const StepDraws draws(rng_, t, game_->num_agents());
+  const ActorMove real = PlayActor(*game_, table_, draws, /*actor=*/0, state);
   AppendReinforcements(*game_, table_, real, params_, history, pending_);
   dummies_.acting_groups(state, acting_);
   for (int g : acting_) {
-    const ActorMove dummy = PlayActor(*game_, table_, rng_, t, g + 1, dummies_.positions()[g]);
+    const ActorMove dummy = PlayActor(*game_, table_, draws, g + 1, dummies_.positions()[g]);
     AppendReinforcements(*game_, table_, dummy, params_, history, pending_);
     dummies_.advance(g, dummy.outcome.next,
                      table_.automaton(dummy.outcome.next, 0) == kNoAutomaton, t);

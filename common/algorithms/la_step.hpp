@@ -16,6 +16,7 @@
 
 #include "common/algorithms/learner.hpp"
 #include "common/automata/probability_table.hpp"
+#include "common/automata/reinforcement.hpp"
 #include "common/core/counter_rng.hpp"
 
 namespace lamas {
@@ -28,7 +29,7 @@ struct LaVariant {
 
 struct LaParams {
   LinearScheme scheme;
-  double K = 1.0;
+  EntropyScale entropy{/*K=*/1.0};  // K of Eq. (13) and its denominators; set_K per episode
   LaVariant variant;
   Normalization normalization = Normalization::kImmediate;
   std::array<RewardBounds, kMaxAgents> reward_bounds{};  // the game's, cached off the hot path
@@ -64,6 +65,16 @@ class RewardHistory {
   std::vector<std::int64_t> visits_;
 };
 
+// The draws of step `step` for every actor, hoisted out of the loop over actors:
+// PlayActor with them is bit-identical to PlayActor with (rng, step).
+struct StepDraws {
+  StepDraws(const CounterRng& rng, std::uint64_t step, int num_agents);
+  std::array<DrawKey, kMaxAgents> action;  // u(step, kActionSelection, actor, i) = action[i].uniform(actor)
+  DrawKey transition;                      // u(step, kTransition, actor, -1) = transition.uniform(actor)
+};
+
+ActorMove PlayActor(const MarkovGame& game, const ProbabilityTable& table, const StepDraws& draws,
+                    int actor, StateId from);
 ActorMove PlayActor(const MarkovGame& game, const ProbabilityTable& table, const CounterRng& rng,
                     std::uint64_t step, int actor, StateId from);
 

@@ -42,17 +42,6 @@ double ProbabilityTable::mean_entropy() const {
   return num_automata() == 0 ? 0.0 : sum / num_automata();
 }
 
-void ProbabilityTable::refresh_entropy(AutomatonId id) const {
-  entropy_[id] = EntropyBits(probabilities(id));
-  stale_[id] = 0;
-}
-
-void ProbabilityTable::update(AutomatonId id, int action, double beta, const LinearScheme& scheme) {
-  UpdateSModel({values_.data() + offsets_[id], static_cast<std::size_t>(num_actions(id))}, action,
-               beta, scheme);
-  refresh_entropy(id);
-}
-
 void ProbabilityTable::assign(AutomatonId id, std::span<const double> values) {
   LAMAS_CHECK(static_cast<int>(values.size()) == num_actions(id), "automaton size");
   double sum = 0.0;

@@ -17,6 +17,7 @@
 #include <span>
 #include <vector>
 
+#include "common/automata/entropy.hpp"
 #include "common/automata/s_model.hpp"
 #include "common/core/markov_game.hpp"
 #include "common/core/sha256.hpp"
@@ -52,8 +53,12 @@ class ProbabilityTable {
   }
   double mean_entropy() const;
 
-  // Applies one S-model update and refreshes the entropy cache.
-  void update(AutomatonId id, int action, double beta, const LinearScheme& scheme);
+  // Applies one S-model update and refreshes the entropy cache (inline: the hot path).
+  void update(AutomatonId id, int action, double beta, const LinearScheme& scheme) {
+    UpdateSModel({values_.data() + offsets_[id], static_cast<std::size_t>(num_actions(id))}, action,
+                 beta, scheme);
+    refresh_entropy(id);
+  }
   // Overwrites one automaton (checkpoints, wire shards); the values must be a
   // probability vector of the right size. Its entropy is computed when first
   // read: a replica overwritten by every shard reads only a few of them.
@@ -68,7 +73,10 @@ class ProbabilityTable {
   std::string sha256() const;
 
  private:
-  void refresh_entropy(AutomatonId id) const;
+  void refresh_entropy(AutomatonId id) const {
+    entropy_[id] = EntropyBits(probabilities(id));
+    stale_[id] = 0;
+  }
 
   int num_agents_;
   std::vector<std::int32_t> slot_of_state_;   // per state: index among non-terminal states or -1

@@ -6,13 +6,17 @@
 
 namespace lamas {
 
+double EntropyScaleOf(int num_actions, double K) {
+  return std::pow(MaxEntropyBits(num_actions), K);
+}
+
+void EntropyScale::recompute(double K) {
+  K_ = K;
+  for (int r = 0; r < kCachedActions; ++r) cached_[r] = r <= 1 ? 0.0 : EntropyScaleOf(r, K);
+}
+
 double Reinforcement(const ReinforcementInput& in) {
-  if (in.reached_own_goal) return 0.0;
-  if (in.next_terminal || !in.use_entropy) return in.normalized_reward;
-  if (in.next_num_actions <= 1) return 0.0;
-  const double scale = std::pow(MaxEntropyBits(in.next_num_actions), in.K);
-  const double beta = in.normalized_reward * in.next_entropy / scale;
-  return beta < 0.0 ? 0.0 : (beta > 1.0 ? 1.0 : beta);
+  return internal::Beta(in, [&in](int r) { return EntropyScaleOf(r, in.K); });
 }
 
 }  // namespace lamas

@@ -8,7 +8,17 @@
 // Without entropy (the basic algorithm and Algorithm 1): 0 on the goal, else rn.
 // rn is the agent's reward normalised so that the best reward maps to 0:
 //   rn = (r_max - r) / (r_max - r_min).
+//
+// EntropyScale holds the denominators Hmax(r)^K for one K, each computed once
+// with the same std::pow call as Reinforcement makes, so a signal computed
+// with it is bit-identical to Reinforcement's, without a pow per signal.
+//
+// Example:
+//   EntropyScale scale(/*K=*/1.0);
+//   double beta = Reinforcement(in, scale);   // == Reinforcement(in) when in.K == 1
 #pragma once
+
+#include <array>
 
 #include "common/core/markov_game.hpp"
 
@@ -26,9 +36,52 @@ struct ReinforcementInput {
   bool use_entropy = true;
   double next_entropy = 0.0;       // H_i(s') in bits
   int next_num_actions = 1;        // r(s') of agent i's automaton in s'
-  double K = 1.0;
+  double K = 1.0;                  // read by Reinforcement(in) only
 };
 
+// Hmax(r)^K = log2(r)^K, the denominator of Eq. (13).
+double EntropyScaleOf(int num_actions, double K);
+
+// EntropyScaleOf for one K, cached for r < kCachedActions (larger r call it).
+class EntropyScale {
+ public:
+  static constexpr int kCachedActions = 16;
+
+  explicit EntropyScale(double K = 1.0) { recompute(K); }
+  double K() const { return K_; }
+  // Recomputes the cache only when K changes (Experiment 9 grows it per episode).
+  void set_K(double K) {
+    if (K != K_) recompute(K);
+  }
+  double of(int num_actions) const {
+    return num_actions < kCachedActions ? cached_[num_actions] : EntropyScaleOf(num_actions, K_);
+  }
+
+ private:
+  void recompute(double K);
+
+  double K_ = 1.0;
+  std::array<double, kCachedActions> cached_{};
+};
+
+namespace internal {
+// Eq. (13) once, for both entry points; scale_of(r) returns Hmax(r)^K.
+template <class ScaleOf>
+double Beta(const ReinforcementInput& in, ScaleOf scale_of) {
+  if (in.reached_own_goal) return 0.0;
+  if (in.next_terminal || !in.use_entropy) return in.normalized_reward;
+  if (in.next_num_actions <= 1) return 0.0;
+  const double beta = in.normalized_reward * in.next_entropy / scale_of(in.next_num_actions);
+  return beta < 0.0 ? 0.0 : (beta > 1.0 ? 1.0 : beta);
+}
+}  // namespace internal
+
+// beta of Eq. (13) with K = in.K.
 double Reinforcement(const ReinforcementInput& in);
+
+// The same beta with K = scale.K() (in.K is not read).
+inline double Reinforcement(const ReinforcementInput& in, const EntropyScale& scale) {
+  return internal::Beta(in, [&scale](int r) { return scale.of(r); });
+}
 
 }  // namespace lamas

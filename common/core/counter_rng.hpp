@@ -36,22 +36,41 @@ constexpr std::uint64_t Mix64(std::uint64_t z) {
   return z;
 }
 
+// The draws of one (step, stream, agent) for any state: the part of the mix that
+// does not depend on the state, computed once (CounterRng::key). A key's
+// uniform(state) is bit-identical to CounterRng::uniform(step, stream, state, agent).
+class DrawKey {
+ public:
+  DrawKey() = default;
+  explicit DrawKey(std::uint64_t h) : h_(h) {}
+  std::uint64_t bits(std::int64_t state) const {
+    return Mix64(h_ ^ static_cast<std::uint64_t>(state + 1) * 0x8ebc6af09c88c6e3ull);
+  }
+  double uniform(std::int64_t state) const { return static_cast<double>(bits(state) >> 11) * 0x1.0p-53; }
+
+ private:
+  std::uint64_t h_ = 0;
+};
+
 class CounterRng {
  public:
   CounterRng(std::uint64_t seed, std::uint64_t run)
       : base_(Mix64(Mix64(seed * 0x9e3779b97f4a7c15ull + 0x632be59bd9b4e019ull) ^
                     (run * 0xd6e8feb86659fd93ull))) {}
 
+  DrawKey key(std::uint64_t step, Stream stream, int agent) const {
+    const std::uint64_t h = Mix64(base_ ^ (step * 0xa0761d6478bd642full));
+    return DrawKey(Mix64(h ^ ((static_cast<std::uint64_t>(stream) << 32) ^
+                              static_cast<std::uint32_t>(agent + 1)) * 0xe7037ed1a0b428dbull));
+  }
+
   std::uint64_t bits(std::uint64_t step, Stream stream, std::int64_t state, int agent) const {
-    std::uint64_t h = Mix64(base_ ^ (step * 0xa0761d6478bd642full));
-    h = Mix64(h ^ ((static_cast<std::uint64_t>(stream) << 32) ^
-                   static_cast<std::uint32_t>(agent + 1)) * 0xe7037ed1a0b428dbull);
-    return Mix64(h ^ static_cast<std::uint64_t>(state + 1) * 0x8ebc6af09c88c6e3ull);
+    return key(step, stream, agent).bits(state);
   }
 
   // Uniform in [0, 1) with 53 random bits.
   double uniform(std::uint64_t step, Stream stream, std::int64_t state, int agent) const {
-    return static_cast<double>(bits(step, stream, state, agent) >> 11) * 0x1.0p-53;
+    return key(step, stream, agent).uniform(state);
   }
 
   // Uniform integer in [0, n), n > 0 (multiply-shift; bias below 2^-32 for n < 2^32).

@@ -219,6 +219,14 @@ bool FollowsNashPath(const MarkovGame& game, const JointPolicy& policy) {
   return JudgePolicy(game, policy, game.start_state()).nash_conv <= kNashConvTolerance;
 }
 
+bool NashPathJudge::follows(const JointPolicy& policy) {
+  if (judged_ > 0 && policy == last_) return verdict_;
+  verdict_ = FollowsNashPath(*game_, policy);
+  last_ = policy;
+  ++judged_;
+  return verdict_;
+}
+
 std::vector<std::vector<int>> PolicyPaths(const MarkovGame& game, const JointPolicy& policy,
                                           int max_steps) {
   const auto* grid = dynamic_cast<const GridGame*>(&game);

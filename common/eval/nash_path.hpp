@@ -21,6 +21,26 @@ namespace lamas {
 
 bool FollowsNashPath(const MarkovGame& game, const JointPolicy& policy);
 
+// FollowsNashPath for a sequence of policies (one per episode) that rarely
+// changes: the last verdict is kept and the policy is judged again only when it
+// differs from the last one judged. FollowsNashPath is a pure function of
+// (game, policy), so every verdict equals FollowsNashPath's.
+//
+//   NashPathJudge judge(game);
+//   for (...) nash.push_back(judge.follows(learner.greedy_policy()));
+class NashPathJudge {
+ public:
+  explicit NashPathJudge(const MarkovGame& game) : game_(&game) {}
+  bool follows(const JointPolicy& policy);
+  int judged() const { return judged_; }  // how many policies FollowsNashPath saw
+
+ private:
+  const MarkovGame* game_;
+  JointPolicy last_;
+  bool verdict_ = false;
+  int judged_ = 0;
+};
+
 // The cells each agent visits from the start under the policy (grid games; the
 // barrier-success branch), for drawing the path on the board.
 std::vector<std::vector<int>> PolicyPaths(const MarkovGame& game, const JointPolicy& policy,

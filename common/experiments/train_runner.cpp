@@ -41,12 +41,13 @@ RunOutcome RunOne(const TrainRequest& request, int run) {
   std::unique_ptr<Learner> learner = algorithm.make(request.game, request.config, request.seed, run);
   RunOutcome outcome;
   outcome.episodes.reserve(request.config.episodes);
+  NashPathJudge judge(*request.game);
   for (int e = 0; e < request.config.episodes; ++e) {
     if (request.stop != nullptr && request.stop->load()) return {};  // unfinished: no table hash
     outcome.episodes.push_back(learner->run_episode(e));
     outcome.la_updates += outcome.episodes.back().la_updates;
     if (request.track_nash) {
-      outcome.nash_after_episode.push_back(FollowsNashPath(*request.game, learner->greedy_policy()));
+      outcome.nash_after_episode.push_back(judge.follows(learner->greedy_policy()));
     }
   }
   outcome.final_policy = learner->greedy_policy();

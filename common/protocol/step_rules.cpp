@@ -7,7 +7,7 @@ namespace {
 
 LaParams ParamsWithK(const RunSpec& spec, double K) {
   LaParams params = spec.params();
-  params.K = K;
+  params.entropy.set_K(K);
   return params;
 }
 

@@ -82,5 +82,29 @@ TEST(Reinforcement, WithoutEntropyTheSignalIsTheNormalizedReward) {
   EXPECT_DOUBLE_EQ(Reinforcement(in), 1.0);
 }
 
+TEST(EntropyScale, CachedSignalIsBitIdenticalToOnePowPerSignal) {
+  for (double K : {0.0, 0.5, 1.0, 1.5, 2.0, 3.0, 2.37}) {
+    const EntropyScale scale(K);
+    for (int r = 0; r <= EntropyScale::kCachedActions + 4; ++r) {
+      ReinforcementInput in = Base();
+      in.K = K;
+      in.next_num_actions = r;
+      in.next_entropy = r > 1 ? 0.7 * MaxEntropyBits(r) : 0.0;
+      ASSERT_EQ(Reinforcement(in, scale), Reinforcement(in)) << "K " << K << " r " << r;
+      if (r > 1) {
+        ASSERT_EQ(scale.of(r), std::pow(MaxEntropyBits(r), K));
+      }
+    }
+  }
+}
+
+TEST(EntropyScale, SetKRecomputesTheDenominators) {
+  EntropyScale scale(1.0);
+  EXPECT_EQ(scale.of(4), 2.0);
+  scale.set_K(2.0);
+  EXPECT_EQ(scale.K(), 2.0);
+  EXPECT_EQ(scale.of(4), std::pow(2.0, 2.0));
+}
+
 }  // namespace
 }  // namespace lamas

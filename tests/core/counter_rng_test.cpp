@@ -49,5 +49,18 @@ TEST(CounterRng, BelowStaysInRange) {
   for (int i = 0; i < 10000; ++i) EXPECT_LT(rng.below(3, i, Stream::kDummyPlacement, 0, 0), 3u);
 }
 
+TEST(CounterRng, DrawKeyGivesTheSameBitsAsTheFullKeyForEveryState) {
+  const CounterRng rng(11, 3);
+  for (std::uint64_t step : {0ull, 1ull, 77ull, 123456789ull}) {
+    for (int agent = -1; agent < 4; ++agent) {
+      const DrawKey key = rng.key(step, Stream::kActionSelection, agent);
+      for (std::int64_t state = -1; state < 70; ++state) {
+        ASSERT_EQ(key.bits(state), rng.bits(step, Stream::kActionSelection, state, agent));
+        ASSERT_EQ(key.uniform(state), rng.uniform(step, Stream::kActionSelection, state, agent));
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace lamas

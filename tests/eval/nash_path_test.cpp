@@ -167,5 +167,23 @@ TEST(RenderPolicy, NonGridGamesListTheActionsOfEveryReachableState) {
   EXPECT_EQ(RenderPolicy(game, policy), "s0: a1 a0\ns1: a0 a2\n");
 }
 
+TEST(NashPathJudge, VerdictsEqualFollowsNashPathAndOnlyChangedPoliciesAreJudged) {
+  const GamePtr gg1 = MakeGG1();
+  const JointPolicy nash = CellPolicy(gg1, {kGG1Agent1, kGG1Agent2});
+  JointPolicy idle(gg1->num_states(), gg1->num_agents());  // the first action everywhere
+  for (StateId s = 0; s < gg1->num_states(); ++s) {
+    for (int i = 0; i < gg1->num_agents() && !gg1->is_terminal(s); ++i) idle.set_action(s, i, 0);
+  }
+  JointPolicy other = nash;
+  const StateId start = gg1->start_state();
+  other.set_action(start, 0, (nash.action(start, 0) + 1) % gg1->num_actions(start, 0));
+  NashPathJudge judge(*gg1);
+  const JointPolicy sequence[] = {nash, nash, other, other, nash, idle, idle, nash};
+  for (const JointPolicy& policy : sequence) {
+    EXPECT_EQ(judge.follows(policy), FollowsNashPath(*gg1, policy));
+  }
+  EXPECT_EQ(judge.judged(), 5);  // nash, other, nash, idle, nash
+}
+
 }  // namespace
 }  // namespace lamas

@@ -1,1 +1,1 @@
-lamas_add_test(NAME experiments_test SRCS train_runner_test.cpp DEPS lamas::experiments)
+lamas_add_test(NAME experiments_test SRCS train_runner_test.cpp table_hash_pin_test.cpp DEPS lamas::experiments)

@@ -1,0 +1,77 @@
+#!/usr/bin/env python3
+"""Issue 12, target 1: `lamas train` end to end against the hand-written LA loop.
+
+Runs, interleaved and repeated in one session (the machine is shared, so only
+ratios measured side by side mean anything):
+  * BM_HandWrittenLaLoop (tests/bench/hand_loop_bench.cpp, -march=native): the limit;
+  * `lamas train --game gg1 --algorithm proposed --dummies max --episodes 1000
+    --runs 20 --threads 1 --out TMP --json`: the CLI end to end (judging and the
+    output files included), rate = la_updates / the child's user+sys CPU seconds;
+  * BM_TrainGG1ProposedMaxDummies: the same training in process (no files).
+Prints each repetition and the min / median of the ratios to the loop.
+
+Usage: scripts/bench_ratio.py [--build build] [--repetitions 5] [--lamas EXE] [--skip-bench-train]
+"""
+import argparse
+import json
+import os
+import statistics
+import subprocess
+import sys
+import tempfile
+
+
+def child_cpu(cmd):
+    """Runs cmd; returns (stdout, user+sys CPU seconds of the child)."""
+    before = os.times()
+    out = subprocess.run(cmd, check=True, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True).stdout
+    after = os.times()
+    return out, (after.children_user - before.children_user) + (after.children_system - before.children_system)
+
+
+def bench_rate(build, name):
+    out, _ = child_cpu([f"{build}/bin/lamas_bench", f"--benchmark_filter=^{name}(/|$)",
+                        "--benchmark_format=json"])
+    runs = [b for b in json.loads(out)["benchmarks"] if b.get("run_type") == "iteration"]
+    return runs[0]["la_updates_per_second"]
+
+
+def train_rate(lamas, out_dir):
+    out, cpu = child_cpu([lamas, "train", "--game", "gg1", "--algorithm", "proposed",
+                          "--dummies", "max", "--episodes", "1000", "--runs", "20", "--threads", "1",
+                          "--out", out_dir, "--json"])
+    summary = json.loads(out)
+    return summary["la_updates"] / cpu, summary["table_sha256"]
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--build", default="build")
+    parser.add_argument("--repetitions", type=int, default=5)
+    parser.add_argument("--lamas", help="the lamas executable to time (default BUILD/bin/lamas)")
+    parser.add_argument("--skip-bench-train", action="store_true", help="only the CLI against the loop")
+    args = parser.parse_args()
+    cli, bench = [], []
+    with tempfile.TemporaryDirectory() as tmp:
+        for rep in range(args.repetitions):
+            loop = bench_rate(args.build, "BM_HandWrittenLaLoop")
+            rate, sha = train_rate(args.lamas or f"{args.build}/bin/lamas", os.path.join(tmp, "out"))
+            cli.append(rate / loop)
+            line = f"rep {rep + 1}: loop {loop / 1e6:6.2f} M/s  lamas train {rate / 1e6:6.2f} M/s ({cli[-1]:.3f}x)"
+            if not args.skip_bench_train:
+                engine = bench_rate(args.build, "BM_TrainGG1ProposedMaxDummies")
+                loop2 = bench_rate(args.build, "BM_HandWrittenLaLoop")
+                bench.append(engine / loop2)
+                line += f"  | loop {loop2 / 1e6:6.2f} M/s  BM_Train {engine / 1e6:6.2f} M/s ({bench[-1]:.3f}x)"
+            print(line, flush=True)
+    print(f"table_sha256 {sha}")
+    print(f"lamas train / hand-written loop: min {min(cli):.3f}  median {statistics.median(cli):.3f}"
+          f"  max {max(cli):.3f}  ({len(cli)} repetitions)")
+    if bench:
+        print(f"BM_TrainGG1ProposedMaxDummies / loop: min {min(bench):.3f}  median {statistics.median(bench):.3f}"
+              f"  max {max(bench):.3f}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
