@@ -3,12 +3,14 @@
 
 Runs, interleaved and repeated in one session (the machine is shared, so only
 ratios measured side by side mean anything):
-  * BM_HandWrittenLaLoop (tests/bench/hand_loop_bench.cpp, -march=native): the limit;
+  * BM_HandWrittenLaStep (tests/bench/hand_loop_bench.cpp, -march=native): the
+    limit, the step's whole LA work written tight (draws, selection, signal,
+    update, entropy); and BM_HandWrittenLaLoop, the update arithmetic alone;
   * `lamas train --game gg1 --algorithm proposed --dummies max --episodes 1000
     --runs 20 --threads 1 --out TMP --json`: the CLI end to end (judging and the
     output files included), rate = la_updates / the child's user+sys CPU seconds;
   * BM_TrainGG1ProposedMaxDummies: the same training in process (no files).
-Prints each repetition and the min / median of the ratios to the loop.
+Prints each repetition and the min / median of the ratios to the loops.
 
 Usage: scripts/bench_ratio.py [--build build] [--repetitions 5] [--lamas EXE] [--skip-bench-train]
 """
@@ -51,25 +53,29 @@ def main():
     parser.add_argument("--lamas", help="the lamas executable to time (default BUILD/bin/lamas)")
     parser.add_argument("--skip-bench-train", action="store_true", help="only the CLI against the loop")
     args = parser.parse_args()
-    cli, bench = [], []
+    ratios = {"train/step": [], "train/loop": [], "bench/step": []}
     with tempfile.TemporaryDirectory() as tmp:
         for rep in range(args.repetitions):
+            step = bench_rate(args.build, "BM_HandWrittenLaStep")
             loop = bench_rate(args.build, "BM_HandWrittenLaLoop")
             rate, sha = train_rate(args.lamas or f"{args.build}/bin/lamas", os.path.join(tmp, "out"))
-            cli.append(rate / loop)
-            line = f"rep {rep + 1}: loop {loop / 1e6:6.2f} M/s  lamas train {rate / 1e6:6.2f} M/s ({cli[-1]:.3f}x)"
+            ratios["train/step"].append(rate / step)
+            ratios["train/loop"].append(rate / loop)
+            line = (f"rep {rep + 1}: step loop {step / 1e6:6.2f} M/s  update loop {loop / 1e6:6.2f} M/s"
+                    f"  lamas train {rate / 1e6:6.2f} M/s")
             if not args.skip_bench_train:
                 engine = bench_rate(args.build, "BM_TrainGG1ProposedMaxDummies")
-                loop2 = bench_rate(args.build, "BM_HandWrittenLaLoop")
-                bench.append(engine / loop2)
-                line += f"  | loop {loop2 / 1e6:6.2f} M/s  BM_Train {engine / 1e6:6.2f} M/s ({bench[-1]:.3f}x)"
+                ratios["bench/step"].append(engine / step)
+                line += f"  BM_Train {engine / 1e6:6.2f} M/s"
             print(line, flush=True)
     print(f"table_sha256 {sha}")
-    print(f"lamas train / hand-written loop: min {min(cli):.3f}  median {statistics.median(cli):.3f}"
-          f"  max {max(cli):.3f}  ({len(cli)} repetitions)")
-    if bench:
-        print(f"BM_TrainGG1ProposedMaxDummies / loop: min {min(bench):.3f}  median {statistics.median(bench):.3f}"
-              f"  max {max(bench):.3f}")
+    names = {"train/step": "lamas train / BM_HandWrittenLaStep",
+             "train/loop": "lamas train / BM_HandWrittenLaLoop",
+             "bench/step": "BM_TrainGG1ProposedMaxDummies / BM_HandWrittenLaStep"}
+    for key, values in ratios.items():
+        if values:
+            print(f"{names[key]}: min {min(values):.3f}  median {statistics.median(values):.3f}"
+                  f"  max {max(values):.3f}  ({len(values)} repetitions)")
     return 0
 
 

@@ -43,19 +43,33 @@ inline void UpdateSModel(std::span<double> p, int chosen, double beta, const Lin
   LAMAS_CHECK(beta >= 0.0 && beta <= 1.0, "beta outside [0, 1]");
   if (r == 1) return;  // a single action is certain whatever the response
   const double reward = scheme.a * (1.0 - beta);
-  const double penalty = scheme.b * beta;
-  const double spread = penalty / (r - 1);
   double sum = 0.0;
-  for (int j = 0; j < r; ++j) {
-    double q = p[j];
-    if (j == chosen) {
-      q += reward * (1.0 - q) - penalty * q;
-    } else {
-      q += -reward * q + spread - penalty * q;
+  if (scheme.b == 0.0) {
+    // L_R-I: the penalty terms below are +0, and x - (+0), x + (+0) and the
+    // expressions without them round to the same double for every q in [0, 1]
+    // (a -0 only ever meets a q that absorbs it), so this branch is the general
+    // one to the last bit, without its division.
+    for (int j = 0; j < r; ++j) {
+      double q = p[j];
+      q += j == chosen ? reward * (1.0 - q) : -reward * q;
+      q = q < 0.0 ? 0.0 : (q > 1.0 ? 1.0 : q);
+      p[j] = q;
+      sum += q;
     }
-    q = q < 0.0 ? 0.0 : (q > 1.0 ? 1.0 : q);
-    p[j] = q;
-    sum += q;
+  } else {
+    const double penalty = scheme.b * beta;
+    const double spread = penalty / (r - 1);
+    for (int j = 0; j < r; ++j) {
+      double q = p[j];
+      if (j == chosen) {
+        q += reward * (1.0 - q) - penalty * q;
+      } else {
+        q += -reward * q + spread - penalty * q;
+      }
+      q = q < 0.0 ? 0.0 : (q > 1.0 ? 1.0 : q);
+      p[j] = q;
+      sum += q;
+    }
   }
   LAMAS_CHECK(std::isfinite(sum) && sum > 0.0, "probability vector degenerated");
   const double inverse = 1.0 / sum;

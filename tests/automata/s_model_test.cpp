@@ -2,9 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <bit>
+#include <cstdint>
 #include <numeric>
 #include <vector>
 
+#include "common/core/counter_rng.hpp"
 #include "common/core/error.hpp"
 
 namespace lamas {
@@ -98,6 +101,51 @@ TEST(SModel, GreedyActionBreaksTiesToTheLowestIndex) {
   EXPECT_EQ(GreedyAction(std::vector<double>{0.4, 0.4, 0.2}), 0);
   EXPECT_EQ(GreedyAction(std::vector<double>{0.2, 0.4, 0.4}), 1);
   EXPECT_EQ(GreedyAction(std::vector<double>{0.1, 0.2, 0.7}), 2);
+}
+
+// Eq. (7) exactly as written, penalty terms included: the reference for the
+// L_R-I branch of UpdateSModel, which leaves them out.
+void GeneralUpdate(std::vector<double>& p, int chosen, double beta, const LinearScheme& scheme) {
+  const int r = static_cast<int>(p.size());
+  const double reward = scheme.a * (1.0 - beta);
+  const double penalty = scheme.b * beta;
+  const double spread = penalty / (r - 1);
+  double sum = 0.0;
+  for (int j = 0; j < r; ++j) {
+    double q = p[j];
+    q += j == chosen ? reward * (1.0 - q) - penalty * q : -reward * q + spread - penalty * q;
+    q = q < 0.0 ? 0.0 : (q > 1.0 ? 1.0 : q);
+    p[j] = q;
+    sum += q;
+  }
+  for (double& q : p) q *= 1.0 / sum;
+}
+
+TEST(SModel, RewardInactionBranchIsBitIdenticalToTheGeneralUpdate) {
+  const CounterRng rng(5, 0);
+  const double edges[] = {0.0, 1.0, 0x1p-1074, 0x1p-1022, 1e-300, 0.5, 1.0 - 0x1p-53};
+  for (int t = 0; t < 20000; ++t) {
+    const int r = 2 + t % 5;
+    std::vector<double> p(r);
+    double sum = 0.0;
+    for (int j = 0; j < r; ++j) {
+      const double u = rng.uniform(t, Stream::kBaseline, j, 0);
+      p[j] = t % 3 == 0 ? edges[(t + j) % 7] : u;
+      sum += p[j];
+    }
+    if (sum == 0.0) p[0] = sum = 1.0;
+    for (double& q : p) q /= sum;
+    const double beta = t % 4 == 0 ? (t % 8 == 0 ? 0.0 : 1.0) : rng.uniform(t, Stream::kBaseline, -1, 1);
+    const LinearScheme lri = LinearScheme::RewardInaction(t % 2 == 0 ? 0.05 : 1.0);
+    std::vector<double> fast = p;
+    std::vector<double> general = p;
+    UpdateSModel(fast, t % r, beta, lri);
+    GeneralUpdate(general, t % r, beta, lri);
+    for (int j = 0; j < r; ++j) {
+      ASSERT_EQ(std::bit_cast<std::uint64_t>(fast[j]), std::bit_cast<std::uint64_t>(general[j]))
+          << "update " << t << " action " << j;
+    }
+  }
 }
 
 }  // namespace

@@ -1,20 +1,33 @@
-// The hand-written limit of the engine (issue 12, target 1): a tight loop doing
-// only the learning-automata work of one LA update, with nothing of the engine
-// around it -- the S-model L_R-I update of a 4-action automaton (Eq. 7), the
-// refresh of its entropy (Eq. 9, std::log2) and the Eq. (13) signal read from
-// another automaton's entropy with K = 1. It runs over GG1's 114 automata
-// (57 non-terminal states x 2 agents), the chosen action and the next
-// automaton drawn by a xorshift. This file is compiled with -march=native
-// (tests/bench/CMakeLists.txt): the limit is the loop built for this machine.
-// Its numbers are not results and are never compared with the engine's.
+// The hand-written limits of the engine (issue 12, target 1), compiled with
+// -march=native (tests/bench/CMakeLists.txt): loops built for this machine.
+// Their numbers are not results and are never compared with the engine's.
 //
-// Run: scripts/bench_ratio.py (the ratio to BM_TrainGG1ProposedMaxDummies),
+// * BM_HandWrittenLaLoop: only the arithmetic of one LA update, with nothing of
+//   the engine around it -- the S-model L_R-I update of a 4-action automaton
+//   (Eq. 7), the refresh of its entropy (Eq. 9, std::log2) and the Eq. (13)
+//   signal read from another automaton's entropy with K = 1, over GG1's 114
+//   automata (57 non-terminal states x 2 agents); the chosen action and the
+//   next automaton come from a xorshift. Its automata never converge.
+// * BM_HandWrittenLaStep: the whole LA work of the engine's synchronous step on
+//   GG1 with a group on every non-terminal state, written tight: each agent's
+//   action drawn from its automaton with the counter-based draw of design S7,
+//   the deterministic move looked up in a table built before timing, the
+//   Eq. (13) signal from the start-of-step entropies, then the 114 updates with
+//   their entropy refresh. Its automata learn, as the engine's do, and start
+//   afresh every kStepsPerRun steps (what one run of 1000 GG1 episodes takes).
+//
+// Run: scripts/bench_ratio.py (the ratio of `lamas train` to these),
 // or build/bin/lamas_bench --benchmark_filter=HandWritten
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <vector>
+
+#include "common/core/counter_rng.hpp"
+#include "common/games/grid_games.hpp"
 
 namespace {
 
@@ -69,5 +82,109 @@ void BM_HandWrittenLaLoop(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(updates), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_HandWrittenLaLoop)->MinTime(0.5);
+
+// GG1's moves as a table over automaton slots: for slot s and joint action
+// (a0, a1), the next slot (-1 when terminal) and each agent's signal inputs.
+struct MoveTable {
+  struct Move {
+    int next = -1;
+    std::array<bool, 2> goal{};
+    std::array<double, 2> rn{};
+  };
+  std::vector<Move> moves;  // slot * 16 + a0 * 4 + a1
+  int slots = 0;
+};
+
+MoveTable BuildGG1Moves() {
+  const lamas::GamePtr game = lamas::MakeGG1();
+  std::vector<int> slot_of(game->num_states(), -1);
+  std::vector<lamas::StateId> state_of;
+  for (lamas::StateId s = 0; s < game->num_states(); ++s) {
+    if (game->is_terminal(s)) continue;
+    slot_of[s] = static_cast<int>(state_of.size());
+    state_of.push_back(s);
+  }
+  MoveTable table;
+  table.slots = static_cast<int>(state_of.size());
+  table.moves.resize(static_cast<std::size_t>(table.slots) * 16);
+  for (int slot = 0; slot < table.slots; ++slot) {
+    for (int a0 = 0; a0 < game->num_actions(state_of[slot], 0); ++a0) {
+      for (int a1 = 0; a1 < game->num_actions(state_of[slot], 1); ++a1) {
+        const int joint[2] = {a0, a1};
+        const lamas::Outcome o = game->sample(state_of[slot], joint, 0.0);
+        MoveTable::Move& m = table.moves[slot * 16 + a0 * 4 + a1];
+        m.next = slot_of[o.next];
+        for (int i = 0; i < 2; ++i) {
+          const lamas::RewardBounds b = game->reward_bounds(i);
+          m.goal[i] = o.reached_goal(i);
+          m.rn[i] = (b.max - o.reward[i]) / (b.max - b.min);
+        }
+      }
+    }
+  }
+  return table;
+}
+
+constexpr std::uint64_t kStepsPerRun = 13000;
+
+void BM_HandWrittenLaStep(benchmark::State& state) {
+  const MoveTable moves = BuildGG1Moves();
+  const int automata = moves.slots * 2;
+  std::vector<double> p(static_cast<std::size_t>(automata) * kActions, 1.0 / kActions);
+  std::vector<double> entropy(automata, kMaxEntropy);
+  std::vector<int> chosen(automata);
+  std::vector<double> beta(automata);
+  const lamas::CounterRng rng(/*seed=*/1, /*run=*/0);
+  std::uint64_t step = 0;
+  std::int64_t updates = 0;
+  for (auto _ : state) {
+    if (step % kStepsPerRun == 0) {
+      std::fill(p.begin(), p.end(), 1.0 / kActions);
+      std::fill(entropy.begin(), entropy.end(), kMaxEntropy);
+    }
+    const lamas::DrawKey key[2] = {rng.key(step, lamas::Stream::kActionSelection, 0),
+                                   rng.key(step, lamas::Stream::kActionSelection, 1)};
+    for (int slot = 0; slot < moves.slots; ++slot) {
+      int joint[2];
+      for (int i = 0; i < 2; ++i) {
+        const double* q = p.data() + (slot * 2 + i) * kActions;
+        const double u = key[i].uniform(slot + 1);
+        double cumulative = q[0];
+        int a = 0;
+        while (a < kActions - 1 && u >= cumulative) cumulative += q[++a];
+        joint[i] = a;
+      }
+      const MoveTable::Move& m = moves.moves[slot * 16 + joint[0] * 4 + joint[1]];
+      for (int i = 0; i < 2; ++i) {
+        double b = m.goal[i] ? 0.0 : (m.next < 0 ? m.rn[i] : m.rn[i] * entropy[m.next * 2 + i] / kMaxEntropy);
+        b = b > 1.0 ? 1.0 : b;
+        chosen[slot * 2 + i] = joint[i];
+        beta[slot * 2 + i] = b;
+      }
+    }
+    for (int id = 0; id < automata; ++id) {
+      double* q = p.data() + id * kActions;
+      const double reward = kA * (1.0 - beta[id]);
+      double sum = 0.0;
+      for (int j = 0; j < kActions; ++j) {
+        q[j] += j == chosen[id] ? reward * (1.0 - q[j]) : -reward * q[j];
+        sum += q[j];
+      }
+      const double inverse = 1.0 / sum;
+      double h = 0.0;
+      for (int j = 0; j < kActions; ++j) {
+        q[j] *= inverse;
+        if (q[j] > 0.0) h -= q[j] * std::log2(q[j]);
+      }
+      entropy[id] = h;
+    }
+    updates += automata;
+    ++step;
+    benchmark::DoNotOptimize(p.data());
+  }
+  state.counters["la_updates_per_second"] =
+      benchmark::Counter(static_cast<double>(updates), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_HandWrittenLaStep)->MinTime(0.5);
 
 }  // namespace

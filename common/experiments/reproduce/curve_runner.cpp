@@ -103,7 +103,9 @@ std::string SpecKey(const std::string& game_name, const LearnerSpec& spec) {
   const RunConfig& c = spec.config;
   std::string key = game_name + "|" + spec.algorithm + "|" + spec.agent2;
   for (const ConfigField& field : ConfigFields()) {
-    if (field.name != "algorithm") key += "|" + field.get(c);  // spec.algorithm is the one that runs
+    if (field.name == "algorithm") continue;  // spec.algorithm is the one that runs
+    key += '|';  // appended apart: GCC 12's -Wrestrict misfires on "|" + string&&
+    key += field.get(c);
   }
   return key;
 }
