@@ -110,9 +110,9 @@ void DummyUpdates(const RunSpec& spec, const ProbabilityTable& table, const Dumm
                   double K, std::uint64_t step, std::span<const int> groups,
                   std::vector<PendingUpdate>& out) {
   const LaParams params = ParamsWithK(spec, K);
-  const CounterRng rng = spec.rng();
+  const StepDraws draws(spec.rng(), step, spec.game->num_agents());  // shared by every group
   for (int g : groups) {
-    const ActorMove move = PlayActor(*spec.game, table, rng, step, g + 1, layout.position(g));
+    const ActorMove move = PlayActor(*spec.game, table, draws, g + 1, layout.position(g));
     AppendReinforcements(*spec.game, table, move, params, nullptr, out);
   }
 }
