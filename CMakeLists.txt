@@ -40,6 +40,10 @@ find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(CLI11 REQUIRED)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
+# The services' Prometheus endpoints (common/net/metrics_endpoint.hpp): Debian's prometheus-cpp-dev.
+if(LAMAS_WITH_DDS)
+  find_package(prometheus-cpp CONFIG REQUIRED)
+endif()
 
 # Warnings are a per-target property, never a global flag.
 function(lamas_target_defaults target)

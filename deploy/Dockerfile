@@ -30,6 +30,7 @@ ENV DEBIAN_FRONTEND=noninteractive
 RUN apt-get update -q \
  && apt-get install -y -q --no-install-recommends \
       libfastrtps2.9 libfastcdr1 libprotobuf32 libstdc++6 libgcc-s1 libc6 \
+      libprometheus-cpp-core1.0 libprometheus-cpp-pull1.0 \
       fastdds-tools openssl \
  && rm -rf /var/lib/apt/lists/*
 COPY --from=build /opt/lamas/ /usr/local/

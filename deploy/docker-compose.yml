@@ -7,7 +7,12 @@
 # Every lamas service's command is exactly the command line `lamas launch`
 # gives that role (tests/net/compose_test.cpp checks it against
 #   lamas launch --dry-run --domain 0 --walkers 8 --episodes 1000 --out /data/out
-#                --profile /usr/local/share/lamas/profiles/discovery-server.xml).
+#                --profile /usr/local/share/lamas/profiles/discovery-server.xml
+#                --metrics-port 9464 --metrics-address 0.0.0.0;
+# every walker container takes the first walker's metrics port, 9468).
+# Prometheus metrics: each service serves http://<service>:<port>/metrics on
+# the lamas network (store 9464, referee 9465, agent-0 9466, agent-1 9467,
+# every walker 9468); deploy/README.md has a scrape configuration.
 # The referee waits for 8 walkers before step 0: scale the walkers to at
 # least 8 (more are welcome, and walkers may join or leave at any time; the
 # store reassigns their dummy states). The outputs land in deploy/out/.
@@ -35,7 +40,9 @@ services:
     volumes: ["./out:/data/out"]
     command: ["lamas-store", "--domain", "0",
               "--dds-profile", "/usr/local/share/lamas/profiles/discovery-server.xml",
-              "--checkpoint", "/data/out/store.ckpt"]
+              "--checkpoint", "/data/out/store.ckpt",
+              "--metrics-port", "9464", "--metrics-address", "0.0.0.0"]
+    expose: ["9464"]
 
   referee:
     <<: *lamas
@@ -46,24 +53,30 @@ services:
               # the run: `lamas train`'s flags; those at their defaults are left out
               # (proposed, 1000 episodes, a 0.05, b 0, K 1, dummies max), as lamas launch does
               "--game", "gg1", "--seed", "1",
-              "--out", "/data/out", "--resume-from", "/data/out/store.ckpt", "--quiet"]
+              "--out", "/data/out", "--resume-from", "/data/out/store.ckpt", "--quiet",
+              "--metrics-port", "9465", "--metrics-address", "0.0.0.0"]
+    expose: ["9465"]
 
   agent-0:
     <<: *lamas
     command: ["lamas-agent", "--domain", "0",
               "--dds-profile", "/usr/local/share/lamas/profiles/discovery-server.xml",
-              "--agent", "0"]
+              "--agent", "0", "--metrics-port", "9466", "--metrics-address", "0.0.0.0"]
+    expose: ["9466"]
 
   agent-1:
     <<: *lamas
     command: ["lamas-agent", "--domain", "0",
               "--dds-profile", "/usr/local/share/lamas/profiles/discovery-server.xml",
-              "--agent", "1"]
+              "--agent", "1", "--metrics-port", "9467", "--metrics-address", "0.0.0.0"]
+    expose: ["9467"]
 
   walker:
     <<: *lamas
     command: ["lamas-walker", "--domain", "0",
-              "--dds-profile", "/usr/local/share/lamas/profiles/discovery-server.xml"]
+              "--dds-profile", "/usr/local/share/lamas/profiles/discovery-server.xml",
+              "--metrics-port", "9468", "--metrics-address", "0.0.0.0"]
+    expose: ["9468"]
 
 networks:
   lamas: {}

@@ -13,6 +13,7 @@ packages=(
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
   cyclonedds-dev cyclonedds-tools
   python3 python3-matplotlib
+  prometheus-cpp-dev curl
   docker-compose iproute2 openssl procps
 )
 scripts/install_missing.sh setup "${packages[@]}"

@@ -7,6 +7,7 @@
 #include "common/core/error.hpp"
 #include "common/net/net_node.hpp"
 #include "common/net/role_host.hpp"
+#include "common/net/role_metrics.hpp"
 #include "common/persistence/checkpoint.hpp"
 #include "common/persistence/checkpoint_table.hpp"
 #include "common/persistence/episode_log.hpp"
@@ -25,7 +26,8 @@ class CheckpointFiles {
   CheckpointFiles(std::string path, std::uint64_t logged, const StoreMachine& store)
       : path_(std::move(path)), logged_(logged), store_(store) {}
 
-  void write(const CheckpointWrite& w) {
+  // Returns the seconds this write took.
+  double write(const CheckpointWrite& w) {
     const auto start = std::chrono::steady_clock::now();
     if (!log_) log_.emplace(EpisodeLogPathFor(path_), logged_);
     if (!writer_) {
@@ -38,7 +40,9 @@ class CheckpointFiles {
     if (w.sync) log_->sync();
     writer_->write(w.checkpoint, w.sync);
     ++writes_;
-    seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    seconds_ += seconds;
+    return seconds;
   }
   std::uint64_t writes() const { return writes_; }
   double seconds() const { return seconds_; }
@@ -57,6 +61,7 @@ class CheckpointFiles {
 
 void AddStoreFlags(CLI::App& app, StoreOptions& options) {
   AddNodeFlags(app, options.node);
+  AddMetricsFlags(app, options.metrics);
   app.add_option("--run-id", options.run_id, "serve this run only (0: the first run seen)");
   app.add_option("--expect-game-hash", options.expect_game_hash,
                  "refuse a run whose game has another SHA-256");
@@ -111,11 +116,14 @@ RunEnd AutomataStore::run() {
   config.checkpoint_sync_seconds = options_.checkpoint_sync_seconds;
   config.verbose = options_.verbose;
   const std::uint64_t logged = config.resume ? config.resume->checkpoint.episodes_in_log() : 0;
+  MetricsEndpoint endpoint(options_.metrics);
   NetNode node(options_.node);
   StoreMachine store(std::move(config));
+  StoreMetrics metrics(endpoint.registry(), store);
   CheckpointFiles files(options_.checkpoint, logged, store);
   RoleHost::Handlers handlers;
-  handlers.checkpoint = [&](const CheckpointWrite& w) { files.write(w); };
+  handlers.checkpoint = [&](const CheckpointWrite& w) { metrics.observe_checkpoint(files.write(w)); };
+  handlers.published = [&](const Payload& p) { metrics.observe(p); };
   const RunEnd end = RoleHost(node, RoleKind::kStore, "lamas-store").run(store, stop_, handlers);
   if (end == RunEnd::kFinished && files.writes() > 0) {
     std::cerr << "lamas-store: " << files.writes() << " checkpoints written in " << files.seconds() * 1e3

@@ -15,12 +15,14 @@
 #include <cstdint>
 #include <string>
 
+#include "common/net/metrics_endpoint.hpp"
 #include "common/net/service.hpp"
 
 namespace lamas::net {
 
 struct StoreOptions {
   NodeOptions node;
+  MetricsOptions metrics;  // --metrics-port, --metrics-address
   std::uint64_t run_id = 0;        // 0: the first run seen on the domain
   std::string expect_game_hash;    // "" = any
   int publish_ms = 20;             // async: shard publication period

@@ -4,6 +4,7 @@
 
 #include "common/net/net_node.hpp"
 #include "common/net/role_host.hpp"
+#include "common/net/role_metrics.hpp"
 #include "common/protocol/machines.hpp"
 
 namespace lamas::protocol {}
@@ -11,6 +12,7 @@ namespace lamas::net {
 using namespace lamas::protocol;  // NOLINT: the roles are built on the protocol core
 void AddWalkerFlags(CLI::App& app, WalkerOptions& options) {
   AddNodeFlags(app, options.node);
+  AddMetricsFlags(app, options.metrics);
   app.add_option("--id", options.id, "this walker's id (default: walker-<host>-<pid>)");
   app.add_option("--run-id", options.run_id, "join this run only (0: the first run seen)");
   app.add_option("--expect-game-hash", options.expect_game_hash,
@@ -33,6 +35,7 @@ DummyWalker::DummyWalker(WalkerOptions options, StopSource& stop) : options_(std
 }
 
 RunEnd DummyWalker::run() {
+  MetricsEndpoint endpoint(options_.metrics);
   NetNode node(options_.node);
   WalkerConfig config;
   config.id = options_.id;
@@ -44,8 +47,11 @@ RunEnd DummyWalker::run() {
   config.incarnation = FreshIncarnation();
   config.verbose = options_.verbose;
   WalkerMachine walker(config);
+  WalkerMetrics metrics(endpoint.registry(), walker);
+  RoleHost::Handlers handlers;
+  handlers.published = [&](const Payload& p) { metrics.observe(p); };
   const std::string name = "lamas-walker " + options_.id;
-  const RunEnd end = RoleHost(node, RoleKind::kWalker, name).run(walker, stop_);
+  const RunEnd end = RoleHost(node, RoleKind::kWalker, name).run(walker, stop_, handlers);
   if (end == RunEnd::kFinished) std::cerr << name << ": sent " << walker.reinforcements_sent() << " reinforcements\n";
   return end;
 }

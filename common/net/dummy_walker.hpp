@@ -28,12 +28,14 @@
 #include <cstdint>
 #include <string>
 
+#include "common/net/metrics_endpoint.hpp"
 #include "common/net/service.hpp"
 
 namespace lamas::net {
 
 struct WalkerOptions {
   NodeOptions node;
+  MetricsOptions metrics;  // --metrics-port, --metrics-address
   std::string id;                 // "" = walker-<host>-<pid>
   std::uint64_t run_id = 0;
   std::string expect_game_hash;

@@ -4,6 +4,7 @@
 
 #include "common/net/net_node.hpp"
 #include "common/net/role_host.hpp"
+#include "common/net/role_metrics.hpp"
 #include "common/protocol/machines.hpp"
 #include "common/protocol/referee_report.hpp"
 
@@ -12,6 +13,7 @@ namespace lamas::net {
 using namespace lamas::protocol;  // NOLINT: the roles are built on the protocol core
 void AddAgentFlags(CLI::App& app, AgentOptions& options) {
   AddNodeFlags(app, options.node);
+  AddMetricsFlags(app, options.metrics);
   app.add_option("--agent", options.agent, "which real agent this process plays (0-based)")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
@@ -31,6 +33,7 @@ void AddAgentFlags(CLI::App& app, AgentOptions& options) {
 RealAgent::RealAgent(AgentOptions options, StopSource& stop) : options_(std::move(options)), stop_(stop) {}
 
 RunEnd RealAgent::run() {
+  MetricsEndpoint endpoint(options_.metrics);
   NetNode node(options_.node);
   AgentConfig config;
   config.agent = options_.agent;
@@ -40,8 +43,11 @@ RunEnd RealAgent::run() {
   config.staleness_wait = std::chrono::milliseconds(options_.staleness_wait_ms);
   config.incarnation = FreshIncarnation();
   AgentMachine agent(config);
+  AgentMetrics metrics(endpoint.registry(), agent);
+  RoleHost::Handlers handlers;
+  handlers.published = [&](const Payload& p) { metrics.observe(p); };
   const std::string name = "lamas-agent " + std::to_string(options_.agent);
-  const RunEnd end = RoleHost(node, RoleKind::kAgent, name).run(agent, stop_);
+  const RunEnd end = RoleHost(node, RoleKind::kAgent, name).run(agent, stop_, handlers);
   if (end == RunEnd::kFinished) {
     const std::vector<double>& rtt = agent.round_trips_us();
     std::cerr << name << ": " << rtt.size() << " steps, action->transition p50 " << Percentile(rtt, 0.5)

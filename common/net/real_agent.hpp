@@ -23,12 +23,14 @@
 #include <cstdint>
 #include <string>
 
+#include "common/net/metrics_endpoint.hpp"
 #include "common/net/service.hpp"
 
 namespace lamas::net {
 
 struct AgentOptions {
   NodeOptions node;
+  MetricsOptions metrics;  // --metrics-port, --metrics-address
   int agent = 0;
   std::uint64_t run_id = 0;
   std::string expect_game_hash;

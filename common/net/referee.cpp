@@ -10,6 +10,7 @@
 #include "common/experiments/train_outputs.hpp"
 #include "common/net/net_node.hpp"
 #include "common/net/role_host.hpp"
+#include "common/net/role_metrics.hpp"
 #include "common/persistence/checkpoint.hpp"
 #include "common/protocol/machines.hpp"
 #include "common/protocol/referee_report.hpp"
@@ -20,6 +21,7 @@ using namespace lamas::protocol;  // NOLINT: the roles are built on the protocol
 
 void AddRefereeFlags(CLI::App& app, RefereeOptions& options) {
   AddNodeFlags(app, options.node);
+  AddMetricsFlags(app, options.metrics);
   app.add_option("--run-id", options.run_id, "the run's identifier (0: a fresh one)");
   app.add_option("--wait-walkers", options.wait_walkers, "walkers that must hold groups before step 0")
       ->capture_default_str()
@@ -87,12 +89,15 @@ RunEnd Referee::run() {
   config.agent_give_up = std::chrono::duration_cast<Time>(std::chrono::duration<double>(options_.agent_give_up_s));
   config.track_nash = options_.track_nash;
   if (resumable) config.resume = Resumed{std::move(*resumable)};
+  MetricsEndpoint endpoint(options_.metrics);
+  RefereeMetrics metrics(endpoint.registry());
   NetNode node(options_.node);
   RefereeMachine referee(std::move(config));
   const RunSpec& spec = referee.spec();
   ProgressBar progress("episodes", spec.config.episodes, options_.progress);
   RoleHost::Handlers handlers;
   handlers.published = [&](const Payload& p) {
+    metrics.observe(p);
     if (std::holds_alternative<wire::EpisodeReport>(p)) progress.advance();
   };
   handlers.finished = [&](const RunFinished& f) {

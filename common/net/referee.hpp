@@ -19,12 +19,14 @@
 
 #include "common/algorithms/learner.hpp"
 #include "common/protocol/run_spec.hpp"
+#include "common/net/metrics_endpoint.hpp"
 #include "common/net/service.hpp"
 
 namespace lamas::net {
 
 struct RefereeOptions {
   NodeOptions node;
+  MetricsOptions metrics;  // --metrics-port, --metrics-address
   GamePtr game;
   RunConfig config;
   std::uint64_t seed = 1;

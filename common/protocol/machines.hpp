@@ -140,6 +140,7 @@ class StoreMachine : public Role {
   const ProbabilityTable* table() const;
   std::uint64_t updates_applied() const;  // every reinforcement applied to the table
   std::uint64_t updates_rejected() const;
+  std::size_t walkers_live() const;       // walkers the store assigns dummy groups to now
 
  protected:
   // A batch not applied before (async: by source, incarnation and batch

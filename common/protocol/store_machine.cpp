@@ -113,6 +113,7 @@ class StoreMachine::Impl {
   const RunSpec* spec_or_null() const { return gate_.spec(); }
   const ProbabilityTable* table() const { return table_ ? &*table_ : nullptr; }
   const StoreCounters& counters() const { return counters_; }
+  std::size_t walkers_live() const { return roster_ ? roster_->live().size() : 0; }
 
  private:
   const RunSpec& spec() const { return *gate_.spec(); }
@@ -488,6 +489,7 @@ const RunSpec* StoreMachine::spec() const { return impl_->spec_or_null(); }
 const ProbabilityTable* StoreMachine::table() const { return impl_->table(); }
 std::uint64_t StoreMachine::updates_applied() const { return impl_->counters().applied; }
 std::uint64_t StoreMachine::updates_rejected() const { return impl_->counters().rejected(); }
+std::size_t StoreMachine::walkers_live() const { return impl_->walkers_live(); }
 
 bool StoreMachine::fresh_batch(const wire::ReinforcementBatch& batch) {
   // Batches of one source incarnation arrive in order (one reliable stream):

@@ -6,7 +6,7 @@ target_link_libraries(lamas_cli PUBLIC lamas::experiments lamas::reproduce CLI11
 
 if(LAMAS_WITH_DDS)
   # The networked system's commands (launch, monitor) over common/net.
-  target_sources(lamas_cli PRIVATE launch_command.cpp launch_checks.cpp launch_resume.cpp launch_summary.cpp monitor_command.cpp simulate_command.cpp)
+  target_sources(lamas_cli PRIVATE launch_command.cpp launch_checks.cpp launch_resume.cpp launch_summary.cpp launch_metrics.cpp monitor_command.cpp simulate_command.cpp)
   target_link_libraries(lamas_cli PUBLIC lamas::net lamas::sim)
   target_compile_definitions(lamas_cli PUBLIC LAMAS_WITH_DDS=1)
 endif()

@@ -26,6 +26,7 @@
 #include "services/lamas/cli_words.hpp"
 #include "services/lamas/commands.hpp"
 #include "services/lamas/launch_checks.hpp"
+#include "services/lamas/launch_metrics.hpp"
 #include "services/lamas/launch_resume.hpp"
 #include "services/lamas/launch_summary.hpp"
 
@@ -90,6 +91,7 @@ std::vector<ChildCommand> LaunchPlan(const LaunchOptions& o, int num_agents) {
   std::vector<std::string> walker = node;
   if (o.walker_pace != 1.0) walker.insert(walker.end(), {"--sweeps-per-step", Number(o.walker_pace)});
   for (int w = 0; w < o.walkers; ++w) plan.push_back({"walker-" + std::to_string(w), "lamas-walker", walker});
+  if (o.metrics_port > 0) AssignMetricsPorts(plan, o.metrics_port, o.metrics_address);
   return plan;
 }
 
@@ -263,6 +265,7 @@ void RunLaunch(LaunchOptions o) {
     for (const ChildCommand& c : plan) std::cout << c.line() << "\n";
     return;
   }
+  if (o.metrics_port > 0) RefuseBusyMetricsPorts(plan, o.metrics_port, o.metrics_address);
   const std::string logs = o.out + "/logs";
   if (std::error_code error; !fs::create_directories(logs, error) && error) {
     throw UsageError("--out " + o.out + ": cannot create " + logs + ": " + error.message());
@@ -363,6 +366,12 @@ CLI::Option* AddLaunchFlags(CLI::App* launch, const std::shared_ptr<LaunchOption
   launch->add_option("--checkpoint-sync-seconds", o->checkpoint_sync_seconds,
                      "fsync the store's checkpoint at most this often (default 1; 0: every one)")
       ->check(AtLeast(0));
+  launch->add_option("--metrics-port", o->metrics_port,
+                     "Prometheus metrics: the store on this port, the referee on the next, then the agents "
+                     "and walkers (0: none)")
+      ->check(InRange(0, 65535));
+  launch->add_option("--metrics-address", o->metrics_address,
+                     "the address every metrics port is bound to (default 127.0.0.1)");
   return secure;
 }
 

@@ -56,6 +56,8 @@ struct LaunchOptions {
   double checkpoint_every_seconds = -1;
   double checkpoint_sync_seconds = -1;  // -1: the store's default
   int max_staleness = -1;               // -1: the agents' default
+  int metrics_port = 0;                 // 0: none; else the store's, the others after (launch_metrics.hpp)
+  std::string metrics_address;          // "" = the services' default (127.0.0.1)
   std::string resume;                   // --resume DIR (launch_resume.hpp)
   bool resuming = false;                // the options were read back from DIR/launch.args
   std::vector<std::string> given_args;  // the flags as given, kept in OUT/launch.args

@@ -74,14 +74,31 @@ std::map<std::string, ComposeService> ComposeConfig() {
   return ParseConfig(r.out);
 }
 
-// The command lines of `lamas launch` for the compose run, one per role.
+// The walkers' metrics port in the compose file: every walker container has
+// its own network namespace, so all take the first walker's port of the launch.
+constexpr int kMetricsPort = 9464;
+constexpr int kWalkerMetricsPort = kMetricsPort + 4;  // after the store, the referee and two agents
+
+// `line` with a walker's --metrics-port replaced by the compose walkers' one.
+std::string AsComposeWalker(std::string line) {
+  const std::string flag = " --metrics-port ";
+  const auto at = line.find(flag);
+  if (line.rfind("lamas-walker ", 0) != 0 || at == std::string::npos) return line;
+  const auto end = line.find(' ', at + flag.size());
+  return line.replace(at + flag.size(), end == std::string::npos ? std::string::npos : end - at - flag.size(),
+                      std::to_string(kWalkerMetricsPort));
+}
+
+// The command lines of `lamas launch` for the compose run, one per role (the
+// walkers' metrics ports as in compose).
 std::set<std::string> LaunchCommands() {
   const auto r = RunCommand(Bin("lamas") + " launch --dry-run --domain 0 --walkers 8 --episodes 1000 --out /data/out "
-                            "--profile " + kProfile);
+                            "--profile " + kProfile + " --metrics-port " + std::to_string(kMetricsPort) +
+                            " --metrics-address 0.0.0.0");
   EXPECT_EQ(r.exit_code, 0) << r.err;
   std::set<std::string> lines;
   std::istringstream in(r.out);
-  for (std::string line; std::getline(in, line);) lines.insert(line);
+  for (std::string line; std::getline(in, line);) lines.insert(AsComposeWalker(line));
   return lines;
 }
 
