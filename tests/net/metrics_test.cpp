@@ -16,7 +16,12 @@
 #include <sstream>
 #include <thread>
 
+#include <prometheus/registry.h>
+#include <prometheus/text_serializer.h>
+
 #include "common/net/metrics_endpoint.hpp"
+#include "common/net/role_metrics.hpp"
+#include "common/protocol/store_core.hpp"
 #include "tests/net/net_support.hpp"
 
 namespace lamas::net::testing {
@@ -84,6 +89,33 @@ class BusyPort {
 std::string LaunchCommand(int port) {
   return Bin("lamas") + " launch --quiet --domain " + std::to_string(Domain()) + " --walkers 2 --metrics-port " +
          std::to_string(port) + " " + QuickRunFlags(20, 1);
+}
+
+// The store's metrics derive from CounterFields(): every rejection counter is
+// one series of lamas_store_updates_rejected_total, with the StoreStats value.
+TEST(Metrics, EveryRejectionCounterOfTheStoreIsOneSeriesWithItsStoreStatsValue) {
+  prometheus::Registry registry;
+  const protocol::StoreMachine store(protocol::StoreConfig{});
+  StoreMetrics metrics(registry, store);
+  protocol::StoreCounters counters;
+  std::uint64_t value = 1;
+  for (const protocol::CounterField& field : protocol::CounterFields()) counters.*field.member = value++;
+  protocol::RunSpec spec;
+  metrics.observe(protocol::Payload(protocol::ToStoreStats(spec, counters, 42, 0.0)));
+  const std::string text = prometheus::TextSerializer().Serialize(registry.Collect());
+  value = 1;
+  int rejections = 0;
+  for (const protocol::CounterField& field : protocol::CounterFields()) {
+    const double expected = static_cast<double>(value++);
+    if (!field.rejection) continue;
+    ++rejections;
+    EXPECT_EQ(Value(text, std::string("lamas_store_updates_rejected_total{reason=\"") + field.name + "\"}"), expected)
+        << field.name << "\n" << text;
+  }
+  EXPECT_GT(rejections, 0);
+  EXPECT_EQ(Value(text, "lamas_store_updates_applied_total"), static_cast<double>(counters.applied)) << text;
+  EXPECT_EQ(Value(text, "lamas_store_table_version"), 42) << text;
+  EXPECT_EQ(Value(text, "lamas_walkers_live"), 0) << text;
 }
 
 TEST(Metrics, DryRunShowsTheStorePTheRefereePPlusOneThenAgentsAndWalkers) {
