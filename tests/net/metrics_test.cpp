@@ -73,10 +73,13 @@ bool ScrapeUntil(int port, const std::function<bool(const std::string&)>& ok, st
 class BusyPort {
  public:
   explicit BusyPort(int port) : fd_(::socket(AF_INET, SOCK_STREAM, 0)) {
+    EXPECT_GE(fd_, 0);
     sockaddr_in where{};
     where.sin_family = AF_INET;
     where.sin_port = htons(static_cast<std::uint16_t>(port));
     where.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    const int on = 1;  // over the TIME_WAIT connections an earlier scrape of this port left
+    ::setsockopt(fd_, SOL_SOCKET, SO_REUSEADDR, &on, sizeof on);
     EXPECT_EQ(::bind(fd_, reinterpret_cast<const sockaddr*>(&where), sizeof where), 0);
     EXPECT_EQ(::listen(fd_, 1), 0);
   }
@@ -150,7 +153,7 @@ TEST(Metrics, APortInUseIsOneLineAndExitCode2BeforeAnyProcessStarts) {
 TEST(Metrics, AServiceRefusesAMetricsPortInUseWithOneLine) {
   const int port = FreePorts(1);
   BusyPort busy(port);
-  const auto r = RunCommand("timeout 30 " + Bin("lamas-walker") + " --domain " + std::to_string(Domain()) + " --metrics-port " +
+  const auto r = RunCommand("timeout 10 " + Bin("lamas-walker") + " --domain " + std::to_string(Domain()) + " --metrics-port " +
                             std::to_string(port));
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_EQ(r.err, "lamas-walker: --metrics-port " + std::to_string(port) + ": cannot listen on 127.0.0.1:" +
