@@ -250,6 +250,9 @@ void RunLaunch(LaunchOptions o) {
   }
   for (const std::string& warning : warnings) std::cerr << "lamas launch: warning: " << warning << "\n";
   CheckLaunchInputs(o);  // before any process starts
+  if (o.metrics_port > 0 && !o.dry_run) {
+    RefuseBusyMetricsPorts(LaunchPlan(o, request.game->num_agents()), o.metrics_port, o.metrics_address);
+  }
   TempDir temp;
   if (o.out.empty() && !o.dry_run) {
     char pattern[] = "/tmp/lamas-launch-XXXXXX";
@@ -265,7 +268,6 @@ void RunLaunch(LaunchOptions o) {
     for (const ChildCommand& c : plan) std::cout << c.line() << "\n";
     return;
   }
-  if (o.metrics_port > 0) RefuseBusyMetricsPorts(plan, o.metrics_port, o.metrics_address);
   const std::string logs = o.out + "/logs";
   if (std::error_code error; !fs::create_directories(logs, error) && error) {
     throw UsageError("--out " + o.out + ": cannot create " + logs + ": " + error.message());
