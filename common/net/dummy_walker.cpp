@@ -5,6 +5,7 @@
 #include "common/net/net_node.hpp"
 #include "common/net/run_directory.hpp"
 #include "common/net/role_host.hpp"
+#include "common/net/role_metrics.hpp"
 #include "common/protocol/machines.hpp"
 
 namespace lamas::protocol {}
@@ -12,6 +13,7 @@ namespace lamas::net {
 using namespace lamas::protocol;  // NOLINT: the roles are built on the protocol core
 void AddWalkerFlags(CLI::App& app, WalkerOptions& options) {
   AddNodeFlags(app, options.node);
+  AddMetricsFlags(app, options.metrics);
   app.add_option("--id", options.id, "this walker's id (default: walker-<host>-<pid>)");
   app.add_option("--run-id", options.run_id, "join this run only (0: the first run seen)");
   app.add_option("--expect-game-hash", options.expect_game_hash,
@@ -37,6 +39,7 @@ RunEnd DummyWalker::run() {
   if (options_.node.run.empty()) options_.node.run = JoinOnlyRun(options_.node, stop_, "lamas-walker " + options_.id);
   if (options_.node.run.empty()) return RunEnd::kStopped;
   CheckRunName(options_.node.run);
+  MetricsEndpoint endpoint(options_.metrics);
   NetNode node(options_.node);
   WalkerConfig config;
   config.id = options_.id;
@@ -48,8 +51,11 @@ RunEnd DummyWalker::run() {
   config.incarnation = FreshIncarnation();
   config.verbose = options_.verbose;
   WalkerMachine walker(config);
+  WalkerMetrics metrics(endpoint.registry(), walker);
+  RoleHost::Handlers handlers;
+  handlers.published = [&](const Payload& p) { metrics.observe(p); };
   const std::string name = "lamas-walker " + options_.id;
-  const RunEnd end = RoleHost(node, RoleKind::kWalker, name).run(walker, stop_);
+  const RunEnd end = RoleHost(node, RoleKind::kWalker, name).run(walker, stop_, handlers);
   if (end == RunEnd::kFinished) std::cerr << name << ": sent " << walker.reinforcements_sent() << " reinforcements\n";
   return end;
 }

@@ -144,6 +144,7 @@ class StoreMachine : public Role {
   std::uint64_t updates_rejected() const;
   // Lockstep: dummy updates it computed itself because no walker was live.
   std::uint64_t own_dummy_updates() const;
+  std::size_t walkers_live() const;       // walkers the store assigns dummy groups to now
 
  protected:
   // A batch not applied before (async: by source, incarnation and batch
