@@ -117,10 +117,11 @@ RunEnd AutomataStore::run() {
   config.checkpoint_sync_seconds = options_.checkpoint_sync_seconds;
   config.verbose = options_.verbose;
   const std::uint64_t logged = config.resume ? config.resume->checkpoint.episodes_in_log() : 0;
+  // The metrics port first: one in use is refused before waiting for a run.
+  MetricsEndpoint endpoint(options_.metrics);
   if (options_.node.run.empty()) options_.node.run = JoinOnlyRun(options_.node, stop_, "lamas-store");
   if (options_.node.run.empty()) return RunEnd::kStopped;
   CheckRunName(options_.node.run);
-  MetricsEndpoint endpoint(options_.metrics);
   NetNode node(options_.node);
   StoreMachine store(std::move(config));
   StoreMetrics metrics(endpoint.registry(), store);

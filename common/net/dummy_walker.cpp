@@ -36,10 +36,11 @@ DummyWalker::DummyWalker(WalkerOptions options, StopSource& stop) : options_(std
 }
 
 RunEnd DummyWalker::run() {
+  // The metrics port first: one in use is refused before waiting for a run.
+  MetricsEndpoint endpoint(options_.metrics);
   if (options_.node.run.empty()) options_.node.run = JoinOnlyRun(options_.node, stop_, "lamas-walker " + options_.id);
   if (options_.node.run.empty()) return RunEnd::kStopped;
   CheckRunName(options_.node.run);
-  MetricsEndpoint endpoint(options_.metrics);
   NetNode node(options_.node);
   WalkerConfig config;
   config.id = options_.id;

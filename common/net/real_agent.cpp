@@ -34,10 +34,11 @@ void AddAgentFlags(CLI::App& app, AgentOptions& options) {
 RealAgent::RealAgent(AgentOptions options, StopSource& stop) : options_(std::move(options)), stop_(stop) {}
 
 RunEnd RealAgent::run() {
+  // The metrics port first: one in use is refused before waiting for a run.
+  MetricsEndpoint endpoint(options_.metrics);
   if (options_.node.run.empty()) options_.node.run = JoinOnlyRun(options_.node, stop_, "lamas-agent");
   if (options_.node.run.empty()) return RunEnd::kStopped;
   CheckRunName(options_.node.run);
-  MetricsEndpoint endpoint(options_.metrics);
   NetNode node(options_.node);
   AgentConfig config;
   config.agent = options_.agent;
