@@ -10,16 +10,13 @@ namespace lamas {
 namespace {
 
 using testing::JsonField;
+using testing::LineCount;
 using testing::ReadText;
 using testing::RunCommand;
 using testing::TempDir;
 
 const std::string kLamas = LAMAS_BIN;
 const std::string kExamples = LAMAS_EXAMPLES_DIR;
-
-int LineCount(const std::string& text) {
-  return static_cast<int>(std::count(text.begin(), text.end(), '\n'));
-}
 
 std::string WithoutWhitespace(std::string text) {
   text.erase(std::remove_if(text.begin(), text.end(), [](char c) { return c == ' ' || c == '\n'; }), text.end());

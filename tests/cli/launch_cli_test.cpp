@@ -14,6 +14,7 @@ namespace lamas {
 namespace {
 
 using testing::JsonField;
+using testing::LineCount;
 using testing::ReadText;
 using testing::RunCommand;
 using testing::TempDir;
@@ -21,7 +22,6 @@ using testing::TempDir;
 const std::string kLamas = LAMAS_BIN;
 const std::string kProfiles = LAMAS_PROFILES_DIR;
 
-int LineCount(const std::string& text) { return static_cast<int>(std::count(text.begin(), text.end(), '\n')); }
 
 // `lamas launch ARGS --out OUT` is refused with exit 2 and one line starting
 // with `start`, and no role was started (no OUT/logs).

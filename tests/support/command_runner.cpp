@@ -1,5 +1,7 @@
 #include "tests/support/command_runner.hpp"
 
+#include <algorithm>
+
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -62,5 +64,7 @@ std::string JsonField(const std::string& json, const std::string& key) {
   while (end < json.size() && json[end] != ',' && json[end] != '}' && json[end] != '\n') ++end;
   return json.substr(begin, end - begin);
 }
+
+int LineCount(const std::string& text) { return static_cast<int>(std::count(text.begin(), text.end(), '\n')); }
 
 }  // namespace lamas::testing

@@ -32,6 +32,8 @@ CommandResult RunCommand(const std::string& command);
 
 std::string ReadText(const std::string& path);
 void WriteText(const std::string& path, const std::string& text);
+// The lines of `text` (its newline characters): a one-line error is 1.
+int LineCount(const std::string& text);
 
 // The value of a top-level string/number field in a flat JSON object (tests only).
 std::string JsonField(const std::string& json, const std::string& key);
