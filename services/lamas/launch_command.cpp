@@ -256,6 +256,8 @@ void RunLaunch(LaunchOptions o) {
     RefuseBusyMetricsPorts(LaunchPlan(o, request.game->num_agents()), o.metrics_port, o.metrics_address);
   }
   TempDir temp;
+  // --dry-run without --out names the directory a real launch would make.
+  if (o.out.empty() && o.dry_run) o.out = "/tmp/lamas-launch-XXXXXX";
   if (o.out.empty() && !o.dry_run) {
     char pattern[] = "/tmp/lamas-launch-XXXXXX";
     if (::mkdtemp(pattern) == nullptr) throw UsageError("cannot create a temporary directory");
