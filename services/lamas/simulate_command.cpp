@@ -8,9 +8,9 @@
 #include <cstdlib>
 #include <iostream>
 #include <memory>
-#include <sstream>
 
 #include "common/core/error.hpp"
+#include "common/experiments/json_writer.hpp"
 #include "common/protocol/run_spec.hpp"
 #include "common/sim/simulation.hpp"
 #include "services/lamas/commands.hpp"
@@ -50,23 +50,33 @@ double CpuSeconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC;
 
 std::string Json(const Totals& t, double wall_seconds, double cpu_seconds, const SimulateOptions& o,
                  const TrainRequest& request) {
-  std::ostringstream out;
-  out.precision(6);
-  out << "{\"game\":\"" << o.run.game << "\",\"mode\":\"" << o.mode << "\",\"faults_enabled\":\"" << o.faults
-      << "\",\"walkers\":" << o.walkers << ",\"episodes\":" << request.config.episodes << ",\"seed\":" << request.seed
-      << ",\"schedules\":" << t.schedules << ",\"passed\":" << t.passed
-      << ",\"failed\":" << t.schedules - t.passed << ",\"failing_seeds\":[";
-  for (std::size_t i = 0; i < t.failing_seeds.size(); ++i) out << (i ? "," : "") << t.failing_seeds[i];
-  out << "],\"faults\":" << t.faults.json() << ",\"simulated_seconds\":" << t.simulated_seconds
-      << ",\"wall_seconds\":" << wall_seconds << ",\"cpu_seconds\":" << cpu_seconds
-      << ",\"schedules_per_second\":" << (wall_seconds > 0 ? t.schedules / wall_seconds : 0.0)
-      << ",\"schedules_per_cpu_second\":" << (cpu_seconds > 0 ? t.schedules / cpu_seconds : 0.0)
-      << ",\"steps\":" << t.steps << ",\"events\":" << t.events
-      << ",\"simulated_steps_per_second\":" << (t.run_seconds > 0 ? static_cast<double>(t.steps) / t.run_seconds : 0.0)
-      << ",\"store_load\":" << (t.run_seconds > 0 ? t.store_busy_seconds / t.run_seconds : 0.0);
-  if (t.schedules == 1) out << ",\"table_sha256\":\"" << t.table_sha256 << "\"";
-  out << "}";
-  return out.str();
+  std::string seeds = "[";
+  for (std::size_t i = 0; i < t.failing_seeds.size(); ++i) seeds += (i ? "," : "") + std::to_string(t.failing_seeds[i]);
+  const auto per = [](double n, double d) { return d > 0 ? n / d : 0.0; };
+  JsonWriter json;
+  json.begin_object()
+      .field("game", o.run.game)
+      .field("mode", o.mode)
+      .field("faults_enabled", o.faults)
+      .field("walkers", o.walkers)
+      .field("episodes", request.config.episodes)
+      .raw_field("seed", std::to_string(request.seed))
+      .field("schedules", static_cast<std::int64_t>(t.schedules))
+      .field("passed", static_cast<std::int64_t>(t.passed))
+      .field("failed", static_cast<std::int64_t>(t.schedules - t.passed))
+      .raw_field("failing_seeds", seeds + "]")
+      .raw_field("faults", t.faults.json())
+      .field("simulated_seconds", t.simulated_seconds, 6)
+      .field("wall_seconds", wall_seconds, 6)
+      .field("cpu_seconds", cpu_seconds, 6)
+      .field("schedules_per_second", per(static_cast<double>(t.schedules), wall_seconds), 6)
+      .field("schedules_per_cpu_second", per(static_cast<double>(t.schedules), cpu_seconds), 6)
+      .field("steps", static_cast<std::int64_t>(t.steps))
+      .field("events", static_cast<std::int64_t>(t.events))
+      .field("simulated_steps_per_second", per(static_cast<double>(t.steps), t.run_seconds), 6)
+      .field("store_load", per(t.store_busy_seconds, t.run_seconds), 6);
+  if (t.schedules == 1) json.field("table_sha256", t.table_sha256);
+  return json.end_object().str();
 }
 
 void RunSimulate(const SimulateOptions& o) {

@@ -286,6 +286,42 @@ TEST(LamasCli, PolicyTxtOfALargeGameDrawsTheFirstBoardsAndFullDrawsThemAll) {
   EXPECT_GT(full.size(), bounded.size());
 }
 
+// issue 9, Build 6: the JSON figures, the in-process table, exit codes.
+TEST(LamasCli, SimulateWithoutFaultsEndsWithLamasTrainsTableAndPrintsItsFigures) {
+  const auto sim = RunCommand(kLamas + " simulate --game gg1 --mode lockstep --faults none --schedules 1 --seed 3 --json");
+  ASSERT_EQ(sim.exit_code, 0) << sim.err;
+  TempDir dir;
+  const auto train = RunCommand(kLamas + " train --game gg1 --runs 1 --episodes 50 --seed 3 --quiet --json --out " +
+                                dir.path());
+  ASSERT_EQ(train.exit_code, 0) << train.err;
+  ASSERT_FALSE(JsonField(train.out, "table_sha256").empty());
+  EXPECT_EQ(JsonField(sim.out, "table_sha256"), JsonField(train.out, "table_sha256")) << sim.out;
+  for (const char* key : {"schedules", "passed", "failed", "simulated_seconds", "wall_seconds", "schedules_per_second"}) {
+    EXPECT_FALSE(JsonField(sim.out, key).empty()) << key << ": " << sim.out;
+  }
+  EXPECT_EQ(JsonField(sim.out, "passed"), "1");
+  EXPECT_NE(sim.out.find("\"failing_seeds\":[]"), std::string::npos) << sim.out;
+}
+
+TEST(LamasCli, SimulateUnderAllFaultsPassesAndCountsTheFaultsByKind) {
+  const auto r = RunCommand(kLamas + " simulate --game gg1 --mode async --faults all --schedules 5 --episodes 10 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(JsonField(r.out, "passed"), "5") << r.out;
+  for (const char* kind : {"delayed", "dropped", "duplicated", "reordered", "partitions", "crashes", "restarts", "joins",
+                           "leaves"}) {
+    EXPECT_NE(r.out.find(std::string("\"") + kind + "\":"), std::string::npos) << kind << ": " << r.out;
+  }
+  EXPECT_NE(JsonField(r.out, "crashes"), "0") << r.out;
+}
+
+TEST(LamasCli, SimulateRefusesBadInputWithOneLineAndExitCode2) {
+  for (const char* flags : {"--schedules 0", "--faults sometimes", "--mode sideways", "--walkers -1"}) {
+    const auto r = RunCommand(kLamas + " simulate " + flags);
+    EXPECT_EQ(r.exit_code, 2) << flags << ": " << r.err;
+    EXPECT_EQ(LineCount(r.err), 1) << flags << ": " << r.err;
+  }
+}
+
 TEST(LamasCli, EvaluateRejectsAPolicyFromAnotherGame) {
   TempDir dir;
   ASSERT_EQ(RunCommand(kLamas + " train --game gg1 --episodes 5 --quiet --out " + dir.path()).exit_code, 0);
