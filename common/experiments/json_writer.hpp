@@ -17,6 +17,9 @@
 
 namespace lamas {
 
+// Measured rates and times keep this many significant digits in every summary.
+inline constexpr int kMeasuredDigits = 4;
+
 class JsonWriter {
  public:
   JsonWriter& begin_object();

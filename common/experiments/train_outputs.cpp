@@ -86,8 +86,7 @@ void ProveWritable(const std::string& dir, const std::string& flag) {
   std::filesystem::remove(probe, error);
 }
 
-// Measured rates and times keep this many significant digits.
-constexpr int kMeasured = 4;
+constexpr int kMeasured = kMeasuredDigits;
 
 std::string SummaryJson(const TrainReport& report, const std::string& extra_json) {
   const TrainRequest& request = report.request;

@@ -1,5 +1,7 @@
 #include "common/net/process_group.hpp"
 
+#include <algorithm>
+
 #include "common/dds/zombie_shm.hpp"
 
 #include <fcntl.h>
@@ -27,6 +29,8 @@ ChildExit Decode(const std::string& name, pid_t pid, int status, const rusage& u
   out.signaled = WIFSIGNALED(status);
   out.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   out.peak_rss_bytes = static_cast<std::int64_t>(usage.ru_maxrss) * 1024;
+  const auto seconds = [](const timeval& t) { return static_cast<double>(t.tv_sec) + 1e-6 * t.tv_usec; };
+  out.cpu_seconds = seconds(usage.ru_utime) + seconds(usage.ru_stime);
   return out;
 }
 
@@ -76,7 +80,11 @@ std::vector<ChildExit> ProcessGroup::reap() {
     rusage usage{};
     if (::wait4(it->second, &status, WNOHANG, &usage) == it->second) {
       ended.push_back(Decode(it->first, it->second, status, usage));
-      exits_[it->first] = ended.back();
+      ChildExit& kept = exits_[it->first];
+      const ChildExit earlier = kept;
+      kept = ended.back();
+      kept.cpu_seconds += earlier.cpu_seconds;
+      kept.peak_rss_bytes = std::max(kept.peak_rss_bytes, earlier.peak_rss_bytes);
       it = running_.erase(it);
     } else {
       ++it;

@@ -27,7 +27,8 @@ struct ChildExit {
   pid_t pid = -1;
   int code = -1;             // exit status, or 128 + signal
   bool signaled = false;
-  std::int64_t peak_rss_bytes = 0;
+  std::int64_t peak_rss_bytes = 0;  // the largest over the name's incarnations (restarts)
+  double cpu_seconds = 0.0;         // user + system, summed over the name's incarnations
 };
 
 class ProcessGroup {

@@ -84,18 +84,18 @@ std::string NetFiguresJson(const RunSpec& spec, const NetFigures& f) {
       .field("stigmergy", Stigmergy(spec, f))
       .field("entropy_only_steps", count(f.entropy_only_steps))
       .field("steps", count(f.steps))
-      .field("steps_per_second", f.loop_seconds > 0 ? static_cast<double>(f.steps) / f.loop_seconds : 0.0)
-      .field("agent_round_trip_us_p50", Percentile(f.round_trip_us, 0.5))
-      .field("agent_round_trip_us_p99", Percentile(f.round_trip_us, 0.99))
-      .field("step_us_p50", Percentile(f.step_us, 0.5))
-      .field("step_us_p99", Percentile(f.step_us, 0.99))
+      .field("steps_per_second", f.loop_seconds > 0 ? static_cast<double>(f.steps) / f.loop_seconds : 0.0, kMeasuredDigits)
+      .field("agent_round_trip_us_p50", Percentile(f.round_trip_us, 0.5), kMeasuredDigits)
+      .field("agent_round_trip_us_p99", Percentile(f.round_trip_us, 0.99), kMeasuredDigits)
+      .field("step_us_p50", Percentile(f.step_us, 0.5), kMeasuredDigits)
+      .field("step_us_p99", Percentile(f.step_us, 0.99), kMeasuredDigits)
       .field("store_rejected", count(rejected));
   const StoreCounters counters = CountersFromStats(s);
   for (const CounterField& c : CounterFields()) json.field("store_" + std::string(c.name), count(counters.*c.member));
   json
       .field("store_updates_per_second_mean",
-             f.loop_seconds > 0 ? static_cast<double>(s.applied()) / f.loop_seconds : 0.0)
-      .field("store_updates_per_second_peak", f.store_peak_updates_per_second)
+             f.loop_seconds > 0 ? static_cast<double>(s.applied()) / f.loop_seconds : 0.0, kMeasuredDigits)
+      .field("store_updates_per_second_peak", f.store_peak_updates_per_second, kMeasuredDigits)
       .field("resumed_at_step", f.resumed_at_step)
       .field("agent_waits", f.agent_waits)
       .end_object();

@@ -134,6 +134,7 @@ std::string ProcessesJson(const net::ProcessGroup& group, const RestartCounts& r
     json.begin_object(name)
         .field("exit_code", exit.code)
         .field("peak_rss_bytes", exit.peak_rss_bytes)
+        .field("cpu_seconds", exit.cpu_seconds, kMeasuredDigits)
         .field("restarts", it == restarts.end() ? 0 : it->second)
         .end_object();
   }

@@ -3,7 +3,10 @@
 #include <google/protobuf/struct.pb.h>
 #include <google/protobuf/util/json_util.h>
 
+#include <algorithm>
 #include <sstream>
+#include <utility>
+#include <vector>
 
 #include "common/core/error.hpp"
 #include "common/core/number_text.hpp"
@@ -90,6 +93,27 @@ void UseLargestProcess(const JsonObject& processes, SummaryFigures& figures) {
   figures.memory_context = "(" + role + ", the largest of " + std::to_string(count) + " processes)";
 }
 
+// "9.1 s: store 4.2, referee 2.0, agent-1 0.4, ...": each process's CPU
+// seconds ("processes" of summary.json), largest first.
+std::string CpuLine(const JsonObject& processes) {
+  std::vector<std::pair<double, std::string>> cpu;
+  double total = 0.0;
+  for (const auto& [name, value] : processes.raw().fields()) {
+    if (!value.has_struct_value()) continue;
+    const JsonObject process(value.struct_value());
+    if (!process.has_number("cpu_seconds")) continue;
+    cpu.emplace_back(process.number("cpu_seconds"), name);
+    total += cpu.back().first;
+  }
+  if (cpu.empty()) return "";
+  std::sort(cpu.begin(), cpu.end(), [](const auto& x, const auto& y) { return x.first > y.first; });
+  std::string text = RoundedText(total, 3) + " s in " + std::to_string(cpu.size()) + " processes:";
+  for (std::size_t i = 0; i < cpu.size(); ++i) {
+    text += (i == 0 ? " " : ", ") + cpu[i].second + " " + RoundedText(cpu[i].first, 2);
+  }
+  return text;
+}
+
 }  // namespace
 
 std::string LaunchHumanSummary(const LaunchSummaryInput& in) {
@@ -107,6 +131,9 @@ std::string LaunchHumanSummary(const LaunchSummaryInput& in) {
   text << SummaryLabel("network") << dds.text("mode") << ", " << RoundedText(dds.number("steps_per_second"), 3)
        << " steps/s, agent round trip p50 " << Milliseconds(dds.number("agent_round_trip_us_p50")) << " (p99 "
        << Milliseconds(dds.number("agent_round_trip_us_p99")) << ")\n";
+  if (const std::string cpu = CpuLine(summary.object("processes")); !cpu.empty()) {
+    text << SummaryLabel("cpu") << cpu << "\n";
+  }
   text << SummaryLabel("walkers") << static_cast<int>(dds.number("walkers_max")) << " took part ("
        << in.walkers_asked << " asked for); restarts: " << Restarts(in.restarts) << "\n";
   if (dds.has_number("resumed_at_step") && dds.number("resumed_at_step") >= 0) {

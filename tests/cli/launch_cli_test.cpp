@@ -111,11 +111,22 @@ TEST(LaunchCli, LaunchEndsWithAHumanSummaryOfTheNetworkedRun) {
   for (const char* line : {"\nNash path    ", "95% CI", "\nto Nash      ", "\nNashConv     mean ", "\nspeed        ",
                            " M LA updates/s over DDS\n", "\nmemory       peak ", " processes)\n",
                            "\nnetwork      lockstep, ", " steps/s, agent round trip p50 ", " ms (p99 ",
+                           "\ncpu          ", " s in 6 processes: ",
                            "\nwalkers      2 took part (2 asked for); restarts: none\n", "\ntable        sha256 ",
                            "\noutputs      "}) {
     EXPECT_NE(r.out.find(line), std::string::npos) << line << " in\n" << r.out;
   }
   EXPECT_NE(r.out.find("\noutputs      " + dir.path() + " (episodes.csv, summary.json"), std::string::npos) << r.out;
+  // summary.json: every process's CPU seconds, the store's above zero (it applied every update).
+  const std::string summary = ReadText(dir.path() + "/summary.json");
+  std::size_t cpu_fields = 0;
+  for (std::size_t at = summary.find("\"cpu_seconds\""); at != std::string::npos; at = summary.find("\"cpu_seconds\"", at + 1)) {
+    ++cpu_fields;
+  }
+  EXPECT_EQ(cpu_fields, 6u) << summary;
+  const std::size_t store = summary.find("\"cpu_seconds\"", summary.find("\"store\": {"));
+  ASSERT_NE(store, std::string::npos) << summary;
+  EXPECT_GT(std::stod(summary.substr(summary.find(':', store) + 1)), 0.0) << summary;
   const std::string sha = JsonField(RunCommand(kLamas + " train --runs 1 --json" + flags).out, "table_sha256");
   ASSERT_EQ(sha.size(), 64u);
   EXPECT_NE(r.out.find("\ntable        sha256 " + sha + "\n"), std::string::npos) << r.out;

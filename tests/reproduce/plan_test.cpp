@@ -5,6 +5,7 @@
 #include "common/core/error.hpp"
 #include "common/experiments/reproduce/claims.hpp"
 #include "common/experiments/reproduce/executor.hpp"
+#include "common/experiments/reproduce/presentation.hpp"
 #include "common/games/grid_games.hpp"
 
 namespace lamas {
@@ -89,6 +90,18 @@ CurveResult Synthetic(std::vector<double> late, std::vector<bool> nash) {
     c.runs.push_back(r);
   }
   return c;
+}
+
+TEST(ReproducePresentation, GG1sPossibleRangesFollowFromItsRewardsStepCapAndActionCounts) {
+  const GamePtr gg1 = MakeGG1();
+  // An episode of at most 100 steps: -1 per collision at worst, the goal's 100 at best.
+  EXPECT_EQ(PossibleRange(Metric::kReward1, *gg1, 100).lo, -100.0);
+  EXPECT_EQ(PossibleRange(Metric::kReward1, *gg1, 100).hi, 100.0);
+  EXPECT_EQ(PossibleRange(Metric::kCollisions, *gg1, 40).hi, 40.0);
+  // Agent 1 has 2 legal moves at (0 2) (Up, Right): 1 bit; 4 somewhere else: 2 bits.
+  EXPECT_EQ(PossibleRange(Metric::kStartEntropy, *gg1, 100).hi, 1.0);
+  EXPECT_EQ(PossibleRange(Metric::kGeneralEntropy, *gg1, 100).hi, 2.0);
+  EXPECT_EQ(PossibleRange(Metric::kNashRate, *gg1, 100).hi, 1.0);
 }
 
 TEST(ReproduceClaims, BeatingNeedsBothMetricsForHoldsAndOneForPartly) {

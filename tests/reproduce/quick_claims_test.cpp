@@ -15,11 +15,13 @@
 // policy, each significant only beyond 1.96 standard errors.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
 #include "common/experiments/reproduce/claims.hpp"
+#include "common/experiments/reproduce/presentation.hpp"
 #include "common/experiments/reproduce/reproduce.hpp"
 #include "tests/support/command_runner.hpp"
 
@@ -145,6 +147,25 @@ int LineCount(const std::string& path) {
   return lines;
 }
 
+// The plot clips bands to a metric's possible range (presentation.hpp): a range
+// that is too tight would cut real data. Every plotted mean must lie inside it.
+void EveryPlottedMeanLiesInItsAxisPossibleRange(const Results& results) {
+  for (const FigureData& f : results.figures) {
+    const FigureSpec spec = MakeFigureSpec(f, /*lrep=*/false);
+    for (std::size_t m = 0; m < f.experiment->metrics.size(); ++m) {
+      const MetricRange range = m == 0 ? spec.y_range : spec.y2_range;
+      ASSERT_LT(range.lo, range.hi) << spec.file;
+      for (const PlottedSeries& s : f.series) {
+        const std::vector<double>& mean = results.curve(s.key).of(f.experiment->metrics[m]).mean;
+        ASSERT_FALSE(mean.empty()) << spec.file;
+        const auto [low, high] = std::minmax_element(mean.begin(), mean.end());
+        EXPECT_GE(*low, range.lo) << spec.file << " " << s.series.label;
+        EXPECT_LE(*high, range.hi) << spec.file << " " << s.series.label;
+      }
+    }
+  }
+}
+
 void WritesEveryOutput(const Results& results, const std::string& dir) {
   SCOPED_TRACE("outputs in " + dir);
   const bool figures = MatplotlibAvailable();
@@ -196,6 +217,7 @@ TEST(QuickReproduction, AllExperimentsShowThePapersQualitativeClaimsAndWriteEver
   StigmergyOnlyDoesNotBeatBasic(results);
   MoreDummiesRaiseTheNashPathRate(results);
   OfflineGG1NashPathInEveryTrialForNashQAndForProposedOnlyWithLrep(results);
+  EveryPlottedMeanLiesInItsAxisPossibleRange(results);
   WritesEveryOutput(results, dir.path());
 }
 

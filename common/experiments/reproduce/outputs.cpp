@@ -48,7 +48,10 @@ void FigureJson(JsonWriter& json, const FigureData& figure, const Results& resul
       .field("title", spec.title)
       .field("x_label", "Episode")
       .field("y_label", spec.y_label)
-      .field("y2_label", spec.y2_label);
+      .field("y2_label", spec.y2_label)
+      .field("y_min", spec.y_range.lo)
+      .field("y_max", spec.y_range.hi);
+  if (!spec.y2_label.empty()) json.field("y2_min", spec.y2_range.lo).field("y2_max", spec.y2_range.hi);
   json.begin_array("series");
   for (const PlottedSeries& s : figure.series) {
     for (std::size_t m = 0; m < figure.experiment->metrics.size(); ++m) {

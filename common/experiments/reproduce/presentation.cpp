@@ -1,6 +1,7 @@
 #include "common/experiments/reproduce/presentation.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 namespace lamas {
@@ -23,6 +24,25 @@ std::string AxisLabel(Metric metric) {
   }
 }
 
+MetricRange PossibleRange(Metric metric, const MarkovGame& game, int max_steps) {
+  const double steps = max_steps;
+  int most_actions = 1;
+  for (StateId s = 0; s < game.num_states(); ++s) {
+    if (!game.is_terminal(s)) most_actions = std::max(most_actions, game.num_actions(s, 0));
+  }
+  switch (metric) {
+    case Metric::kReward1: {
+      const RewardBounds r = game.reward_bounds(0);
+      return {steps * std::min(r.min, 0.0), std::max(r.max, 0.0)};
+    }
+    case Metric::kCollisions: return {0.0, steps};
+    case Metric::kStartEntropy: return {0.0, std::log2(game.num_actions(game.start_state(), 0))};
+    case Metric::kGeneralEntropy: return {0.0, std::log2(most_actions)};
+    case Metric::kNashRate: return {0.0, 1.0};
+    default: return {0.0, steps};
+  }
+}
+
 std::string ColumnPrefix(const std::string& label, Metric metric) {
   std::string prefix = label + " " + MetricName(metric);
   std::replace(prefix.begin(), prefix.end(), ',', ';');
@@ -39,8 +59,13 @@ FigureSpec MakeFigureSpec(const FigureData& figure, bool lrep) {
   spec.file = file;
   spec.title = "Fig. " + spec.figure + " (" + GameLabel(figure.game->name()) + "), Exp. " +
                std::to_string(e.number) + ": " + e.purpose + (lrep ? " - L_R-eP, b = a/10 (beyond the paper)" : "");
+  const int max_steps = figure.series.front().series.spec.config.max_steps;
   spec.y_label = AxisLabel(e.metrics.front());
-  if (e.metrics.size() > 1) spec.y2_label = AxisLabel(e.metrics[1]);
+  spec.y_range = PossibleRange(e.metrics.front(), *figure.game, max_steps);
+  if (e.metrics.size() > 1) {
+    spec.y2_label = AxisLabel(e.metrics[1]);
+    spec.y2_range = PossibleRange(e.metrics[1], *figure.game, max_steps);
+  }
   return spec;
 }
 

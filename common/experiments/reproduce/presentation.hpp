@@ -20,11 +20,20 @@ std::string AxisLabel(Metric metric);
 // "<label> <metric>", commas replaced so that the CSV stays parseable.
 std::string ColumnPrefix(const std::string& label, Metric metric);
 
+// The values a metric can take in one episode of `game` capped at `max_steps`
+// steps: the plot clips confidence bands to it. The reward range holds for the
+// grid games, whose only positive reward (the goal's) ends the episode.
+struct MetricRange {
+  double lo = 0.0, hi = 0.0;
+};
+MetricRange PossibleRange(Metric metric, const MarkovGame& game, int max_steps);
+
 struct FigureSpec {
   std::string figure;  // "8"
   std::string file;    // "fig08_gg1.png"; "fig08_lrep_gg1.png" for the L_R-eP ablation
   std::string title;
   std::string y_label, y2_label;  // y2 empty for one metric
+  MetricRange y_range, y2_range;
 };
 FigureSpec MakeFigureSpec(const FigureData& figure, bool lrep);
 

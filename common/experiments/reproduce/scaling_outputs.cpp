@@ -198,7 +198,6 @@ void FigureJson(JsonWriter& json, const FigureEntry& f) {
       .field("x_label", f.x_label)
       .field("y_label", f.y_label)
       .field("y2_label", "")
-      .field("legend_outside", true)
       .field("smooth", false)
       .field("y_min", f.y_min);
   if (f.y_max) json.field("y_max", *f.y_max);
