@@ -4,9 +4,12 @@
 #include <iostream>
 #include <memory>
 
+#include "common/core/number_text.hpp"
 #include "common/experiments/progress.hpp"
+#include "common/experiments/resource_usage.hpp"
 #include "common/experiments/reproduce/reproduce.hpp"
 #include "services/lamas/cli_words.hpp"
+#include "services/lamas/reproduce_summary.hpp"
 #include "services/lamas/run_flags.hpp"
 
 namespace lamas {
@@ -18,16 +21,13 @@ void RunReproduce(ReproduceRequest request, const std::string& seed) {
   if (request.experiment == "scaling") {
     const ScalingResults results = ReproduceScaling(request);
     if (!request.quiet) {
-      std::cerr << "done: " << results.cells.size() << " (game, learner) cells in " << results.wall_seconds
-                << " s; report in " << request.out << "/report.md\n";
+      std::cout << "done: " << results.cells.size() << " (game, learner) cells in "
+                << RoundedText(results.wall_seconds, 3) << " s; report in " << request.out << "/report.md\n";
     }
     return;
   }
   const Results results = Reproduce(request);
-  if (!request.quiet) {
-    std::cerr << "done: " << results.curves.size() << " distinct curves in " << results.wall_seconds
-              << " s; report in " << request.out << "/report.md\n";
-  }
+  if (!request.quiet) std::cout << ReproduceHumanSummary(results, request.out, PeakRssBytes());
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include "services/lamas/train_summary.hpp"
 
+#include <cmath>
 #include <sstream>
 
 #include "common/core/number_text.hpp"
@@ -39,8 +40,7 @@ std::string SummaryHeadline(const TrainRequest& request, int runs) {
   return text.str();
 }
 
-std::string SummaryFigureLines(const SummaryFigures& s) {
-  const TrainFigures& f = s.figures;
+std::string SummaryLearningLines(const TrainFigures& f) {
   std::ostringstream text;
   if (f.runs > 0) {
     const MeanCi nash = WilsonInterval(f.nash_runs, f.runs);
@@ -53,8 +53,17 @@ std::string SummaryFigureLines(const SummaryFigures& s) {
            << RoundedText(f.p10_to_nash, 4) << "-" << RoundedText(f.p90_to_nash, 4) << ", " << f.to_nash.size()
            << (f.to_nash.size() == 1 ? " run)\n" : " runs)\n");
     }
-    text << SummaryLabel("NashConv") << "mean " << RoundedText(f.mean_nashconv, 4) << "\n";
+    // A Nash policy's NashConv is 0 up to rounding in the best-response sums.
+    const double nashconv = std::abs(f.mean_nashconv) < 1e-9 ? 0.0 : f.mean_nashconv;
+    text << SummaryLabel("NashConv") << "mean " << RoundedText(nashconv, 4) << "\n";
   }
+  return text.str();
+}
+
+std::string SummaryFigureLines(const SummaryFigures& s) {
+  const TrainFigures& f = s.figures;
+  std::ostringstream text;
+  text << SummaryLearningLines(f);
   text << SummaryLabel("speed") << RoundedText(s.wall_seconds, 3) << " s, "
        << RoundedText(f.la_updates_per_second / 1e6, 3) << " M LA updates/s " << s.speed_context << "\n";
   text << SummaryLabel("memory") << "peak " << RoundedText(static_cast<double>(s.peak_rss_bytes) / 1e6, 3) << " MB"

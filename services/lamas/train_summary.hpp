@@ -30,7 +30,10 @@ struct SummaryFigures {
 // "gg1, proposed: 20 runs x 1000 episodes, seed 1 (a 0.05, b 0, K 1, dummies 55)"
 std::string SummaryHeadline(const TrainRequest& request, int runs);
 
-// The Nash path, to Nash, NashConv, speed and memory lines.
+// The Nash path, to Nash and NashConv lines (none when figures.runs == 0).
+std::string SummaryLearningLines(const TrainFigures& figures);
+
+// The learning lines, then the speed and memory lines.
 std::string SummaryFigureLines(const SummaryFigures& figures);
 
 // `name` padded to the summary's column of values ("Nash path    ").

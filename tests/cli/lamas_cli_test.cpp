@@ -120,6 +120,21 @@ TEST(LamasCli, TrainEndsWithAHumanSummary) {
   EXPECT_NE(r.out.find(dir.path()), std::string::npos) << r.out;
 }
 
+TEST(LamasCli, ReproduceEndsWithAHumanSummaryOfThePapersSettingPerGame) {
+  TempDir dir;
+  const auto r = RunCommand(kLamas + " reproduce --experiment 7 --scale quick --out " + dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out.rfind("Experiment 7, quick scale: 10 runs x 1000 episodes per curve, ", 0), 0u) << r.out;
+  for (const char* line : {"\nverdicts     GG1: ", "; GG2: ", "\nGG1, the paper's setting (proposed, ",
+                           "\nGG2, the paper's setting (proposed, ", "\nNash path    ", "95% CI", "\nto Nash      ",
+                           "\nNashConv     mean ", "\nspeed        ", " CPU s on ", "\nmemory       peak ",
+                           "\noutputs      "}) {
+    EXPECT_NE(r.out.find(line), std::string::npos) << line << " in\n" << r.out;
+  }
+  EXPECT_NE(r.out.find("\noutputs      " + dir.path() + " (report.md, summary.json"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("e-"), std::string::npos) << "no rounding noise: " << r.out;
+}
+
 TEST(LamasCli, JsonWritesParametersAsGivenAndSummaryJsonIsIndented) {
   TempDir dir;
   const auto r = RunCommand(kLamas + " train --episodes 5 --a 0.05 --K 0.3 --quiet --json --out " + dir.path());
