@@ -31,6 +31,7 @@
 #include "common/protocol/machines.hpp"
 #include "common/protocol/referee_report.hpp"
 #include "common/protocol/report_history.hpp"
+#include "common/protocol/resume_replay.hpp"
 #include "common/protocol/run_position.hpp"
 #include "common/protocol/spec_gate.hpp"
 #include "common/protocol/stall_notice.hpp"
@@ -174,10 +175,12 @@ class RefereeMachine::Impl {
   void resume(const proto::StoreCheckpoint& c) {
     const int n = spec_.game->num_agents();
     driver_.restore(PositionOf(c, n));
-    for (const proto::EpisodeRecord& r : c.episodes()) {
-      episodes_.push_back(FromRecord(r, n));
-      nash_.push_back(0);  // not recorded: judged only from the resumed episodes on
-    }
+    for (const proto::EpisodeRecord& r : c.episodes()) episodes_.push_back(FromRecord(r, n));
+    std::optional<std::vector<std::uint8_t>> replayed;
+    if (config_.track_nash && spec_.mode == RunMode::kLockstep) replayed = ReplayNashJudgement(spec_, episodes_);
+    // Without a replay the finished episodes count as off the Nash path: judged from the resumed step on.
+    nash_ = replayed ? *replayed : std::vector<std::uint8_t>(episodes_.size(), 0);
+    figures_.resumed_episodes_replayed = replayed.has_value();
     figures_.resumed_at_step = static_cast<std::int64_t>(driver_.step());
     resumed_line_ = "resuming run " + std::to_string(spec_.run_id) + " at step " + std::to_string(driver_.step()) +
                     " (episode " + std::to_string(driver_.episode()) + ", step " +

@@ -97,6 +97,7 @@ std::string NetFiguresJson(const RunSpec& spec, const NetFigures& f) {
              f.loop_seconds > 0 ? static_cast<double>(s.applied()) / f.loop_seconds : 0.0, kMeasuredDigits)
       .field("store_updates_per_second_peak", f.store_peak_updates_per_second, kMeasuredDigits)
       .field("resumed_at_step", f.resumed_at_step)
+      .field("resumed_episodes_replayed", f.resumed_episodes_replayed)
       .field("agent_waits", f.agent_waits)
       .end_object();
   return "\"dds\":" + json.str();

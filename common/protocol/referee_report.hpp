@@ -32,6 +32,7 @@ struct NetFigures {
   wire::StoreStats store;                // the store's last StoreStats
   double store_peak_updates_per_second = 0.0;
   std::int64_t resumed_at_step = -1;     // a restarted referee: the step it resumed at
+  bool resumed_episodes_replayed = false;  // the episodes before it replayed to judge their Nash path
   std::int64_t agent_waits = 0;          // times an agent was reported missing
 };
 

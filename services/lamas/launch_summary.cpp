@@ -30,6 +30,10 @@ class JsonObject {
     const auto it = object_.fields().find(key);
     return it != object_.fields().end() && it->second.has_number_value();
   }
+  bool flag(const std::string& key) const {
+    const auto it = object_.fields().find(key);
+    return it != object_.fields().end() && it->second.has_bool_value() && it->second.bool_value();
+  }
   std::string text(const std::string& key) const {
     const auto it = object_.fields().find(key);
     return it != object_.fields().end() && it->second.has_string_value() ? it->second.string_value() : "";
@@ -137,8 +141,10 @@ std::string LaunchHumanSummary(const LaunchSummaryInput& in) {
   text << SummaryLabel("walkers") << static_cast<int>(dds.number("walkers_max")) << " took part ("
        << in.walkers_asked << " asked for); restarts: " << Restarts(in.restarts) << "\n";
   if (dds.has_number("resumed_at_step") && dds.number("resumed_at_step") >= 0) {
+    const bool replayed = dds.flag("resumed_episodes_replayed");
     text << SummaryLabel("resumed") << "at step " << static_cast<long long>(dds.number("resumed_at_step"))
-         << " (the Nash path is judged from there on)\n";
+         << (replayed ? " (the episodes before it replayed in process to judge their Nash path)\n"
+                      : " (the Nash path is judged from there on)\n");
   }
   text << SummaryLabel("table") << "sha256 " << summary.text("table_sha256") << "\n";
   text << SummaryLabel("outputs")

@@ -2,7 +2,8 @@
 // launch stops every role, leaves the store's checkpoint and the outputs so
 // far in OUT (summary.json marked interrupted) and prints the command that
 // resumes; `lamas launch --resume OUT` continues from the checkpoint and a
-// lockstep run ends with the uninterrupted in-process table. The signal is sent
+// lockstep run ends with the uninterrupted in-process table, episodes.csv and
+// Nash-path figures. The signal is sent
 // once the checkpoint on disk has passed a step (no sleeps).
 #include <gtest/gtest.h>
 #include <signal.h>
@@ -70,7 +71,14 @@ void ExpectInterruptedLaunchResumesToTheUninterruptedTable(int signal) {
   EXPECT_EQ(JsonField(resumed, "table_sha256"), UninterruptedTableSha(kEpisodes, in_process.path())) << resumed;
   EXPECT_EQ(JsonField(resumed, "interrupted"), "");
   EXPECT_EQ(JsonField(resumed, "resumed_at_step"), std::to_string(kept->step())) << resumed;
-  EXPECT_EQ(EpisodeMetrics(run.out() + "/episodes.csv"), EpisodeMetrics(in_process.path() + "/episodes.csv"));
+  // Every episode as in process, the Nash-path verdicts of those before the
+  // interruption included: the resumed referee replays them to judge them.
+  EXPECT_EQ(ReadText(run.out() + "/episodes.csv"), ReadText(in_process.path() + "/episodes.csv"));
+  EXPECT_EQ(JsonField(resumed, "resumed_episodes_replayed"), "true") << resumed;
+  const std::string uninterrupted = ReadText(in_process.path() + "/summary.json");
+  for (const char* key : {"runs_on_nash_path", "median_episodes_to_nash", "mean_nashconv"}) {
+    EXPECT_EQ(JsonField(resumed, key), JsonField(uninterrupted, key)) << key;
+  }
 }
 
 TEST(LaunchResume, SigintKeepsTheWorkAndResumeEndsWithTheUninterruptedTable) {
