@@ -20,21 +20,21 @@ void CurveJson(JsonWriter& json, const std::string& key, const CurveResult& c) {
   json.begin_object()
       .field("key", key)
       .field("runs", static_cast<int>(c.runs.size()))
-      .field("late_reward_mean", late.mean)
-      .field("late_reward_ci_low", late.lo)
-      .field("late_reward_ci_high", late.hi)
-      .field("mean_reward", MeanWithCi(c.mean_rewards()).mean)
-      .field("mean_collisions", MeanWithCi(c.mean_collisions()).mean)
+      .field("late_reward_mean", late.mean, kMeasuredDigits)
+      .field("late_reward_ci_low", late.lo, kMeasuredDigits)
+      .field("late_reward_ci_high", late.hi, kMeasuredDigits)
+      .field("mean_reward", MeanWithCi(c.mean_rewards()).mean, kMeasuredDigits)
+      .field("mean_collisions", MeanWithCi(c.mean_collisions()).mean, kMeasuredDigits)
       .field("nash_paths", c.nash_paths())
       .field("cycling_runs", cycles)
       .field("locked_runs", c.locked_runs())
       .field("runs_reaching_nash", speed.reached);
   if (speed.reached > 0) {
-    json.field("median_episodes_to_nash", speed.median)
-        .field("p10_episodes_to_nash", speed.p10)
-        .field("p90_episodes_to_nash", speed.p90);
+    json.field("median_episodes_to_nash", speed.median, kMeasuredDigits)
+        .field("p10_episodes_to_nash", speed.p10, kMeasuredDigits)
+        .field("p90_episodes_to_nash", speed.p90, kMeasuredDigits);
   }
-  json.field("run_seconds", c.run_seconds).end_object();
+  json.field("run_seconds", c.run_seconds, kMeasuredDigits).end_object();
 }
 
 void FigureJson(JsonWriter& json, const FigureData& figure, const Results& results, bool lrep) {
@@ -81,13 +81,13 @@ void TableJson(JsonWriter& json, const TableData& table, const Results& results)
         .field("extra", r.row->extra)
         .field("trials", static_cast<int>(c.runs.size()))
         .field("nash_paths", c.nash_paths())
-        .field("percent", 100.0 * c.nash_paths() / c.runs.size())
+        .field("percent", 100.0 * c.nash_paths() / c.runs.size(), kMeasuredDigits)
         .field("paper_percent", r.row->paper)
         .field("hu_wellman_percent", r.row->hw)
         .field("locked_runs", c.locked_runs());
     if (!r.lrep_key.empty()) {
       const CurveResult& l = results.curve(r.lrep_key);
-      json.field("lrep_percent", 100.0 * l.nash_paths() / l.runs.size()).field("lrep_locked_runs", l.locked_runs());
+      json.field("lrep_percent", 100.0 * l.nash_paths() / l.runs.size(), kMeasuredDigits).field("lrep_locked_runs", l.locked_runs());
     }
     json.end_object();
   }
@@ -135,10 +135,10 @@ std::string ReproduceSummaryJson(const Results& results) {
       .field("offline_episodes", results.scale.offline_episodes)
       .field("seed", static_cast<std::int64_t>(results.seed))
       .field("threads", results.threads)
-      .field("wall_seconds", results.wall_seconds)
-      .field("cpu_seconds", results.cpu_seconds)
-      .field("load_average_before", results.load_before)
-      .field("load_average_after", results.load_after);
+      .field("wall_seconds", results.wall_seconds, kMeasuredDigits)
+      .field("cpu_seconds", results.cpu_seconds, kMeasuredDigits)
+      .field("load_average_before", results.load_before, kMeasuredDigits)
+      .field("load_average_after", results.load_after, kMeasuredDigits);
   json.begin_array("curves");
   for (const auto& [key, curve] : results.curves) CurveJson(json, key, curve);
   json.end_array().begin_array("figures");
@@ -147,7 +147,7 @@ std::string ReproduceSummaryJson(const Results& results) {
   json.end_array().begin_array("tables");
   for (const TableData& t : results.tables) TableJson(json, t, results);
   json.end_array().end_object();
-  return json.str() + "\n";
+  return IndentJson(json.str()) + "\n";
 }
 
 std::string ShortNumber(double value) {
