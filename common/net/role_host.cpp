@@ -176,7 +176,7 @@ class RoleHost::Impl {
     StopScope scope(stop, loop_);
     Outbox out;
     role.start(SteadyNow(), out);
-    execute(out, handlers);
+    execute(role, out, handlers);
     bool more = false;
     while (!role.finished()) {
       const Time now = SteadyNow();
@@ -188,12 +188,12 @@ class RoleHost::Impl {
       more = false;
       for (const auto& channel : channels_) {
         more |= channel->pump(role, SteadyNow(), out);
-        execute(out, handlers);
+        execute(role, out, handlers);
         if (role.finished()) break;
       }
       report_matches(role, out);
       if (!role.finished() && role.next_timer() <= SteadyNow()) role.on_timer(SteadyNow(), out);
-      execute(out, handlers);
+      execute(role, out, handlers);
     }
     writers_.flush(std::chrono::milliseconds(3000));
     return RunEnd::kFinished;
@@ -209,10 +209,13 @@ class RoleHost::Impl {
     role.on_input(SteadyNow(), protocol::WritersMatched{Topic::kAction, matched_}, out);
   }
 
-  void execute(Outbox& out, const Handlers& handlers) {
+  void execute(Role& role, Outbox& out, const Handlers& handlers) {
+    Time shard_writes{};
     for (const Effect& effect : out.effects) {
       if (const auto* payload = std::get_if<Payload>(&effect)) {
+        const Time before = SteadyNow();
         writers_.write(*payload);
+        if (protocol::TopicOf(*payload) == Topic::kShard) shard_writes += SteadyNow() - before;
         if (handlers.published) handlers.published(*payload);
       } else if (const auto* line = std::get_if<protocol::LogLine>(&effect)) {
         std::cerr << prefix_ << ": " << line->text << std::endl;
@@ -224,6 +227,10 @@ class RoleHost::Impl {
       }
     }
     out.effects.clear();
+    if (shard_writes > Time(0) && !role.finished()) {
+      role.on_input(SteadyNow(), protocol::WriteCost{Topic::kShard, shard_writes}, out);
+      LAMAS_CHECK(out.effects.empty(), "a write cost is taken in without effects");
+    }
   }
 
   std::string prefix_;

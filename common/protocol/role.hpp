@@ -92,7 +92,15 @@ struct WritersMatched {
   Topic topic;
   int writers = 0;
 };
-using Input = std::variant<Delivery, InstanceGone, WritersMatched>;
+// How long the host took to write the samples of `topic` the role's last
+// effects published (DDS: serialising them and sending them to every matched
+// reader). The store spaces its async publications by it (the simulator
+// models that time instead and sends none).
+struct WriteCost {
+  Topic topic;
+  Time spent{};
+};
+using Input = std::variant<Delivery, InstanceGone, WritersMatched, WriteCost>;
 
 // A durable write of the store: first the finished episodes' records are
 // appended to the episode log, then the checkpoint replaces the previous one

@@ -73,6 +73,10 @@ class StoreMachine::Impl {
       gate_.replay([&](const Input& held) { on_input(now, held, out); });
       return;
     }
+    if (const auto* cost = std::get_if<WriteCost>(&input)) {
+      if (cost->topic == Topic::kShard) space_publication(cost->spent);
+      return;
+    }
     if (const auto* batch = SampleOf<wire::ReinforcementBatch>(input)) {
       take_batch(*batch);
       last_batch_ = now;
@@ -423,9 +427,20 @@ class StoreMachine::Impl {
       changed_[s] = 0;
     }
     published_agent_steps_ = agent_steps_;
+    published_at_ = now;
     const Time cost = kPublishCostPerAutomaton * automata;
     next_publish_ = now + config_.publish_period + 4 * cost;
     next_prompt_publish_ = now + 4 * cost;
+  }
+
+  // The host's measure of what writing the last publication cost (serialising
+  // and sending, beyond building the shards): the next one waits four times that
+  // too, so that publishing stays at most about a fifth of the store's time
+  // however large the table and however many readers it has.
+  void space_publication(Time spent) {
+    if (spec().mode != RunMode::kAsync) return;
+    next_publish_ = std::max(next_publish_, published_at_ + config_.publish_period + 4 * spent);
+    next_prompt_publish_ = std::max(next_prompt_publish_, published_at_ + 4 * spent);
   }
 
   void publish_stats(Time now, Outbox& out) {
@@ -492,6 +507,7 @@ class StoreMachine::Impl {
   Time last_stats_{};
   Time next_publish_{};
   Time next_prompt_publish_{};
+  Time published_at_{};
   Time last_batch_{};
   Time drain_since_{};
   std::uint64_t stalled_step_ = ~0ull;

@@ -152,6 +152,7 @@ class AsyncStore : public ::testing::Test {
   AsyncStore() : spec_(MakeRunSpec(LoadGame("gg1"), Proposed(10), 1, RunMode::kAsync, /*run_id=*/5)) {
     const Payload game_spec = ToGameSpec(spec_);
     feed(game_spec);
+    shards_ = 0;  // the fresh table's publication at the start
   }
 
   void feed(const Payload& p) {
@@ -166,9 +167,18 @@ class AsyncStore : public ::testing::Test {
     store_.on_timer(now_, out);
     keep(out);
   }
+  // The host's measure of what writing the last shards took.
+  void write_cost(int ms) {
+    Outbox out;
+    store_.on_input(now_, WriteCost{Topic::kShard, milliseconds(ms)}, out);
+    EXPECT_TRUE(out.effects.empty());
+  }
   void keep(Outbox& out) {
     for (Effect& e : out.effects) {
-      if (auto* shard = std::get_if<wire::AutomatonShard>(std::get_if<Payload>(&e))) last_agent_steps_ = shard->agent_steps();
+      if (auto* shard = std::get_if<wire::AutomatonShard>(std::get_if<Payload>(&e))) {
+        last_agent_steps_ = shard->agent_steps();
+        ++shards_;
+      }
     }
   }
 
@@ -195,7 +205,25 @@ class AsyncStore : public ::testing::Test {
   StoreMachine store_{StoreConfig{}};
   Time now_{0};
   std::uint64_t last_agent_steps_ = ~0ull;
+  int shards_ = 0;
 };
+
+TEST_F(AsyncStore, AMeasuredWriteCostSpacesThePublicationsByFourTimesIt) {
+  feed(batch("walker-a", wire::SOURCE_ROLE_WALKER, 0, 11, 0, 0));
+  advance(25);
+  ASSERT_EQ(shards_, 1);  // GG1's table is one shard, due every 20 ms (plus 4x a few us to build)
+  feed(batch("walker-a", wire::SOURCE_ROLE_WALKER, 0, 11, 1, 0));
+  advance(25);
+  ASSERT_EQ(shards_, 2) << "without a measured cost the period alone spaces them";
+  write_cost(50);  // writing that shard took 50 ms: the next waits 20 + 4 x 50 ms
+  feed(batch("walker-a", wire::SOURCE_ROLE_WALKER, 0, 11, 2, 0));
+  advance(100);
+  EXPECT_EQ(shards_, 2);
+  advance(100);
+  EXPECT_EQ(shards_, 2);
+  advance(25);  // 225 ms after the last publication
+  EXPECT_EQ(shards_, 3);
+}
 
 TEST_F(AsyncStore, AWalkerNamedLikeAnAgentDoesNotAdvanceTheAgentsProgress) {
   feed(batch("agent-7", wire::SOURCE_ROLE_WALKER, 7, 1, 0, 40));
