@@ -6,10 +6,22 @@
 //   <property><name>lamas.loss_percent</name><value>10</value></property>
 //
 // and UseLossyTransportIfAsked swaps each UDPv4 user transport of the profile
-// for a test_UDPv4TransportDescriptor with the same interface whitelist, peer
-// range and buffers that drops that percentage of the user DATA, HEARTBEAT and
-// ACKNACK messages it sends (discovery DATA is never dropped). Every process
-// on the profile drops its own share, so each hop loses about that much.
+// for a test_UDPv4TransportDescriptor with the same interface whitelist and
+// buffers that drops that percentage of the DATA, HEARTBEAT and ACKNACK
+// messages it sends: every user writer's and reader's, and the heartbeats,
+// acknacks and liveliness data of the builtin endpoints. Discovery DATA (SPDP,
+// SEDP) itself is never dropped, though a datagram carrying it with a dropped
+// heartbeat is lost whole. The test transport drops deterministically, every
+// (100 / percentage)-th message of each kind (an accumulator, no random draw).
+// Every process on the profile drops its own share, so each hop loses about
+// that much.
+//
+// The test transport ignores its descriptor's maxInitialPeersRange (Fast DDS
+// 2.9.1 builds it on a default UDPv4 configuration, range 4): a port-less
+// initial peer would reach participant ids 0..3 only, and two processes
+// beyond the fourth on a host would never discover each other (the stalled
+// starts of issue 10's loss test). So the port-less UDPv4 initial peers are
+// written out, one locator per participant id in the profile's range.
 #pragma once
 
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
@@ -21,6 +33,7 @@ inline constexpr std::string_view kLossPercentProperty = "lamas.loss_percent";
 
 // Returns the percentage applied (0: no property, nothing changed). Throws
 // DdsError on a value outside 0..100 or a profile with no UDPv4 transport.
-int UseLossyTransportIfAsked(eprosima::fastdds::dds::DomainParticipantQos& qos);
+// `domain` is the participant's: the initial peers' ports derive from it.
+int UseLossyTransportIfAsked(int domain, eprosima::fastdds::dds::DomainParticipantQos& qos);
 
 }  // namespace lamas::dds

@@ -101,7 +101,7 @@ Participant::Participant(int domain, const ProfileSelection& profile, const Secu
               "DDS participant profile '" + profile.name + "'");
   AddSecurityProperties(security, qos);
   UseFreshShmPort(qos);
-  UseLossyTransportIfAsked(qos);
+  UseLossyTransportIfAsked(domain, qos);
   if (!seat.user_data.empty()) qos.user_data().data_vec({seat.user_data.begin(), seat.user_data.end()});
   auto core = std::make_shared<detail::ParticipantCore>();
   core->participant = RequireEntity(

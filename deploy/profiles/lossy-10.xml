@@ -2,16 +2,19 @@
 <!--
   lamas loopback profile with 10% loss (issue 10, Build item 6): loopback.xml
   (UDPv4 on 127.0.0.1, unicast discovery, 1 s leases) where every process
-  drops 10% of the user DATA, HEARTBEAT and ACKNACK messages it sends, so
+  drops 10% of the DATA, HEARTBEAT and ACKNACK messages it sends, so
   reliable topics must repair by retransmission and best-effort heartbeats
-  are lost outright. Discovery DATA (SPDP, SEDP) is never dropped.
+  are lost outright. Discovery DATA (SPDP, SEDP) is never dropped; the
+  builtin endpoints' heartbeats and acknacks are.
   Fast DDS 2.9.1's XML cannot name its test transport
   (test_UDPv4TransportDescriptor), so the participant property
   lamas.loss_percent asks for it: common/dds/lossy_transport.cpp swaps the
-  UDPv4 transport below for a test transport with the same whitelist and
-  peer range at participant creation. Any percentage 0..100 works the same
-  way in a copy of this file.
-    lamas launch --profile /usr/share/lamas/profiles/lossy-10.xml ...
+  UDPv4 transport below for a test transport with the same whitelist at
+  participant creation, and writes the port-less initial peer out for
+  participant ids 0..31 (the test transport ignores maxInitialPeersRange).
+  Any percentage 0..100 works the same way in a copy of this file
+  (scripts/loss_figures.sh makes such copies).
+    lamas launch --dds-profile /usr/share/lamas/profiles/lossy-10.xml ...
   Profile name: lamas_participant (common/dds/profile.hpp).
 -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">

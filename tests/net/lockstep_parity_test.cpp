@@ -3,8 +3,6 @@
 // `lamas train --runs 1` computes in process, whatever the walker count.
 #include <gtest/gtest.h>
 
-#include <cstdlib>
-
 #include "tests/net/net_support.hpp"
 
 namespace lamas::protocol {}
@@ -37,11 +35,9 @@ TEST(LockstepParity, TwoWalkerProcessesGiveTheInProcessTable) { ExpectLaunchMatc
 // deploy/profiles/lossy-10.xml: every process drops 10% of the DATA,
 // HEARTBEAT and ACKNACK messages it sends (Fast DDS's test transport);
 // reliable topics repair it, so lockstep still gives the in-process table.
-// Behind LAMAS_LOSS_TESTS=1: on this machine about one start in three never
-// matches (the referee times out after 120 s waiting for agents or walkers
-// it never discovers), a fault not yet understood (issue 10's note).
+// Six roles on one host: the fifth and sixth participant meet only through
+// the initial peers lossy_transport.cpp writes out (tests/dds, LossyProfile).
 TEST(LockstepParity, TwoWalkerProcessesUnderTenPercentLossGiveTheInProcessTable) {
-  if (std::getenv("LAMAS_LOSS_TESTS") == nullptr) GTEST_SKIP() << "set LAMAS_LOSS_TESTS=1 to run the loss test";
   const std::string flags = QuickRunFlags(20, 15);
   const std::string train = TrainSummary(flags);
   const auto launch = Launch(flags + " --mode lockstep --walkers 2 --dds-profile " + std::string(LAMAS_SOURCE_DIR) +
@@ -50,6 +46,7 @@ TEST(LockstepParity, TwoWalkerProcessesUnderTenPercentLossGiveTheInProcessTable)
   ASSERT_FALSE(JsonField(train, "table_sha256").empty());
   EXPECT_EQ(JsonField(launch.out, "table_sha256"), JsonField(train, "table_sha256"));
   EXPECT_EQ(JsonField(launch.out, "store_rejected"), "0");
+  EXPECT_EQ(JsonField(launch.out, "walkers_distinct"), "2");  // both walkers found the store
 }
 
 // No walker at all: the store computes every dummy group itself (S7: who
