@@ -84,6 +84,7 @@ std::vector<ChildCommand> LaunchPlan(const LaunchOptions& o, int num_agents) {
   referee.insert(referee.end(), run.begin(), run.end());
   if (!o.out.empty()) referee.insert(referee.end(), {"--out", o.out});
   referee.insert(referee.end(), {"--resume-from", checkpoint, "--quiet"});
+  if (o.wait_walkers > 0) referee.insert(referee.end(), {"--wait-walkers", std::to_string(o.wait_walkers)});
   plan.push_back({"referee", "lamas-referee", with_node(referee)});
   for (int i = 0; i < num_agents; ++i) {
     std::vector<std::string> agent = {"--agent", std::to_string(i)};
@@ -250,6 +251,10 @@ void RunLaunch(LaunchOptions o) {
   if (mode == protocol::RunMode::kLockstep && o.walker_pace != 1.0) {
     warnings.push_back("--walker-pace has no effect with --mode lockstep");
   }
+  if (o.wait_walkers > o.walkers) {
+    warnings.push_back("--wait-walkers " + std::to_string(o.wait_walkers) + " with --walkers " +
+                       std::to_string(o.walkers) + ": step 0 waits for walkers started elsewhere");
+  }
   for (const std::string& warning : warnings) std::cerr << "lamas launch: warning: " << warning << "\n";
   CheckLaunchInputs(o);  // before any process starts
   if (o.metrics_port > 0 && !o.dry_run) {
@@ -338,6 +343,11 @@ CLI::Option* AddLaunchFlags(CLI::App* launch, const std::shared_ptr<LaunchOption
   AddRunFlags(*launch, o->run, /*with_runs=*/false);
   launch->add_option("--mode", o->mode, "lockstep (bit-identical to lamas train) | async")->capture_default_str();
   launch->add_option("--walkers", o->walkers, "dummy-walker processes")->capture_default_str()->check(AtLeast(0));
+  launch->add_option("--wait-walkers", o->wait_walkers,
+                     "walkers that must hold dummy groups before step 0, these or ones started elsewhere "
+                     "(0: whoever is there after the referee's start grace)")
+      ->capture_default_str()
+      ->check(AtLeast(0));
   launch->add_option("--max-staleness", o->max_staleness,
                      "async: steps the agents' own updates may lag in the table they act on (default 0)")
       ->check(AtLeast(0));

@@ -5,8 +5,8 @@
 // deploy/docker-compose.yml can be checked against it:
 //   lamas-store    --domain D --checkpoint DIR/store.ckpt [--checkpoint-every-steps N]
 //                  [--checkpoint-every-seconds S] [--checkpoint-sync-seconds S]
-//   lamas-referee  --domain D --mode M <run flags> --out DIR --quiet
-//                  --resume-from DIR/store.ckpt   (step 0: whichever walkers are there)
+//   lamas-referee  --domain D --mode M <run flags> --out DIR --resume-from DIR/store.ckpt
+//                  --quiet [--wait-walkers N]   (step 0: whichever walkers are there, or N)
 //   lamas-agent    --domain D --agent i [--max-staleness S]   (one per real agent)
 //   lamas-walker   --domain D [--sweeps-per-step R] (W of them; R only when not 1)
 // plus `--run NAME` on each (the run's DDS partition; a launch refuses a name
@@ -42,6 +42,7 @@ struct LaunchOptions {
   RunFlags run;
   std::string mode = "lockstep";
   int walkers = 2;
+  int wait_walkers = 0;      // the referee's --wait-walkers (0: whoever is there after its start grace)
   double walker_pace = 1.0;  // async: walkers' --sweeps-per-step (0: no cap)
   int domain = 0;
   std::string run_name;  // --run: the run's name on the domain ("" = a fresh one)

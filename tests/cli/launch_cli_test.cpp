@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <sstream>
+#include <utility>
 
 #include "tests/dds/support.hpp"
 #include "tests/support/command_runner.hpp"
@@ -99,6 +101,53 @@ TEST(LaunchCli, ResumeOfAFinishedRunIsARefusalThatLeavesItsOutputs) {
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_EQ(r.err, "lamas: --resume " + dir.path() + ": the run there has finished (5 of 5 episodes); nothing to resume\n");
   EXPECT_EQ(ReadText(dir.path() + "/summary.json"), summary);
+}
+
+// The referee's command line in `lamas launch --dry-run ARGS`, and how many lines name --wait-walkers.
+std::pair<std::string, int> DryRunReferee(const std::string& args) {
+  const auto r = RunCommand(kLamas + " launch --dry-run " + args);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  std::string referee;
+  int naming = 0;
+  std::istringstream lines(r.out);
+  for (std::string line; std::getline(lines, line);) {
+    if (line.rfind("lamas-referee ", 0) == 0) referee = line;
+    naming += line.find("--wait-walkers") != std::string::npos ? 1 : 0;
+  }
+  EXPECT_FALSE(referee.empty()) << r.out;
+  return {referee, naming};
+}
+
+TEST(LaunchCli, WaitWalkersReachesTheRefereeAloneAndOnlyWhenGiven) {
+  const auto [waiting, naming] = DryRunReferee("--walkers 3 --wait-walkers 3");
+  EXPECT_NE(waiting.find(" --wait-walkers 3"), std::string::npos) << waiting;
+  EXPECT_EQ(naming, 1);
+  const auto [by_default, none] = DryRunReferee("--walkers 3");
+  EXPECT_EQ(by_default.find("--wait-walkers"), std::string::npos) << by_default;
+  EXPECT_EQ(none, 0);
+}
+
+TEST(LaunchCli, WaitWalkersAboveTheLaunchedWalkersWarnsThatStepZeroWaitsForOthers) {
+  const auto r = RunCommand(kLamas + " launch --dry-run --walkers 1 --wait-walkers 2");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err, "lamas launch: warning: --wait-walkers 2 with --walkers 1: step 0 waits for walkers started elsewhere\n");
+}
+
+TEST(LaunchCli, ANegativeWaitWalkersIsARefusal) {
+  const auto r = RunCommand(kLamas + " launch --dry-run --wait-walkers -1");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("--wait-walkers"), std::string::npos) << r.err;
+}
+
+// The referee waited for both walkers: they held groups from step 0, so the
+// summary reports both as expected and present at once.
+TEST(LaunchCli, ARunWithWaitWalkersStartsWithThatManyWalkersHoldingGroups) {
+  const std::string domain = std::to_string(dds::testing::ProcessDomain());
+  const auto r = RunCommand(kLamas + " launch --json --quiet --domain " + domain +
+                            " --game gg1 --seed 6 --episodes 5 --walkers 2 --wait-walkers 2");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(JsonField(r.out, "walkers_expected"), "2");
+  EXPECT_EQ(JsonField(r.out, "walkers_max"), "2");
 }
 
 TEST(LaunchCli, LaunchEndsWithAHumanSummaryOfTheNetworkedRun) {
