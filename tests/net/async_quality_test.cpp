@@ -11,6 +11,13 @@
 // useful tolerance is free of false alarms, so it checks only that async
 // learning is not broken: at least one of the 6 runs ends on a Nash path
 // (a working async mode misses all 6 with probability < 1%).
+//
+// The same comparison under deploy/profiles/lossy-10.xml (every process drops
+// 10% of the DATA, HEARTBEAT and ACKNACK messages it sends): async runs still
+// complete, and their rate is held to the same tolerance (issue 10, item 6).
+// A lossy run is 2-6 times slower (a run that learns late plays 150 episodes
+// of up to 100 steps at about 40 steps/s), so CI runs N = 3 of them: a working
+// async mode misses all 3 with probability < 1% too (0.14^3).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -28,19 +35,22 @@ using lamas::testing::JsonField;
 constexpr int kEpisodes = 150;
 constexpr double kInProcessRate = 0.86;
 
-int Runs() {
+// LAMAS_NET_ASYNC_RUNS, or `ci_runs` when it is not set.
+int Runs(int ci_runs) {
   const char* runs = std::getenv("LAMAS_NET_ASYNC_RUNS");
-  return runs != nullptr ? std::max(1, std::atoi(runs)) : 6;
+  return runs != nullptr ? std::max(1, std::atoi(runs)) : ci_runs;
 }
 
 bool OnNashPath(const std::string& summary) { return JsonField(summary, "nash_path_rate") == "1"; }
 
-TEST(AsyncQuality, AsyncNashPathRateOnGg1IsWithinToleranceOfInProcessOnTheSameSeeds) {
-  const int runs = Runs();
+// `lamas launch --mode async --walkers 2 LAUNCH_FLAGS` against `lamas train`
+// on seeds 1..Runs(ci_runs), held to the tolerance above.
+void ExpectAsyncRateWithinToleranceOfInProcess(const std::string& launch_flags, int ci_runs) {
+  const int runs = Runs(ci_runs);
   int async_hits = 0, in_process_hits = 0;
   for (int seed = 1; seed <= runs; ++seed) {
     const std::string flags = QuickRunFlags(kEpisodes, seed);
-    const auto launch = Launch(flags + " --mode async --walkers 2");
+    const auto launch = Launch(flags + " --mode async --walkers 2" + launch_flags);
     ASSERT_EQ(launch.exit_code, 0) << launch.err;
     ASSERT_EQ(JsonField(launch.out, "store_rejected"), "0");
     async_hits += OnNashPath(launch.out) ? 1 : 0;
@@ -49,8 +59,8 @@ TEST(AsyncQuality, AsyncNashPathRateOnGg1IsWithinToleranceOfInProcessOnTheSameSe
   const double async_rate = static_cast<double>(async_hits) / runs;
   const double in_process_rate = static_cast<double>(in_process_hits) / runs;
   const double tolerance = 2.5 * std::sqrt(2 * kInProcessRate * (1 - kInProcessRate) / runs);
-  RecordProperty("async_nash_path_rate", std::to_string(async_rate));
-  RecordProperty("in_process_nash_path_rate", std::to_string(in_process_rate));
+  ::testing::Test::RecordProperty("async_nash_path_rate", std::to_string(async_rate));
+  ::testing::Test::RecordProperty("in_process_nash_path_rate", std::to_string(in_process_rate));
   std::cout << runs << " runs x " << kEpisodes << " episodes: async " << async_hits << ", in process "
             << in_process_hits << " on a Nash path; tolerance " << tolerance << "\n";
   if (runs >= 20) {
@@ -58,6 +68,16 @@ TEST(AsyncQuality, AsyncNashPathRateOnGg1IsWithinToleranceOfInProcessOnTheSameSe
   } else {
     EXPECT_GE(async_hits, 1) << "async learning reached no Nash path in " << runs << " runs";
   }
+}
+
+TEST(AsyncQuality, AsyncNashPathRateOnGg1IsWithinToleranceOfInProcessOnTheSameSeeds) {
+  ExpectAsyncRateWithinToleranceOfInProcess("", /*ci_runs=*/6);
+}
+
+TEST(AsyncQuality, AsyncRunsUnderTenPercentLossCompleteWithinToleranceOfInProcessOnTheSameSeeds) {
+  ExpectAsyncRateWithinToleranceOfInProcess(" --dds-profile " + std::string(LAMAS_SOURCE_DIR) +
+                                            "/deploy/profiles/lossy-10.xml",
+                                            /*ci_runs=*/3);
 }
 
 }  // namespace
