@@ -40,15 +40,15 @@ class AgentMachine::Impl {
       return;
     }
     answer(now, out);
+    // The referee announces a stalled step again every retick, which moves
+    // the timer on: the re-announcements tell of the stall too.
+    if (SampleOf<wire::Tick>(input) != nullptr) notice_stall(now, out);
   }
 
   void on_timer(Time now, Outbox& out) {
     if (!replica_ || finished_) return;
     answer(now, out);
-    if (tick_ && stall_.due(tick_->step(), AsTimePoint(now))) {
-      out.log("step " + std::to_string(tick_->step()) + ": waiting for the store's table (replica " +
-              replica_->describe() + ", " + std::to_string(replica_->refused()) + " shards refused)");
-    }
+    notice_stall(now, out);
   }
 
   Time next_timer() const {
@@ -86,6 +86,13 @@ class AgentMachine::Impl {
     const auto lag = static_cast<std::uint64_t>(config_.max_staleness);
     const std::uint64_t need = tick.step() > lag ? tick.step() - lag : 0;
     return replica_->agent_steps() >= need || now - tick_seen_ >= config_.staleness_wait;
+  }
+
+  void notice_stall(Time now, Outbox& out) {
+    if (tick_ && stall_.due(tick_->step(), AsTimePoint(now))) {
+      out.log("step " + std::to_string(tick_->step()) + ": waiting for the store's table (replica " +
+              replica_->describe() + ", " + std::to_string(replica_->refused()) + " shards refused)");
+    }
   }
 
   void answer(Time now, Outbox& out) {

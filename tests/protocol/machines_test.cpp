@@ -136,6 +136,32 @@ void ExpectLockstepRunMatchesTrain(int walkers) {
   EXPECT_EQ(wire.finished[0].table_sha256, InProcessTableHash(game, config, 4)) << walkers << " walker(s)";
 }
 
+// The referee announces a stalled step again every 500 ms; an agent that has
+// the step but not the store's table still says so after two seconds.
+TEST(RoleMachines, AnAgentWithoutTheTableSaysSoWhileTheStepIsAnnouncedAgain) {
+  const RunSpec spec = MakeRunSpec(LoadGame("gg1"), Proposed(5), /*seed=*/1, RunMode::kLockstep, /*run_id=*/7);
+  AgentMachine agent(AgentConfig{});
+  const Payload game_spec(ToGameSpec(spec));
+  wire::Tick tick;
+  tick.run_id(spec.run_id);
+  tick.step(0);
+  tick.old_state(spec.game->start_state());
+  const Payload announced(tick);
+  Outbox out;
+  agent.on_input(Time(0), Delivery{&game_spec, 1}, out);
+  std::vector<std::string> lines;
+  for (Time now(0); now <= std::chrono::seconds(3); now += milliseconds(500)) {
+    agent.on_input(now, Delivery{&announced, 1}, out);
+    if (agent.next_timer() <= now) agent.on_timer(now, out);
+    for (const Effect& e : out.effects) {
+      if (const auto* line = std::get_if<LogLine>(&e)) lines.push_back(line->text);
+    }
+    out.effects.clear();
+  }
+  ASSERT_EQ(lines.size(), 1u);
+  EXPECT_EQ(lines[0].rfind("step 0: waiting for the store's table", 0), 0u) << lines[0];
+}
+
 TEST(RoleMachines, LockstepRunOverAnInstantWireWithTwoWalkersEndsWithTheInProcessTable) {
   ExpectLockstepRunMatchesTrain(2);
 }
