@@ -1,8 +1,10 @@
 #include "common/dds/lossy_transport.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cstdint>
 #include <memory>
+#include <random>
 #include <string>
 
 #include <fastdds/rtps/attributes/PropertyPolicy.h>
@@ -33,6 +35,35 @@ int LossPercent(const std::string& value) {
   }
   return percent;
 }
+
+// Drops each message it is shown with probability percent / 100, each draw
+// independent of the others: splitmix64 of a counter shared by every thread
+// of the transport (its filters are called from the writers', the event and
+// the receive threads), started at a random value. The test transport's own
+// percentage is an accumulator that drops exactly every (100 / percent)-th
+// message of a kind; a stalled run's traffic is periodic, and when a period
+// holds a multiple of that many messages the same one is dropped every time:
+// at 20% a lockstep run stalled for good (the referee gave up after 120 s,
+// three restarts running).
+class RandomDrop {
+ public:
+  explicit RandomDrop(int percent)
+      : threshold_(percent >= 100 ? ~0ull : (~0ull / 100) * static_cast<std::uint64_t>(percent)),
+        counter_(std::make_shared<std::atomic<std::uint64_t>>(std::random_device{}() |
+                                                              (std::uint64_t{std::random_device{}()} << 32))) {}
+
+  bool operator()(eprosima::fastrtps::rtps::CDRMessage_t&) const {
+    std::uint64_t z = counter_->fetch_add(0x9e3779b97f4a7c15ull, std::memory_order_relaxed);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+    z ^= z >> 31;
+    return threshold_ == ~0ull || z < threshold_;
+  }
+
+ private:
+  std::uint64_t threshold_;
+  std::shared_ptr<std::atomic<std::uint64_t>> counter_;
+};
 
 // Each port-less UDPv4 initial peer becomes one locator per participant id
 // 0..range-1 (their well-known metatraffic ports), which is what Fast DDS
@@ -72,10 +103,11 @@ int UseLossyTransportIfAsked(int domain, eprosima::fastdds::dds::DomainParticipa
     lossy->sendBufferSize = udp->sendBufferSize;
     lossy->receiveBufferSize = udp->receiveBufferSize;
     lossy->TTL = udp->TTL;
-    const auto drop = static_cast<std::uint8_t>(percent);
-    lossy->dropDataMessagesPercentage = drop;
-    lossy->dropHeartbeatMessagesPercentage = drop;
-    lossy->dropAckNackMessagesPercentage = drop;
+    // The percentages stay 0: the filters drop instead (RandomDrop).
+    const RandomDrop drop(percent);
+    lossy->drop_data_messages_filter_ = drop;
+    lossy->drop_heartbeat_messages_filter_ = drop;
+    lossy->drop_ack_nack_messages_filter_ = drop;
     transport = lossy;
     peer_range = std::max(peer_range, udp->maxInitialPeersRange);
     swapped = true;

@@ -11,10 +11,12 @@
 // messages it sends: every user writer's and reader's, and the heartbeats,
 // acknacks and liveliness data of the builtin endpoints. Discovery DATA (SPDP,
 // SEDP) itself is never dropped, though a datagram carrying it with a dropped
-// heartbeat is lost whole. The test transport drops deterministically, every
-// (100 / percentage)-th message of each kind (an accumulator, no random draw).
-// Every process on the profile drops its own share, so each hop loses about
-// that much.
+// heartbeat is lost whole. Each message is dropped at random, independently
+// (the transport's drop filters); its own percentage setting, which drops
+// exactly every (100 / percentage)-th message of a kind, is not used: periodic
+// traffic can lose the same message every period with it (a lockstep run at
+// 20% stalled for good). Every process on the profile drops its own share, so
+// each hop loses about that much.
 //
 // The test transport ignores its descriptor's maxInitialPeersRange (Fast DDS
 // 2.9.1 builds it on a default UDPv4 configuration, range 4): a port-less

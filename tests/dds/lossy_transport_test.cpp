@@ -52,20 +52,51 @@ fdds::DomainParticipantQos LossyQos(const std::string& percent) {
   return qos;
 }
 
-TEST(LossyTransport, TheUdpTransportBecomesATestTransportDroppingThePercentageOfEachKind) {
+// The share of `calls` messages `filter` drops.
+double DroppedShare(const rtps::test_UDPv4TransportDescriptor::filter& filter, int calls) {
+  eprosima::fastrtps::rtps::CDRMessage_t message(64);
+  int dropped = 0;
+  for (int i = 0; i < calls; ++i) dropped += filter(message) ? 1 : 0;
+  return static_cast<double>(dropped) / calls;
+}
+
+std::shared_ptr<rtps::test_UDPv4TransportDescriptor> LossyDescriptor(const std::string& percent) {
+  fdds::DomainParticipantQos qos = LossyQos(percent);
+  UseLossyTransportIfAsked(kDomain, qos);
+  EXPECT_EQ(qos.transport().user_transports.size(), 1u);
+  return std::dynamic_pointer_cast<rtps::test_UDPv4TransportDescriptor>(qos.transport().user_transports.at(0));
+}
+
+TEST(LossyTransport, TheUdpTransportBecomesATestTransportWithTheProfilesWhitelist) {
   fdds::DomainParticipantQos qos = LossyQos("10");
   ASSERT_EQ(UseLossyTransportIfAsked(kDomain, qos), 10);
-  ASSERT_EQ(qos.transport().user_transports.size(), 1u);
-  const auto lossy =
-      std::dynamic_pointer_cast<rtps::test_UDPv4TransportDescriptor>(qos.transport().user_transports[0]);
+  const auto lossy = LossyDescriptor("10");
   ASSERT_NE(lossy, nullptr);
-  EXPECT_EQ(lossy->dropDataMessagesPercentage, 10);
-  EXPECT_EQ(lossy->dropHeartbeatMessagesPercentage, 10);
-  EXPECT_EQ(lossy->dropAckNackMessagesPercentage, 10);
   EXPECT_EQ(lossy->interfaceWhiteList, std::vector<std::string>{"127.0.0.1"});
   EXPECT_FALSE(lossy->dropParticipantBuiltinTopicData);
   EXPECT_FALSE(lossy->dropPublicationBuiltinTopicData);
   EXPECT_FALSE(lossy->dropSubscriptionBuiltinTopicData);
+}
+
+// Binomial: 200,000 draws at 10% give 20,000 +- 134 (one standard
+// deviation); the bounds are 7 deviations wide, so a working filter fails
+// them with probability < 1e-11.
+TEST(LossyTransport, DataHeartbeatsAndAcknacksAreEachDroppedAtRandomWithThePercentage) {
+  const auto lossy = LossyDescriptor("10");
+  ASSERT_NE(lossy, nullptr);
+  EXPECT_EQ(lossy->dropDataMessagesPercentage, 0);  // not the every-tenth accumulator
+  EXPECT_EQ(lossy->dropHeartbeatMessagesPercentage, 0);
+  EXPECT_EQ(lossy->dropAckNackMessagesPercentage, 0);
+  for (const auto* filter : {&lossy->drop_data_messages_filter_, &lossy->drop_heartbeat_messages_filter_,
+                             &lossy->drop_ack_nack_messages_filter_}) {
+    EXPECT_NEAR(DroppedShare(*filter, 200000), 0.10, 7 * 0.00067);
+  }
+  EXPECT_EQ(DroppedShare(lossy->drop_gap_messages_filter_, 1000), 0.0);  // gaps are not lost
+}
+
+TEST(LossyTransport, ZeroPercentDropsNothingAndAHundredDropsEverything) {
+  EXPECT_EQ(DroppedShare(LossyDescriptor("0")->drop_data_messages_filter_, 10000), 0.0);
+  EXPECT_EQ(DroppedShare(LossyDescriptor("100")->drop_ack_nack_messages_filter_, 10000), 1.0);
 }
 
 TEST(LossyTransport, APortlessPeerBecomesOnePeerForEachParticipantIdOfTheProfilesRange) {
