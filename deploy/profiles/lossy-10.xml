@@ -2,9 +2,9 @@
 <!--
   lamas loopback profile with 10% loss (issue 10, Build item 6): loopback.xml
   (UDPv4 on 127.0.0.1, unicast discovery, 1 s leases) where every process
-  drops 10% of the DATA, HEARTBEAT and ACKNACK messages it sends, so
-  reliable topics must repair by retransmission and best-effort heartbeats
-  are lost outright. Discovery DATA (SPDP, SEDP) is never dropped; the
+  drops 10% of the DATA, HEARTBEAT and ACKNACK messages it sends (each at
+  random), so reliable topics must repair by retransmission and best-effort
+  heartbeats are lost outright. Discovery DATA (SPDP, SEDP) is never dropped; the
   builtin endpoints' heartbeats and acknacks are.
   Fast DDS 2.9.1's XML cannot name its test transport
   (test_UDPv4TransportDescriptor), so the participant property
