@@ -15,13 +15,17 @@
 // The same comparison under deploy/profiles/lossy-10.xml (every process drops
 // 10% of the DATA, HEARTBEAT and ACKNACK messages it sends): async runs still
 // complete, and their rate is held to the same tolerance (issue 10, item 6).
-// A lossy run is 2-6 times slower (a run that learns late plays 150 episodes
-// of up to 100 steps at about 40 steps/s), so CI runs N = 3 of them: a working
-// async mode misses all 3 with probability < 1% too (0.14^3).
+// A lossy run is 2-15 times slower (one that learns late plays 150 episodes of
+// up to 100 steps at about 40 steps/s: up to 6 minutes), so CI runs N = 3 of
+// them, at the same time (each a run of its own name on the test's domain;
+// lossy runs wait on repairs, not on the CPU): a working async mode misses all
+// 3 with probability < 1% too (0.14^3).
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdlib>
+#include <future>
+#include <vector>
 
 #include "tests/net/net_support.hpp"
 
@@ -43,18 +47,33 @@ int Runs(int ci_runs) {
 
 bool OnNashPath(const std::string& summary) { return JsonField(summary, "nash_path_rate") == "1"; }
 
-// `lamas launch --mode async --walkers 2 LAUNCH_FLAGS` against `lamas train`
-// on seeds 1..Runs(ci_runs), held to the tolerance above.
-void ExpectAsyncRateWithinToleranceOfInProcess(const std::string& launch_flags, int ci_runs) {
+// `lamas launch --mode async --walkers 2 LAUNCH_FLAGS` on seeds 1..runs, at
+// most `at_once` launches at a time; their results in seed order.
+std::vector<lamas::testing::CommandResult> AsyncLaunches(const std::string& launch_flags, int runs, int at_once) {
+  std::vector<lamas::testing::CommandResult> results;
+  for (int first = 1; first <= runs; first += at_once) {
+    std::vector<std::future<lamas::testing::CommandResult>> wave;
+    for (int seed = first; seed < first + at_once && seed <= runs; ++seed) {
+      const std::string flags = QuickRunFlags(kEpisodes, seed) + " --mode async --walkers 2" + launch_flags;
+      wave.push_back(std::async(std::launch::async, [flags] { return Launch(flags); }));
+    }
+    for (auto& launch : wave) results.push_back(launch.get());
+  }
+  return results;
+}
+
+// The async launches against `lamas train` on seeds 1..Runs(ci_runs), held to
+// the tolerance above.
+void ExpectAsyncRateWithinToleranceOfInProcess(const std::string& launch_flags, int ci_runs, int at_once) {
   const int runs = Runs(ci_runs);
+  const std::vector<lamas::testing::CommandResult> launches = AsyncLaunches(launch_flags, runs, at_once);
   int async_hits = 0, in_process_hits = 0;
   for (int seed = 1; seed <= runs; ++seed) {
-    const std::string flags = QuickRunFlags(kEpisodes, seed);
-    const auto launch = Launch(flags + " --mode async --walkers 2" + launch_flags);
-    ASSERT_EQ(launch.exit_code, 0) << launch.err;
+    const auto& launch = launches[seed - 1];
+    ASSERT_EQ(launch.exit_code, 0) << "seed " << seed << ": " << launch.err;
     ASSERT_EQ(JsonField(launch.out, "store_rejected"), "0");
     async_hits += OnNashPath(launch.out) ? 1 : 0;
-    in_process_hits += OnNashPath(TrainSummary(flags)) ? 1 : 0;
+    in_process_hits += OnNashPath(TrainSummary(QuickRunFlags(kEpisodes, seed))) ? 1 : 0;
   }
   const double async_rate = static_cast<double>(async_hits) / runs;
   const double in_process_rate = static_cast<double>(in_process_hits) / runs;
@@ -71,13 +90,13 @@ void ExpectAsyncRateWithinToleranceOfInProcess(const std::string& launch_flags, 
 }
 
 TEST(AsyncQuality, AsyncNashPathRateOnGg1IsWithinToleranceOfInProcessOnTheSameSeeds) {
-  ExpectAsyncRateWithinToleranceOfInProcess("", /*ci_runs=*/6);
+  ExpectAsyncRateWithinToleranceOfInProcess("", /*ci_runs=*/6, /*at_once=*/1);
 }
 
 TEST(AsyncQuality, AsyncRunsUnderTenPercentLossCompleteWithinToleranceOfInProcessOnTheSameSeeds) {
   ExpectAsyncRateWithinToleranceOfInProcess(" --dds-profile " + std::string(LAMAS_SOURCE_DIR) +
                                             "/deploy/profiles/lossy-10.xml",
-                                            /*ci_runs=*/3);
+                                            /*ci_runs=*/3, /*at_once=*/3);
 }
 
 }  // namespace
