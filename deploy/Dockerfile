@@ -25,6 +25,8 @@ RUN cmake -S . -B /tmp/build -DCMAKE_BUILD_TYPE=Release -DLAMAS_WITH_CYCLONE=OFF
  && cmake --install /tmp/build --prefix /opt/lamas --strip
 
 FROM debian:12 AS runtime
+# apt-get clean: the base image made by debootstrap (scripts/compose_test.sh)
+# keeps the downloaded .debs and apt's caches, 94 MB here.
 
 ENV DEBIAN_FRONTEND=noninteractive
 RUN apt-get update -q \
@@ -32,7 +34,7 @@ RUN apt-get update -q \
       libfastrtps2.9 libfastcdr1 libprotobuf32 libstdc++6 libgcc-s1 libc6 \
       libprometheus-cpp-core1.0 libprometheus-cpp-pull1.0 \
       fastdds-tools openssl \
- && rm -rf /var/lib/apt/lists/*
+ && apt-get clean && rm -rf /var/lib/apt/lists/*
 COPY --from=build /opt/lamas/ /usr/local/
 RUN test -f /usr/local/share/lamas/profiles/loopback.xml && lamas games >/dev/null
 
