@@ -41,8 +41,8 @@ services:
 
   store:
     <<: *lamas
-    volumes: ["./out:/data/out"]
-    command: ["lamas-store", "--domain", "0", "--run", "gg1",
+    volumes: ["${LAMAS_OUT:-./out}:/data/out"]
+    command: ["lamas-store", "--domain", "${LAMAS_DOMAIN:-0}", "--run", "gg1",
               "--dds-profile", "/usr/local/share/lamas/profiles/discovery-server.xml",
               "--checkpoint", "/data/out/store.ckpt",
               "--metrics-port", "9464", "--metrics-address", "0.0.0.0"]
@@ -50,8 +50,8 @@ services:
 
   referee:
     <<: *lamas
-    volumes: ["./out:/data/out"]
-    command: ["lamas-referee", "--domain", "0", "--run", "gg1",
+    volumes: ["${LAMAS_OUT:-./out}:/data/out"]
+    command: ["lamas-referee", "--domain", "${LAMAS_DOMAIN:-0}", "--run", "gg1",
               "--dds-profile", "/usr/local/share/lamas/profiles/discovery-server.xml",
               "--mode", "lockstep",
               # the run: `lamas train`'s flags; those at their defaults are left out
@@ -63,24 +63,25 @@ services:
 
   agent-0:
     <<: *lamas
-    command: ["lamas-agent", "--domain", "0", "--run", "gg1",
+    command: ["lamas-agent", "--domain", "${LAMAS_DOMAIN:-0}", "--run", "gg1",
               "--dds-profile", "/usr/local/share/lamas/profiles/discovery-server.xml",
               "--agent", "0", "--metrics-port", "9466", "--metrics-address", "0.0.0.0"]
     expose: ["9466"]
 
   agent-1:
     <<: *lamas
-    command: ["lamas-agent", "--domain", "0", "--run", "gg1",
+    command: ["lamas-agent", "--domain", "${LAMAS_DOMAIN:-0}", "--run", "gg1",
               "--dds-profile", "/usr/local/share/lamas/profiles/discovery-server.xml",
               "--agent", "1", "--metrics-port", "9467", "--metrics-address", "0.0.0.0"]
     expose: ["9467"]
 
   walker:
     <<: *lamas
-    command: ["lamas-walker", "--domain", "0", "--run", "gg1",
+    command: ["lamas-walker", "--domain", "${LAMAS_DOMAIN:-0}", "--run", "gg1",
               "--dds-profile", "/usr/local/share/lamas/profiles/discovery-server.xml",
               "--metrics-port", "9468", "--metrics-address", "0.0.0.0"]
     expose: ["9468"]
 
 networks:
-  lamas: {}
+  lamas:
+    internal: true        # no route out: the containers reach each other only
