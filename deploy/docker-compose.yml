@@ -16,7 +16,10 @@
 # walkers join and leave, and in lockstep it computes the dummies itself while
 # no walker is live, so the table is the in-process one whatever N is. The run
 # is named `gg1` (its DDS partition): another run on the same domain needs
-# another --run. The outputs land in deploy/out/.
+# another --run. The outputs land in deploy/out/ (LAMAS_OUT=DIR: in DIR); the
+# DDS domain is 0 (LAMAS_DOMAIN=N: N). The network is internal: the containers
+# reach each other and nothing else. scripts/compose_test.sh runs this file in
+# real containers (deploy/README.md, The compose test).
 # Prometheus metrics: each service serves http://<service>:<port>/metrics on
 # the lamas network (store 9464, referee 9465, agent-0 9466, agent-1 9467,
 # every walker 9468); deploy/README.md has a scrape configuration.
