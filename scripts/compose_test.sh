@@ -348,6 +348,16 @@ kill_main() { # CONTAINER WHAT: kill -9 the container's main process (a crash: c
   kill -9 "$pid"
 }
 
+running_walker() { # PROJECT: a walker container that runs, else the states of all
+  local c st states=''
+  for c in $(containers "$1" walker); do
+    st=$(inspect "$c" '{{.State.Status}}')
+    [[ $st != running ]] || { echo "$c"; return; }
+    states+=" $st"
+  done
+  die "no walker container runs (their states:${states:- none})"
+}
+
 # compose_run NAME N [kill]: one deployment with N walkers; sets run_s and run_steps.
 compose_run() {
   local name=$1 n=$2 kill=${3:-} out=$logs/out-$1 project=lamasct-$1 t referee st got kill_at='' c restarts=''
@@ -369,7 +379,7 @@ compose_run() {
     ((SECONDS < deadline)) || die "run $name did not finish within $run_timeout s (referee: $st)"
     if [[ -n $kill_at ]] && (($(referee_steps "$referee") >= kill_at)); then
       say "the referee is at step $(referee_steps "$referee")"
-      ((n == 0)) || kill_main "$(containers "$project" walker | head -n1)" walker
+      ((n == 0)) || kill_main "$(running_walker "$project")" walker
       kill_main "$(containers "$project" store)" store
       kill_at=
     fi
