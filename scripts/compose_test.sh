@@ -35,7 +35,8 @@
 # Environment (all optional):
 #   LAMAS_COMPOSE_CACHE      images, kept between runs so that a second run is warm
 #                            (default /var/cache/lamas-compose; rm -rf it to start cold)
-#   LAMAS_COMPOSE_STATE      podman's run state, removed at the end (default /run/lamas-compose)
+#   LAMAS_COMPOSE_STATE      podman's run state, removed at the end (default /run/lamas-compose;
+#                            podman records it in the cache: keep one state path per cache)
 #   LAMAS_COMPOSE_SCALES     walker counts of the plain runs (default "2 5")
 #   LAMAS_COMPOSE_KILL_SCALE walker count of the run with kills (default 2; "" skips it)
 #   LAMAS_COMPOSE_DOMAIN     DDS domain of the containers (default 77)
@@ -340,27 +341,34 @@ referee_steps() {
     awk '$1 == "lamas_referee_steps_total" { n = int($2) } END { print n + 0 }'
 }
 
-kill_main() { # CONTAINER WHAT: kill -9 the container's main process (a crash: compose restarts it)
+# main_pid CONTAINER: the pid of its main process, from the runtime's pid file
+# (podman inspect's State.Pid reads 0 now and then while another container of
+# the project restarts).
+main_pid() {
+  local pid=''
+  pid=$(cat "$state/storage/overlay-containers/$1/userdata/pidfile" 2>/dev/null) || true
+  [[ $pid =~ ^[0-9]+$ && $pid -gt 1 && -e /proc/$pid ]] || return 1
+  echo "$pid"
+}
+
+kill_main() { # CONTAINER WHAT: kill -9 its main process (a crash: compose restarts it)
   local pid
-  pid=$(inspect "$1" '{{.State.Pid}}')
-  [[ $pid =~ ^[0-9]+$ && $pid -gt 1 ]] || die "cannot kill the $2: its container is not running (pid '$pid')"
+  pid=$(main_pid "$1") || die "cannot kill the $2: its container $1 has no main process"
   say "killing the $2 (kill -9 $pid)"
   kill -9 "$pid"
 }
 
-running_walker() { # PROJECT: a walker container that runs, else the states of all
-  local c st states=''
-  for c in $(containers "$1" walker); do
-    st=$(inspect "$c" '{{.State.Status}}')
-    [[ $st != running ]] || { echo "$c"; return; }
-    states+=" $st"
+running_walker() { # WALKER-CONTAINER...: the first whose main process runs
+  local c
+  for c in "$@"; do
+    ! main_pid "$c" >/dev/null || { echo "$c"; return; }
   done
-  die "no walker container runs (their states:${states:- none})"
+  die "no walker container has a main process"
 }
 
 # compose_run NAME N [kill]: one deployment with N walkers; sets run_s and run_steps.
 compose_run() {
-  local name=$1 n=$2 kill=${3:-} out=$logs/out-$1 project=lamasct-$1 t referee st got kill_at='' c restarts=''
+  local name=$1 n=$2 kill=${3:-} out=$logs/out-$1 project=lamasct-$1 t referee st got kill_at='' c restarts='' walker store walkers
   mkdir -p "$out"
   projects+=("$project")
   export LAMAS_DOMAIN=$domain LAMAS_OUT=$out
@@ -370,7 +378,13 @@ compose_run() {
     { cat "$logs/up-$name.log" >&2; die "docker-compose up failed"; }
   referee=$(containers "$project" referee)
   [[ -n $referee ]] || die "compose started no referee container"
-  [[ -z $kill ]] || kill_at=$((${run_steps:-4260} / 3))
+  if [[ -n $kill ]]; then
+    # Looked up now: docker-compose takes a second or two to start, the run
+    # goes on meanwhile.
+    kill_at=$((${run_steps:-4260} / 3))
+    store=$(containers "$project" store)
+    mapfile -t walkers < <(containers "$project" walker)
+  fi
   deadline=$((SECONDS + run_timeout))
   while :; do
     st=$(inspect "$referee" '{{.State.Status}} {{.State.ExitCode}} {{.RestartCount}}')
@@ -378,9 +392,10 @@ compose_run() {
     [[ ${st##* } -le 2 ]] || die "the referee was restarted ${st##* } times (see $logs/compose-$name.log)"
     ((SECONDS < deadline)) || die "run $name did not finish within $run_timeout s (referee: $st)"
     if [[ -n $kill_at ]] && (($(referee_steps "$referee") >= kill_at)); then
-      say "the referee is at step $(referee_steps "$referee")"
-      ((n == 0)) || kill_main "$(running_walker "$project")" walker
-      kill_main "$(containers "$project" store)" store
+      walker=$( ((n == 0)) || running_walker "${walkers[@]}")
+      [[ -z $walker ]] || kill_main "$walker" walker
+      kill_main "$store" store
+      say "killed at step $(referee_steps "$referee") or before"
       kill_at=
     fi
     sleep 0.2
