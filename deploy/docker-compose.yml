@@ -35,11 +35,17 @@ x-lamas: &lamas
   networks: [lamas]
   restart: on-failure
   depends_on: [discovery]
+  # Fast DDS resolves ROS_DISCOVERY_SERVER once, when the participant is made,
+  # and a name it cannot resolve leaves the process without a server for good
+  # ("Wrong domain name passed into the server's list"): wait until the
+  # network's DNS knows `discovery` (at most 30 s, then exit 1 and be restarted).
+  entrypoint: ["sh", "-c", "for i in $$(seq 300); do getent hosts discovery >/dev/null && exec \"$$@\"; sleep 0.1; done; echo \"$$0: discovery does not resolve\" >&2; exit 1", "lamas"]
 
 services:
   discovery:
     <<: *lamas
     depends_on: []
+    entrypoint: []
     command: ["fastdds", "discovery", "-i", "0", "-l", "0.0.0.0", "-p", "11811"]
 
   store:
