@@ -16,7 +16,10 @@
 # walkers join and leave, and in lockstep it computes the dummies itself while
 # no walker is live, so the table is the in-process one whatever N is. The run
 # is named `gg1` (its DDS partition): another run on the same domain needs
-# another --run. The outputs land in deploy/out/.
+# another --run. The outputs land in deploy/out/ (LAMAS_OUT=DIR: in DIR); the
+# DDS domain is 0 (LAMAS_DOMAIN=N: N). The network is internal: the containers
+# reach each other and nothing else. scripts/compose_test.sh runs this file in
+# real containers (deploy/README.md, The compose test).
 # Prometheus metrics: each service serves http://<service>:<port>/metrics on
 # the lamas network (store 9464, referee 9465, agent-0 9466, agent-1 9467,
 # every walker 9468); deploy/README.md has a scrape configuration.
@@ -32,17 +35,23 @@ x-lamas: &lamas
   networks: [lamas]
   restart: on-failure
   depends_on: [discovery]
+  # Fast DDS resolves ROS_DISCOVERY_SERVER once, when the participant is made,
+  # and a name it cannot resolve leaves the process without a server for good
+  # ("Wrong domain name passed into the server's list"): wait until the
+  # network's DNS knows `discovery` (at most 30 s, then exit 1 and be restarted).
+  entrypoint: ["sh", "-c", "for i in $$(seq 300); do getent hosts discovery >/dev/null && exec \"$$@\"; sleep 0.1; done; echo \"$$0: discovery does not resolve\" >&2; exit 1", "lamas"]
 
 services:
   discovery:
     <<: *lamas
     depends_on: []
+    entrypoint: []
     command: ["fastdds", "discovery", "-i", "0", "-l", "0.0.0.0", "-p", "11811"]
 
   store:
     <<: *lamas
-    volumes: ["./out:/data/out"]
-    command: ["lamas-store", "--domain", "0", "--run", "gg1",
+    volumes: ["${LAMAS_OUT:-./out}:/data/out"]
+    command: ["lamas-store", "--domain", "${LAMAS_DOMAIN:-0}", "--run", "gg1",
               "--dds-profile", "/usr/local/share/lamas/profiles/discovery-server.xml",
               "--checkpoint", "/data/out/store.ckpt",
               "--metrics-port", "9464", "--metrics-address", "0.0.0.0"]
@@ -50,8 +59,8 @@ services:
 
   referee:
     <<: *lamas
-    volumes: ["./out:/data/out"]
-    command: ["lamas-referee", "--domain", "0", "--run", "gg1",
+    volumes: ["${LAMAS_OUT:-./out}:/data/out"]
+    command: ["lamas-referee", "--domain", "${LAMAS_DOMAIN:-0}", "--run", "gg1",
               "--dds-profile", "/usr/local/share/lamas/profiles/discovery-server.xml",
               "--mode", "lockstep",
               # the run: `lamas train`'s flags; those at their defaults are left out
@@ -63,24 +72,25 @@ services:
 
   agent-0:
     <<: *lamas
-    command: ["lamas-agent", "--domain", "0", "--run", "gg1",
+    command: ["lamas-agent", "--domain", "${LAMAS_DOMAIN:-0}", "--run", "gg1",
               "--dds-profile", "/usr/local/share/lamas/profiles/discovery-server.xml",
               "--agent", "0", "--metrics-port", "9466", "--metrics-address", "0.0.0.0"]
     expose: ["9466"]
 
   agent-1:
     <<: *lamas
-    command: ["lamas-agent", "--domain", "0", "--run", "gg1",
+    command: ["lamas-agent", "--domain", "${LAMAS_DOMAIN:-0}", "--run", "gg1",
               "--dds-profile", "/usr/local/share/lamas/profiles/discovery-server.xml",
               "--agent", "1", "--metrics-port", "9467", "--metrics-address", "0.0.0.0"]
     expose: ["9467"]
 
   walker:
     <<: *lamas
-    command: ["lamas-walker", "--domain", "0", "--run", "gg1",
+    command: ["lamas-walker", "--domain", "${LAMAS_DOMAIN:-0}", "--run", "gg1",
               "--dds-profile", "/usr/local/share/lamas/profiles/discovery-server.xml",
               "--metrics-port", "9468", "--metrics-address", "0.0.0.0"]
     expose: ["9468"]
 
 networks:
-  lamas: {}
+  lamas:
+    internal: true        # no route out: the containers reach each other only
