@@ -213,9 +213,10 @@ class RoleHost::Impl {
     Time shard_writes{};
     for (const Effect& effect : out.effects) {
       if (const auto* payload = std::get_if<Payload>(&effect)) {
-        const Time before = SteadyNow();
+        const bool shard = protocol::TopicOf(*payload) == Topic::kShard;  // only shard writes are timed
+        const Time before = shard ? SteadyNow() : Time{};
         writers_.write(*payload);
-        if (protocol::TopicOf(*payload) == Topic::kShard) shard_writes += SteadyNow() - before;
+        if (shard) shard_writes += SteadyNow() - before;
         if (handlers.published) handlers.published(*payload);
       } else if (const auto* line = std::get_if<protocol::LogLine>(&effect)) {
         std::cerr << prefix_ << ": " << line->text << std::endl;

@@ -7,12 +7,11 @@
 #include "common/core/number_text.hpp"
 #include "common/experiments/reproduce/claims.hpp"
 #include "common/experiments/reproduce/plan.hpp"
+#include "common/experiments/reproduce/presentation.hpp"
 #include "services/lamas/train_summary.hpp"
 
 namespace lamas {
 namespace {
-
-std::string GameLabel(const std::string& game) { return game == "gg1" ? "GG1" : game == "gg2" ? "GG2" : game; }
 
 // "Experiments 1-10 and Tables 1-2" / "Experiment 3" / "Table 1".
 std::string WhatRan(const Results& results) {
@@ -74,9 +73,7 @@ std::string ReproduceHumanSummary(const Results& results, const std::string& out
     const auto it = results.curves.find(SpecKey(game, LearnerSpec{"proposed", "", PaperProposedConfig(scale)}));
     if (it == results.curves.end()) continue;
     text << GameLabel(game) << ", the paper's setting (proposed, a 0.05, b 0, K 1, maximum dummies):\n";
-    SummaryFigures figures;
-    figures.figures = FiguresOf(it->second);
-    text << SummaryLearningLines(figures.figures);
+    text << SummaryLearningLines(FiguresOf(it->second));
   }
   text << SummaryLabel("speed") << RoundedText(results.wall_seconds, 3) << " s wall, "
        << RoundedText(results.cpu_seconds, 3) << " CPU s on " << results.threads << " threads ("

@@ -9,9 +9,9 @@ namespace {
 
 std::string Percent(int k, int n) { return Fixed(100.0 * k / n, 1); }
 
-std::string GameLabel(const std::string& game) { return game == "gg1" ? "GG1" : "GG2"; }
-
 }  // namespace
+
+std::string GameLabel(const std::string& game) { return game == "gg1" ? "GG1" : game == "gg2" ? "GG2" : game; }
 
 std::string AxisLabel(Metric metric) {
   switch (metric) {

@@ -15,6 +15,9 @@
 
 namespace lamas {
 
+// "GG1" for "gg1", "GG2" for "gg2" (the paper's names); another name as it is.
+std::string GameLabel(const std::string& game);
+
 // "Reward of agent 1", "Number of collisions", ...
 std::string AxisLabel(Metric metric);
 // "<label> <metric>", commas replaced so that the CSV stays parseable.

@@ -11,8 +11,6 @@
 namespace lamas {
 namespace {
 
-std::string GameLabel(const FigureData& f) { return f.game->name() == "gg1" ? "GG1" : "GG2"; }
-
 void Header(std::ostringstream& md, const Results& r) {
   const Scale& s = r.scale;
   const double utilisation = r.wall_seconds > 0 ? r.cpu_seconds / (r.wall_seconds * r.threads) : 0.0;
@@ -70,7 +68,7 @@ void ExperimentSection(std::ostringstream& md, const Results& r, std::size_t fir
   for (std::size_t i = first; i < first + 2 && i < r.figures.size(); ++i) {
     const FigureData& f = r.figures[i];
     const Judgement j = JudgeFigure(f, r);
-    md << "**" << GameLabel(f) << ": " << VerdictText(j.verdict) << "**\n\n";
+    md << "**" << GameLabel(f.game->name()) << ": " << VerdictText(j.verdict) << "**\n\n";
     for (const ClaimCheck& c : j.checks) {
       md << "* " << c.statement << ": **" << VerdictText(c.verdict) << "**. " << c.measured << ".\n";
     }

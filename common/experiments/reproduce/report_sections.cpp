@@ -9,8 +9,6 @@
 namespace lamas {
 namespace {
 
-std::string Upper(const std::string& game) { return game == "gg1" ? "GG1" : "GG2"; }
-
 std::string Pct(int k, std::size_t n) { return Fixed(100.0 * k / static_cast<double>(n), 0) + "%"; }
 
 std::string PublishedText(double value) { return value < 0 ? "-" : Fixed(value, 0) + "%"; }
@@ -40,7 +38,7 @@ const char* const kTablesDiscussion =
     "which is why Single-Q rows vary most between publications.\n\n";
 
 void TableBlock(std::ostringstream& md, const TableData& t, const Results& results) {
-  md << "### Table " << t.table->number << " (" << Upper(t.table->game) << ")\n\n"
+  md << "### Table " << t.table->number << " (" << GameLabel(t.table->game) << ")\n\n"
      << "| agent 1 / agent 2 | seed paper | Hu & Wellman 2003 (Tables 11-12) | ours, L_R-I [95% Wilson] | "
         "ours, L_R-eP (beyond the paper) |\n|---|---|---|---|---|\n";
   std::string notes;
@@ -106,7 +104,7 @@ std::string SpeedText(const CurveResult& c) {
 }
 
 void LrepTable(std::ostringstream& md, const FigureData& lri, const FigureData& lrep, const Results& results) {
-  md << "**" << Upper(lri.game->name()) << "**\n\n| algorithm | scheme | Nash path | lock-in | late reward | "
+  md << "**" << GameLabel(lri.game->name()) << "**\n\n| algorithm | scheme | Nash path | lock-in | late reward | "
         "episodes to Nash: median [p10, p90] |\n|---|---|---|---|---|---|\n";
   for (std::size_t i = 0; i < lri.series.size(); ++i) {
     for (const auto& [name, figure] : {std::pair<const char*, const FigureData*>{"L_R-I", &lri}, {"L_R-eP", &lrep}}) {
@@ -120,7 +118,7 @@ void LrepTable(std::ostringstream& md, const FigureData& lri, const FigureData& 
   const CurveResult& a = results.curve(lri.series[proposed].key);
   const CurveResult& b = results.curve(lrep.series[proposed].key);
   const Speed sa = SpeedOf(a), sb = SpeedOf(b);
-  md << "**What the penalty buys and costs (proposed, " << Upper(lri.game->name()) << "):** Nash path "
+  md << "**What the penalty buys and costs (proposed, " << GameLabel(lri.game->name()) << "):** Nash path "
      << Pct(a.nash_paths(), a.runs.size()) << " -> " << Pct(b.nash_paths(), b.runs.size()) << ", locked runs "
      << a.locked_runs() << " -> " << b.locked_runs();
   if (sa.reached > 0 && sb.reached > 0) {
@@ -162,7 +160,7 @@ std::string CollapseRepeats(const std::string& board) {
 void LockedExample(std::ostringstream& md, const MarkovGame& game, const CurveResult& c) {
   for (const RunRecord& r : c.runs) {
     if (!r.locked) continue;
-    md << "One locked run of the proposed algorithm on " << Upper(game.name()) << " (L_R-I); the loop:";
+    md << "One locked run of the proposed algorithm on " << GameLabel(game.name()) << " (L_R-I); the loop:";
     for (StateId s : r.cycle) md << " " << game.state_name(s);
     md << " (every automaton on it plays its greedy action with probability > 0.99):\n\n```\n"
        << CollapseRepeats(RenderPolicy(game, r.final_policy)) << "```\n\n";
@@ -193,7 +191,7 @@ void SpeedSection(std::ostringstream& md, const Results& results) {
         "there, and how many never did (within " << results.scale.online_episodes << " episodes).\n\n"
      << "| game | curve | runs | reached | never | median | p10 | p90 |\n|---|---|---|---|---|---|---|---|\n";
   for (const SpeedRow& r : rows) {
-    md << "| " << Upper(r.game) << " | " << r.label << " | " << r.speed.runs << " | " << r.speed.reached << " | "
+    md << "| " << GameLabel(r.game) << " | " << r.label << " | " << r.speed.runs << " | " << r.speed.reached << " | "
        << r.speed.runs - r.speed.reached << " | ";
     if (r.speed.reached > 0) md << Fixed(r.speed.median, 0) << " | " << Fixed(r.speed.p10, 0) << " | " << Fixed(r.speed.p90, 0);
     else md << "- | - | -";
@@ -212,7 +210,7 @@ void PolicySection(std::ostringstream& md, const Results& results) {
     const CurveResult& c = results.curve(s->key);
     const RunRecord& r = TypicalRun(c);
     const GamePtr g = GameByName(game);
-    md << "Proposed algorithm, paper configuration, " << Upper(game) << ": the run with the median episodes to "
+    md << "Proposed algorithm, paper configuration, " << GameLabel(game) << ": the run with the median episodes to "
        << "Nash (" << r.episodes_to_nash << "). Digits are the agents' cells in step order, letters their goals, "
        << "`^` a barrier.\n\n```\n" << RenderPolicy(*g, r.final_policy) << "```\n\n";
   }
