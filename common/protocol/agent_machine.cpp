@@ -72,6 +72,7 @@ class AgentMachine::Impl {
     }
     replica_.emplace(spec);
     K_.emplace(spec.config);
+    map_.emplace(spec);
   }
 
   // The table this step reads: lockstep needs exactly version `step`.
@@ -129,8 +130,9 @@ class AgentMachine::Impl {
     batch.game_hash(spec().game_hash);
     batch.step(transition_->step());
     batch.batch(batches_++);
-    batch.reinforcements().push_back(
-        ToWire(RealUpdate(spec(), replica_->table(), K_->at(transition_->episode()), move, config_.agent)));
+    const PendingUpdate update = RealUpdate(spec(), replica_->table(), K_->at(transition_->episode()), move, config_.agent);
+    batch.partition(static_cast<std::uint32_t>(map_->owner(static_cast<std::uint32_t>(update.automaton))));
+    batch.reinforcements().push_back(ToWire(update));
     out.publish(std::move(batch));
     transition_.reset();
   }
@@ -139,6 +141,7 @@ class AgentMachine::Impl {
   SpecGate gate_;
   std::optional<TableReplica> replica_;
   std::optional<KByEpisode> K_;
+  std::optional<PartitionMap> map_;
   std::optional<wire::Tick> tick_;
   std::optional<wire::Transition> transition_;
   Time tick_seen_{};

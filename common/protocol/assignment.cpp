@@ -29,12 +29,28 @@ std::vector<std::string> WalkerRoster::live() const {
   return ids;
 }
 
-std::map<std::string, std::vector<int>> AssignGroups(int num_groups,
+std::map<std::string, std::vector<int>> AssignGroups(const std::vector<int>& group_partition, int partitions,
                                                      const std::vector<std::string>& walkers) {
   std::map<std::string, std::vector<int>> out;
   for (const std::string& w : walkers) out[w];
   if (walkers.empty()) return out;
-  for (int g = 0; g < num_groups; ++g) out[walkers[g % walkers.size()]].push_back(g);
+  const std::size_t W = walkers.size();
+  const auto K = static_cast<std::size_t>(partitions);
+  // The walkers serving each partition: with at least as many walkers as
+  // partitions, walker w serves partition w mod K; with fewer, partition p is
+  // served by walker p mod W.
+  std::vector<std::vector<std::size_t>> serving(K);
+  if (W >= K) {
+    for (std::size_t w = 0; w < W; ++w) serving[w % K].push_back(w);
+  } else {
+    for (std::size_t p = 0; p < K; ++p) serving[p].push_back(p % W);
+  }
+  std::vector<std::size_t> next(K, 0);
+  for (std::size_t g = 0; g < group_partition.size(); ++g) {
+    const auto p = static_cast<std::size_t>(group_partition[g]);
+    const std::vector<std::size_t>& mine = serving[p];
+    out[walkers[mine[next[p]++ % mine.size()]]].push_back(static_cast<int>(g));
+  }
   return out;
 }
 

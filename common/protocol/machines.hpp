@@ -56,6 +56,8 @@ struct RefereeConfig {
 };
 
 struct StoreConfig {
+  int partition = 0;                  // this store's partition of the table ...
+  int partitions = 1;                 // ... of this many (the run's GameSpec must agree)
   std::uint64_t run_id = 0;           // 0: the first run seen
   std::string expect_game_hash;       // "" = any
   Time publish_period = milliseconds(20);  // async shard publication
@@ -195,6 +197,10 @@ class WalkerMachine : public Role {
 
   const RunSpec* spec() const;
   std::uint64_t reinforcements_sent() const;
+  // Of those, the ones sent to store partitions other than the one it sent
+  // the most to (its home): with several partitions, the updates that cross
+  // to another host when a walker runs beside its home partition's store.
+  std::uint64_t reinforcements_off_home() const;
 
  protected:
   // Takes the dummy groups of a newer assignment: replaces the groups held.

@@ -22,7 +22,7 @@ const char* RoleName(RoleKind kind) {
   return "?";
 }
 
-const std::vector<Topic>& TopicsReadBy(RoleKind kind) {
+std::vector<Topic> TopicsReadBy(RoleKind kind, int partitions) {
   using T = Topic;
   static const std::vector<Topic> kReferee = {T::kAction, T::kShard, T::kStoreStats, T::kAssignment};
   static const std::vector<Topic> kStore = {T::kGameSpec, T::kReinforcement, T::kTick, T::kHeartbeat,
@@ -34,7 +34,17 @@ const std::vector<Topic>& TopicsReadBy(RoleKind kind) {
   static const std::vector<Topic> kMonitor = {T::kGameSpec, T::kEpisodeReport, T::kStoreStats};
   switch (kind) {
     case RoleKind::kReferee: return kReferee;
-    case RoleKind::kStore: return kStore;
+    case RoleKind::kStore: {
+      // A partition computes its dummy groups, when no walker does, from the
+      // whole table: the other partitions' shards too.
+      std::vector<Topic> topics = kStore;
+      // Lockstep partitions wait for each other's ready_version (StoreStats).
+      if (partitions > 1) {
+        topics.push_back(T::kShard);
+        topics.push_back(T::kStoreStats);
+      }
+      return topics;
+    }
     case RoleKind::kAgent: return kAgent;
     case RoleKind::kWalker: return kWalker;
     case RoleKind::kMonitor: return kMonitor;

@@ -68,7 +68,8 @@ const char* TopicName(Topic topic);  // "tick", "shard", ... (for logs and trace
 // the simulator subscribes its nodes the same way).
 enum class RoleKind : std::uint8_t { kReferee, kStore, kAgent, kWalker, kMonitor };
 const char* RoleName(RoleKind kind);  // "referee", "store", "agent", "walker", "monitor"
-const std::vector<Topic>& TopicsReadBy(RoleKind kind);
+// `partitions`: the run's store partitions (a partitioned store reads shards too).
+std::vector<Topic> TopicsReadBy(RoleKind kind, int partitions = 1);
 const std::vector<Topic>& TopicsWrittenBy(RoleKind kind);
 
 // Who wrote a sample: one writer of one process incarnation. A restarted

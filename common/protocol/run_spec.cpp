@@ -41,7 +41,7 @@ void FillDerived(RunSpec& spec) {
   const int groups = ResolveDummyStates(*spec.game, spec.config.dummy_states);
   spec.dummy_groups = spec.variant.use_dummies ? groups : 0;
   spec.total_automata = static_cast<std::uint32_t>(ProbabilityTable(*spec.game).num_automata());
-  spec.shard_size = kDefaultShardSize;
+  spec.shard_size = PartitionedShardSize(spec.total_automata, spec.game->num_agents(), spec.partitions);
 }
 
 LaVariant RequireLaVariant(const std::string& algorithm) {
@@ -128,9 +128,13 @@ std::string PayloadHash(const std::vector<std::uint8_t>& bytes) {
 }
 
 RunSpec MakeRunSpec(GamePtr game, const RunConfig& config, std::uint64_t seed, RunMode mode,
-                    std::uint64_t run_id) {
+                    std::uint64_t run_id, int partitions) {
   LAMAS_CHECK(game != nullptr, "a run needs a game");
+  if (partitions < 1 || partitions > kMaxPartitions) {
+    throw UsageError("--stores must be 1.." + std::to_string(kMaxPartitions) + "; got " + std::to_string(partitions));
+  }
   RunSpec spec;
+  spec.partitions = partitions;
   spec.variant = RequireLaVariant(config.algorithm);
   if (config.normalization == Normalization::kCumulative) {
     throw UsageError("--reward-normalization cumulative is not supported by the networked system "
@@ -179,6 +183,7 @@ wire::GameSpec ToGameSpec(const RunSpec& spec) {
   out.mode(spec.mode == RunMode::kLockstep ? wire::RUN_MODE_LOCKSTEP : wire::RUN_MODE_ASYNC);
   out.total_automata(spec.total_automata);
   out.shard_size(spec.shard_size);
+  out.partitions(static_cast<std::uint32_t>(spec.partitions));
   return out;
 }
 
@@ -209,7 +214,11 @@ RunSpec FromGameSpec(const wire::GameSpec& in, const std::string& expect_game_ha
   const RunMode mode = in.mode() == wire::RUN_MODE_LOCKSTEP ? RunMode::kLockstep : RunMode::kAsync;
   GamePtr game = known != nullptr ? known->game : DecodeGame(in.game_definition());
   if (known == nullptr) Codes().add(std::make_shared<const CodedGame>(CodedGame{game, in.game_definition(), hash}));
-  RunSpec spec = MakeRunSpec(std::move(game), config, in.seed(), mode, in.run_id());
+  if (in.partitions() < 1 || in.partitions() > static_cast<std::uint32_t>(kMaxPartitions)) {
+    throw UsageError("GameSpec: partitions " + std::to_string(in.partitions()) + " is not 1.." +
+                     std::to_string(kMaxPartitions));
+  }
+  RunSpec spec = MakeRunSpec(std::move(game), config, in.seed(), mode, in.run_id(), static_cast<int>(in.partitions()));
   if (spec.total_automata != in.total_automata() || spec.shard_size != in.shard_size() ||
       static_cast<std::uint32_t>(spec.game->num_agents()) != in.num_agents()) {
     throw UsageError("GameSpec: total_automata, shard_size or num_agents disagree with the game");

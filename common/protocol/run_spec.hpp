@@ -23,6 +23,7 @@
 
 #include "common/algorithms/la_step.hpp"
 #include "common/algorithms/learner.hpp"
+#include "common/protocol/partition_map.hpp"
 #include "common/proto/checkpoint.pb.h"
 #include "lamas_wire.h"
 
@@ -47,6 +48,7 @@ struct RunSpec {
   int dummy_groups = 0;     // resolved: 0 when the variant has no dummies
   std::uint32_t total_automata = 0;
   std::uint32_t shard_size = 0;
+  int partitions = 1;       // store partitions (partition_map.hpp)
 
   LaParams params() const { return LaParamsFromConfig(config, variant, *game); }
   // The randomness of run 0 (a networked run is `lamas train --runs 1`).
@@ -57,8 +59,10 @@ struct RunSpec {
 // other than the four LA ones, cumulative reward normalisation (its reward
 // history is state shared by every actor) and walking dummies (their positions
 // would have to travel on the wire: see docs/protocol.md, "Limits").
+// `partitions`: the store processes the table is split over (partition_map.hpp);
+// UsageError when the game has fewer states than that.
 RunSpec MakeRunSpec(GamePtr game, const RunConfig& config, std::uint64_t seed, RunMode mode,
-                    std::uint64_t run_id);
+                    std::uint64_t run_id, int partitions = 1);
 
 wire::GameSpec ToGameSpec(const RunSpec& spec);
 

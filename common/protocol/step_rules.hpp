@@ -13,11 +13,14 @@
 //   const int action = RealAction(spec, replica.table(), tick.step(), tick.old_state(), agent);
 #pragma once
 
+#include <algorithm>
+
 #include <cstdint>
 #include <vector>
 
 #include "common/algorithms/dummy_agents.hpp"
 #include "common/algorithms/la_step.hpp"
+#include "common/protocol/partition_map.hpp"
 #include "common/protocol/run_spec.hpp"
 #include "lamas_wire.h"
 
@@ -78,5 +81,26 @@ void ExpectedUpdates(const ProbabilityTable& table, StateId old_state,
                      std::vector<AutomatonId>& out);
 
 wire::Reinforcement ToWire(const PendingUpdate& update);
+
+// Sorts `updates` by the store partition owning each automaton, keeping their
+// order within a partition, and calls emit(partition, first, end) once per
+// partition that has any, in partition order (one partition: all at once).
+template <class Emit>
+void ForEachPartition(const PartitionMap& map, std::vector<PendingUpdate>& updates, Emit&& emit) {
+  if (updates.empty()) return;
+  if (map.partitions() == 1) {
+    emit(0, updates.begin(), updates.end());
+    return;
+  }
+  const auto owner = [&](const PendingUpdate& u) { return map.owner(static_cast<std::uint32_t>(u.automaton)); };
+  std::stable_sort(updates.begin(), updates.end(),
+                   [&](const PendingUpdate& a, const PendingUpdate& b) { return owner(a) < owner(b); });
+  for (auto first = updates.begin(); first != updates.end();) {
+    const int p = owner(*first);
+    auto end = std::find_if(first, updates.end(), [&](const PendingUpdate& u) { return owner(u) != p; });
+    emit(p, first, end);
+    first = end;
+  }
+}
 
 }  // namespace lamas::protocol

@@ -21,6 +21,8 @@ const std::vector<CounterField>& CounterFields() {
       {"malformed_batch", &C::malformed_batch, true},
       {"empty_batch", &C::empty_batch, true},
       {"oversized_batch", &C::oversized_batch, true},
+      {"wrong_partition", &C::wrong_partition, true},
+      {"not_owned", &C::not_owned, true},
       {"duplicates", &C::duplicates, false},
       {"conflicts", &C::conflicts, false},
       {"own_dummy_updates", &C::own_dummy_updates, false},
@@ -79,11 +81,13 @@ std::vector<std::pair<const char*, std::uint64_t>> RejectedByKind(const wire::St
 
 std::uint64_t RejectedTotal(const wire::StoreStats& stats) { return CountersFromStats(stats).rejected(); }
 
-wire::StoreStats ToStoreStats(const RunSpec& spec, const StoreCounters& c, std::uint64_t version,
+wire::StoreStats ToStoreStats(const RunSpec& spec, int partition, const StoreCounters& c, std::uint64_t version,
                               double updates_per_second) {
   wire::StoreStats out;
   out.run_id(spec.run_id);
+  out.partition(static_cast<std::uint32_t>(partition));
   out.version(version);
+  out.ready_version(version);
   out.batches(c.batches);
   out.applied(c.applied);
   for (const CounterField& f : CounterFields()) {
@@ -97,11 +101,15 @@ wire::StoreStats ToStoreStats(const RunSpec& spec, const StoreCounters& c, std::
   return out;
 }
 
+StoreSeat SeatOf(const RunSpec& spec, int partition) {
+  return {partition, PartitionMap(spec).automata(partition)};
+}
+
 std::size_t BatchLimit(const RunSpec& spec) {
   return std::max<std::size_t>(4096, 4 * static_cast<std::size_t>(spec.total_automata));
 }
 
-bool AcceptBatchHeader(const RunSpec& spec, const wire::ReinforcementBatch& batch,
+bool AcceptBatchHeader(const RunSpec& spec, int partition, const wire::ReinforcementBatch& batch,
                        StoreCounters& counters) {
   ++counters.batches;
   if (batch.run_id() != spec.run_id) {
@@ -120,13 +128,21 @@ bool AcceptBatchHeader(const RunSpec& spec, const wire::ReinforcementBatch& batc
     ++counters.oversized_batch;
     return false;
   }
+  if (batch.partition() != static_cast<std::uint32_t>(partition)) {
+    ++counters.wrong_partition;
+    return false;
+  }
   return true;
 }
 
-bool AcceptReinforcement(const ProbabilityTable& table, const wire::Reinforcement& update,
+bool AcceptReinforcement(const ProbabilityTable& table, AutomatonRange owned, const wire::Reinforcement& update,
                          StoreCounters& counters) {
   if (update.automaton() >= static_cast<std::uint32_t>(table.num_automata())) {
     ++counters.unknown_automaton;
+    return false;
+  }
+  if (!owned.holds(update.automaton())) {
+    ++counters.not_owned;
     return false;
   }
   if (update.action() >= table.num_actions(static_cast<AutomatonId>(update.automaton()))) {
@@ -144,14 +160,14 @@ bool AcceptReinforcement(const ProbabilityTable& table, const wire::Reinforcemen
   return true;
 }
 
-std::uint64_t ApplyBatch(const RunSpec& spec, const wire::ReinforcementBatch& batch,
+std::uint64_t ApplyBatch(const RunSpec& spec, const StoreSeat& seat, const wire::ReinforcementBatch& batch,
                          ProbabilityTable& table, StoreCounters& counters,
                          std::vector<std::uint8_t>& changed) {
-  if (!AcceptBatchHeader(spec, batch, counters)) return 0;
+  if (!AcceptBatchHeader(spec, seat.partition, batch, counters)) return 0;
   const LinearScheme scheme = spec.params().scheme;
   std::uint64_t applied = 0;
   for (const wire::Reinforcement& update : batch.reinforcements()) {
-    if (!AcceptReinforcement(table, update, counters)) continue;
+    if (!AcceptReinforcement(table, seat.owned, update, counters)) continue;
     const auto id = static_cast<AutomatonId>(update.automaton());
     table.update(id, update.action(), update.beta(), scheme);
     changed[update.automaton() / spec.shard_size] = 1;
@@ -161,9 +177,10 @@ std::uint64_t ApplyBatch(const RunSpec& spec, const wire::ReinforcementBatch& ba
   return applied;
 }
 
-LockstepCollector::LockstepCollector(const RunSpec& spec, DummyLayout& layout,
+LockstepCollector::LockstepCollector(const RunSpec& spec, StoreSeat seat, DummyLayout& layout,
                                      const ProbabilityTable& table)
     : spec_(&spec),
+      seat_(seat),
       layout_(&layout),
       table_(&table),
       slot_(table.num_automata(), -1),
@@ -180,6 +197,9 @@ void LockstepCollector::on_tick(const wire::Tick& tick) {
   tick_ = tick;
   ExpectedUpdates(*table_, tick.old_state(), layout_->acting(tick.old_state(), tick.dummies_act()),
                   *layout_, expected_);
+  if (seat_.owned.size() != static_cast<std::uint32_t>(table_->num_automata())) {
+    std::erase_if(expected_, [&](AutomatonId id) { return !seat_.owned.holds(static_cast<std::uint32_t>(id)); });
+  }
   held_expected_ = 0;
   for (AutomatonId id : expected_) {
     wanted_[id] = 1;
@@ -201,7 +221,7 @@ void LockstepCollector::hold(const wire::Reinforcement& update, StoreCounters& c
 }
 
 void LockstepCollector::on_batch(const wire::ReinforcementBatch& batch, StoreCounters& counters) {
-  if (!AcceptBatchHeader(*spec_, batch, counters)) return;
+  if (!AcceptBatchHeader(*spec_, seat_.partition, batch, counters)) return;
   if (batch.step() > step_) {  // nobody can compute a step the store has not opened
     ++counters.malformed_batch;
     return;
@@ -210,7 +230,7 @@ void LockstepCollector::on_batch(const wire::ReinforcementBatch& batch, StoreCou
   // its kind whatever step it names.
   const bool stale = batch.step() < step_;
   for (const wire::Reinforcement& update : batch.reinforcements()) {
-    if (!AcceptReinforcement(*table_, update, counters)) continue;
+    if (!AcceptReinforcement(*table_, seat_.owned, update, counters)) continue;
     if (stale) {
       ++counters.duplicates;
     } else {
@@ -231,19 +251,24 @@ std::size_t LockstepCollector::hold_computed(std::span<const PendingUpdate> upda
   return added;
 }
 
+const std::vector<PendingUpdate>& LockstepCollector::held_updates() {
+  ordered_.clear();
+  if (!complete()) return ordered_;
+  for (AutomatonId id : expected_) {
+    const Held& held = held_[slot_[id]];
+    ordered_.push_back({id, held.action, held.beta});
+  }
+  return ordered_;
+}
+
 void LockstepCollector::resume_at(std::uint64_t step) {
   reset();
   step_ = step;
 }
 
 bool LockstepCollector::try_apply(ProbabilityTable& table, StoreCounters& counters) {
-  if (!tick_ || held_expected_ < expected_.size()) return false;
-  ordered_.clear();
-  for (AutomatonId id : expected_) {
-    const Held& held = held_[slot_[id]];
-    ordered_.push_back({id, held.action, held.beta});
-  }
-  ApplyUpdates(ordered_, spec_->params().scheme, table);
+  if (!complete()) return false;
+  ApplyUpdates(held_updates(), spec_->params().scheme, table);
   counters.applied += ordered_.size();
   ++step_;
   reset();

@@ -44,6 +44,8 @@ struct StoreCounters {
   std::uint64_t malformed_batch = 0;   // lockstep: of a step not yet opened
   std::uint64_t empty_batch = 0;
   std::uint64_t oversized_batch = 0;   // more than BatchLimit(spec) reinforcements
+  std::uint64_t wrong_partition = 0;   // a batch addressed to another store partition
+  std::uint64_t not_owned = 0;         // an automaton another partition owns
   std::uint64_t duplicates = 0;  // lockstep: already held, or of a step already applied
   std::uint64_t conflicts = 0;   // a duplicate with different values (a bug somewhere)
   std::uint64_t own_dummy_updates = 0;  // lockstep: computed by the store (no walker live)
@@ -73,8 +75,16 @@ StoreCounters CountersFromStats(const wire::StoreStats& stats);
 std::vector<std::pair<const char*, std::uint64_t>> RejectedByKind(const wire::StoreStats& stats);
 std::uint64_t RejectedTotal(const wire::StoreStats& stats);
 
-wire::StoreStats ToStoreStats(const RunSpec& spec, const StoreCounters& counters,
+wire::StoreStats ToStoreStats(const RunSpec& spec, int partition, const StoreCounters& counters,
                               std::uint64_t version, double updates_per_second);
+
+// Which part of the table a store serves: partition `partition` of
+// spec.partitions, owning the automata `owned` (the whole table for one store).
+struct StoreSeat {
+  int partition = 0;
+  AutomatonRange owned;
+};
+StoreSeat SeatOf(const RunSpec& spec, int partition);
 
 // The most reinforcements one batch may carry: a lockstep batch holds at most
 // one per automaton, an async walker sends --batch (default 2048) at a time, so
@@ -83,22 +93,24 @@ wire::StoreStats ToStoreStats(const RunSpec& spec, const StoreCounters& counters
 std::size_t BatchLimit(const RunSpec& spec);
 
 // False (and the matching counter incremented) when the batch is of another
-// run or game, empty, or larger than BatchLimit.
-bool AcceptBatchHeader(const RunSpec& spec, const wire::ReinforcementBatch& batch,
+// run, game or partition, empty, or larger than BatchLimit.
+bool AcceptBatchHeader(const RunSpec& spec, int partition, const wire::ReinforcementBatch& batch,
                        StoreCounters& counters);
-// False (and the matching counter incremented) when the update must not be applied.
-bool AcceptReinforcement(const ProbabilityTable& table, const wire::Reinforcement& update,
+// False (and the matching counter incremented) when the update must not be
+// applied (malformed, or of an automaton outside `owned`).
+bool AcceptReinforcement(const ProbabilityTable& table, AutomatonRange owned, const wire::Reinforcement& update,
                          StoreCounters& counters);
 
 // Async: checks and applies a whole batch in arrival order; marks the shards
 // it changed in `changed` (one flag per shard). Returns the updates applied.
-std::uint64_t ApplyBatch(const RunSpec& spec, const wire::ReinforcementBatch& batch,
+std::uint64_t ApplyBatch(const RunSpec& spec, const StoreSeat& seat, const wire::ReinforcementBatch& batch,
                          ProbabilityTable& table, StoreCounters& counters,
                          std::vector<std::uint8_t>& changed);
 
 class LockstepCollector {
  public:
-  LockstepCollector(const RunSpec& spec, DummyLayout& layout, const ProbabilityTable& table);
+  // Collects the updates of the automata `seat` owns.
+  LockstepCollector(const RunSpec& spec, StoreSeat seat, DummyLayout& layout, const ProbabilityTable& table);
 
   // The step being collected (= the steps applied so far).
   std::uint64_t step() const { return step_; }
@@ -118,6 +130,9 @@ class LockstepCollector {
   std::size_t hold_computed(std::span<const PendingUpdate> updates);
   std::size_t expected() const { return tick_ ? expected_.size() : 0; }
   std::size_t held_expected() const { return held_expected_; }
+  // When complete(): the held updates of the current step, in apply order
+  // (valid until the next call that changes the collector).
+  const std::vector<PendingUpdate>& held_updates();
   // Applies and advances when every expected update is held.
   bool try_apply(ProbabilityTable& table, StoreCounters& counters);
 
@@ -131,6 +146,7 @@ class LockstepCollector {
   void reset();
 
   const RunSpec* spec_;
+  StoreSeat seat_;
   DummyLayout* layout_;
   const ProbabilityTable* table_;
   std::uint64_t step_ = 0;

@@ -17,6 +17,14 @@
 // anyone has seen when it checkpoints every step, the lockstep default), and,
 // configured with the checkpoint found at start, resumes that run (refusing a
 // checkpoint of another run or game: UsageError).
+//
+// Partitioned (issue 14): store p of K applies, publishes and checkpoints only
+// the automata of its states (partition_map.hpp) and refuses the rest
+// (not_owned). Partition 0 assigns the walkers, each preferably to the
+// partition its groups' states are in. With K > 1 a store keeps a replica of
+// the other partitions' shards to compute its own dummy groups when no walker
+// is live, and does not follow the run position (a new referee cannot resume
+// a partitioned run; each store recovers its own part).
 #include <map>
 #include <optional>
 #include <set>
@@ -40,13 +48,18 @@ namespace {
 double Seconds(Time t) { return std::chrono::duration<double>(t).count(); }
 
 // The checkpoint's reason to be refused for this run, or "".
-std::string RefuseForRun(const proto::StoreCheckpoint& c, const RunSpec& spec, const ProbabilityTable& table) {
+std::string RefuseForRun(const proto::StoreCheckpoint& c, const RunSpec& spec, int partition,
+                         const ProbabilityTable& table) {
   if (c.run_id() != spec.run_id) {
     return "belongs to run " + std::to_string(c.run_id()) + ", not run " + std::to_string(spec.run_id);
   }
+  const PartitionId held{static_cast<int>(c.partition()), std::max(1, static_cast<int>(c.partitions()))};
+  if (held.index != partition || held.count != spec.partitions) {
+    return "is of store partition " + PartitionText(held) + ", not " + PartitionText({partition, spec.partitions});
+  }
   if (std::string why = ValidateAgainst(c, table, spec.game_hash); !why.empty()) return why;
   if (std::string why = RefuseRunConfig(c, spec.config); !why.empty()) return why;
-  return ValidatePositions(c, *spec.game);
+  return spec.partitions > 1 ? "" : ValidatePositions(c, *spec.game);
 }
 
 // Building a shard costs about this much per automaton (measured: a 1024-automaton
@@ -80,6 +93,15 @@ class StoreMachine::Impl {
     if (const auto* batch = SampleOf<wire::ReinforcementBatch>(input)) {
       take_batch(*batch);
       last_batch_ = now;
+    } else if (const auto* stats = SampleOf<wire::StoreStats>(input)) {
+      take_peer_stats(*stats);
+    } else if (const auto* shard = SampleOf<wire::AutomatonShard>(input)) {
+      // Partitioned: another partition's part of the table (one's own is
+      // applied to the view as it is published).
+      if (view_ && shard->shard() < NumShards(spec()) &&
+          map_->owner_of_shard(shard->shard()) != config_.partition) {
+        view_->apply(*shard);
+      }
     } else if (const auto* tick = SampleOf<wire::Tick>(input)) {
       take_tick(*tick);
     } else if (const auto* transition = SampleOf<wire::Transition>(input)) {
@@ -126,15 +148,39 @@ class StoreMachine::Impl {
  private:
   const RunSpec& spec() const { return *gate_.spec(); }
   bool lockstep() const { return spec().mode == RunMode::kLockstep; }
+  // The single store follows the run position (for its checkpoint: what a
+  // restarted referee continues from); a partition does not.
+  bool follows_run() const { return spec().partitions == 1; }
+  bool follows_position() const { return schedule_ && follows_run(); }
+  // The step the checkpoint schedule counts.
+  std::uint64_t run_step() const {
+    if (follows_run()) return position_->step();
+    return lockstep() ? collector_->step() : 0;
+  }
 
   void begin(Time now, Outbox& out) {
     now_ = now;
+    if (spec().partitions != config_.partitions) {
+      throw UsageError("GameSpec: run " + std::to_string(spec().run_id) + " splits the table over " +
+                       std::to_string(spec().partitions) + " store partition(s), not the " +
+                       std::to_string(config_.partitions) + " of --partition " +
+                       PartitionText({config_.partition, config_.partitions}));
+    }
+    seat_ = SeatOf(spec(), config_.partition);
+    map_.emplace(spec());
     table_.emplace(*spec().game);
     layout_.emplace(spec());
-    collector_.emplace(spec(), *layout_, *table_);
+    if (spec().partitions > 1) view_.emplace(spec());
+    peer_ready_.assign(spec().partitions, 0);
+    peer_seen_.assign(spec().partitions, 0);
+    collector_.emplace(spec(), seat_, *layout_, *table_);
     K_.emplace(spec().config);
     position_.emplace(spec());
     changed_.assign(NumShards(spec()), 0);
+    group_partition_.resize(layout_->num_groups());
+    for (int g = 0; g < layout_->num_groups(); ++g) {
+      group_partition_[g] = map_->owner(static_cast<std::uint32_t>(table_->automaton(layout_->position(g), 0)));
+    }
     roster_.emplace(std::chrono::duration_cast<std::chrono::milliseconds>(config_.walker_timeout));
     if (config_.checkpoint) {
       const std::int64_t steps =
@@ -147,29 +193,38 @@ class StoreMachine::Impl {
     // A fresh run's first checkpoint: a referee restarted before step 0 is
     // applied finds the run to continue.
     if (schedule_ && !resumed_) checkpoint(now, out);
-    publish_all(version_, out);
+    // A partition resumed with a pending step may have published the version
+    // after it before it died: it publishes once it knows whether the others
+    // are ready for that version (then it applies the step first).
+    awaiting_peers_ = barrier() && ready_ > version_;
+    if (!awaiting_peers_) publish_all(version_, out);
+    if (barrier()) publish_stats(now, out);  // the other partitions learn where it stands
     reassign(out);
     last_stats_ = now;
     next_publish_ = now;
   }
 
   void resume(Time now, const proto::StoreCheckpoint& c, Outbox& out) {
-    if (std::string why = RefuseForRun(c, spec(), *table_); !why.empty()) {
+    if (std::string why = RefuseForRun(c, spec(), config_.partition, *table_); !why.empty()) {
       throw UsageError("checkpoint: " + why + "; refusing to start over it");
     }
     RestoreTable(c, *table_);
     counters_ = CountersFromProto(c.counters());
     epoch_ = c.assignment_epoch();
-    position_->restore(c, self_.resumed_episodes(c));
-    logged_ = position_->finished().size();
+    if (follows_run()) {
+      position_->restore(c, self_.resumed_episodes(c));
+      logged_ = position_->finished().size();
+    }
     version_ = c.version();
     if (lockstep()) collector_->resume_at(c.version());
+    if (barrier() && c.has_pending()) restore_pending(c.pending());
     covered_step_ = ~0ull;
-    if (schedule_) schedule_->mark(position_->step(), AsTimePoint(now));
+    if (schedule_) schedule_->mark(run_step(), AsTimePoint(now));
     resumed_ = true;
     out.log("resumed run " + std::to_string(spec().run_id) + " at version " + std::to_string(version_) +
-            " (step " + std::to_string(position_->step()) + ", episode " + std::to_string(position_->episode()) +
-            ", table " + table_->sha256().substr(0, 12) + ")");
+            (follows_run() ? " (step " + std::to_string(position_->step()) + ", episode " +
+                                 std::to_string(position_->episode()) + ", table " + table_->sha256().substr(0, 12) + ")"
+                           : " (partition " + PartitionText({config_.partition, spec().partitions}) + ")"));
   }
 
   // --- inputs -------------------------------------------------------------
@@ -184,7 +239,7 @@ class StoreMachine::Impl {
       counters_.duplicates += batch.reinforcements().size();
       return;
     }
-    if (ApplyBatch(spec(), batch, *table_, counters_, changed_) > 0) note_agent_batch(batch);
+    if (ApplyBatch(spec(), seat_, batch, *table_, counters_, changed_) > 0) note_agent_batch(batch);
   }
 
   // Async: the agents' progress, for agents acting on tables that hold their
@@ -209,11 +264,11 @@ class StoreMachine::Impl {
       if (tick.step() > collector_->step()) next_ticks_[tick.step()] = tick;
       collector_->on_tick(tick);
     }
-    if (schedule_ && tick.step() >= position_->step()) ticks_of_[tick.step()] = tick;
+    if (follows_position() && tick.step() >= position_->step()) ticks_of_[tick.step()] = tick;
   }
 
   void take_transition(const wire::Transition& t) {
-    if (!schedule_ || t.run_id() != spec().run_id || t.step() < position_->step()) return;
+    if (!follows_position() || t.run_id() != spec().run_id || t.step() < position_->step()) return;
     try {
       FromTransition(spec(), t);  // checked here: the position must never trip over it
     } catch (const UsageError&) {
@@ -224,6 +279,7 @@ class StoreMachine::Impl {
   }
 
   void take_heartbeat(Time now, const wire::WalkerHeartbeat& beat, Outbox& out) {
+    // (group_partition_ is filled in begin, before any heartbeat is taken.)
     if (beat.run_id() != spec().run_id) return;
     bool changed = roster_->seen(beat.walker().to_string(), AsTimePoint(now));
     // A restarted store continues the epochs above what walkers hold, or
@@ -240,12 +296,12 @@ class StoreMachine::Impl {
   void advance(Time now, Outbox& out) {
     now_ = now;
     if (lockstep()) {
-      while (cover_unwalked(), apply_lockstep(now, out)) {
+      while (!held_back(out) && (cover_unwalked(), apply_lockstep(now, out))) {
       }
       report_wait(now, out);
     } else {
       follow_async();
-      if (schedule_ && schedule_->due(position_->step(), AsTimePoint(now))) checkpoint(now, out);
+      if (schedule_ && schedule_->due(run_step(), AsTimePoint(now))) checkpoint(now, out);
       if (publish_due(now)) publish_changed(now, out);
     }
     if (now - last_stats_ >= config_.stats_period) publish_stats(now, out);
@@ -255,19 +311,31 @@ class StoreMachine::Impl {
   // Step t is applied once all its updates are in and, when checkpointing,
   // its transition too (the position after it depends on it); the checkpoint
   // of version t + 1 is written before anyone sees that version.
+  //
+  // Over several partitions a step is applied in two phases: once this
+  // partition holds all its updates of step t it checkpoints them (the table
+  // at t and the held updates) and announces ready_version t + 1 in its
+  // StoreStats; it applies and publishes version t + 1 once every partition
+  // is ready for it. So no partition's shards pass version t while another
+  // still needs step t's updates, computed from version t, and a restarted
+  // partition has what it announced.
   bool apply_lockstep(Time now, Outbox& out) {
     if (!collector_->complete()) return false;
     const std::uint64_t step = collector_->step();
     const auto transition = transitions_of_.find(step);
-    if (schedule_ && transition == transitions_of_.end()) return false;
+    if (follows_position() && transition == transitions_of_.end()) return false;
+    if (barrier()) {
+      if (ready_ < step + 1) announce_ready(now, out);
+      if (lowest_ready() < step + 1) return false;
+    }
     const wire::Tick tick = *collector_->tick();
     if (!collector_->try_apply(*table_, counters_)) return false;
     version_ = collector_->step();
-    if (schedule_) {
+    if (follows_position()) {
       position_->on_applied(tick, transition->second, *layout_, *table_);
       forget_before(collector_->step());
-      if (schedule_->due(collector_->step(), AsTimePoint(now))) checkpoint(now, out);
     }
+    if (!barrier() && schedule_ && schedule_->due(collector_->step(), AsTimePoint(now))) checkpoint(now, out);
     publish_all(collector_->step(), out);
     next_ticks_.erase(next_ticks_.begin(), next_ticks_.lower_bound(collector_->step()));
     if (const auto next = next_ticks_.find(collector_->step()); next != next_ticks_.end()) {
@@ -276,16 +344,21 @@ class StoreMachine::Impl {
     return true;
   }
 
-  // Lockstep: with no walker live, the current step's acting dummy groups are
-  // computed here, from the table at the step's start (the store's own).
-  // Walkers that join later send the same updates: harmless duplicates.
+  // Lockstep: with no walker live, the current step's acting dummy groups
+  // (of this partition's states) are computed here, from the table at the
+  // step's start: the store's own, or, partitioned, its view of the whole
+  // table once every shard of that version is in. Walkers that join later
+  // send the same updates: harmless duplicates.
   void cover_unwalked() {
     if (roster_->size() > 0 || !collector_->has_tick() || covered_step_ == collector_->step()) return;
+    if (view_ && !view_->at_version(collector_->step())) return;
     const wire::Tick& tick = *collector_->tick();
     covered_step_ = collector_->step();
-    const std::vector<int> acting = layout_->acting(tick.old_state(), tick.dummies_act());
+    std::vector<int> acting = layout_->acting(tick.old_state(), tick.dummies_act());
+    if (view_) std::erase_if(acting, [&](int g) { return group_partition_[g] != config_.partition; });
     own_.clear();
-    DummyUpdates(spec(), *table_, *layout_, K_->at(tick.episode()), tick.step(), acting, own_);
+    DummyUpdates(spec(), view_ ? view_->table() : *table_, *layout_, K_->at(tick.episode()), tick.step(), acting,
+                 own_);
     counters_.own_dummy_updates += collector_->hold_computed(own_);
   }
 
@@ -303,7 +376,11 @@ class StoreMachine::Impl {
     } else {
       what = std::to_string(collector_->expected() - collector_->held_expected()) + " of " +
              std::to_string(collector_->expected()) + " updates";
-      if (schedule_ && collector_->complete()) what += " (all held) and the step's transition";
+      if (follows_position() && collector_->complete()) what += " (all held) and the step's transition";
+      if (view_ && roster_->size() == 0 && !view_->at_version(collector_->step())) {
+        what += ", the other partitions' table at version " + std::to_string(collector_->step()) + " (view " +
+                view_->describe() + ")";
+      }
     }
     out.log("step " + std::to_string(collector_->step()) + ": waiting for " + what + "; " +
             std::to_string(roster_->live().size()) + " walker(s) live, assignment epoch " + std::to_string(epoch_));
@@ -315,7 +392,7 @@ class StoreMachine::Impl {
   // position jumps to the next held Tick rather than wait for ever (and hold
   // every later step meanwhile).
   void follow_async() {
-    if (!schedule_) return;
+    if (!follows_position()) return;
     for (;;) {
       const auto tick = ticks_of_.find(position_->step());
       const auto t = transitions_of_.find(position_->step());
@@ -371,6 +448,80 @@ class StoreMachine::Impl {
 
   // --- outputs ------------------------------------------------------------
 
+  // --- partitions (lockstep) ------------------------------------------------
+
+  bool barrier() const { return lockstep() && spec().partitions > 1; }
+
+  void take_peer_stats(const wire::StoreStats& stats) {
+    if (!barrier() || stats.run_id() != spec().run_id) return;
+    const auto q = static_cast<std::size_t>(stats.partition());
+    if (q >= peer_ready_.size() || q == static_cast<std::size_t>(config_.partition)) return;
+    peer_ready_[q] = std::max(peer_ready_[q], stats.ready_version());
+    peer_seen_[q] = 1;
+  }
+
+  // A resumed partition with a pending step: once every other partition has
+  // said where it stands, it either applies the step (all are ready for the
+  // next version) or publishes the version it holds.
+  bool held_back(Outbox& out) {
+    if (!awaiting_peers_) return false;
+    for (std::size_t q = 0; q < peer_seen_.size(); ++q) {
+      if (q != static_cast<std::size_t>(config_.partition) && !peer_seen_[q]) return true;
+    }
+    awaiting_peers_ = false;
+    if (lowest_ready() < ready_) publish_all(version_, out);
+    return false;
+  }
+
+  std::uint64_t lowest_ready() const {
+    std::uint64_t low = ready_;
+    for (std::size_t q = 0; q < peer_ready_.size(); ++q) {
+      if (q != static_cast<std::size_t>(config_.partition)) low = std::min(low, peer_ready_[q]);
+    }
+    return low;
+  }
+
+  // Every update of the current step is held: made durable, then announced.
+  void announce_ready(Time now, Outbox& out) {
+    if (schedule_) checkpoint(now, out);
+    ready_ = collector_->step() + 1;
+    publish_stats(now, out);
+  }
+
+  void restore_pending(const proto::PendingStep& p) {
+    wire::Tick tick;
+    tick.run_id(spec().run_id);
+    tick.step(p.step());
+    tick.episode(p.episode());
+    tick.episode_step(p.episode_step());
+    tick.old_state(p.old_state());
+    tick.dummies_act(p.dummies_act());
+    collector_->on_tick(tick);
+    std::vector<PendingUpdate> held;
+    for (int i = 0; i < p.automata_size(); ++i) {
+      held.push_back({static_cast<AutomatonId>(p.automata(i)), static_cast<int>(p.actions(i)), p.betas(i)});
+    }
+    collector_->hold_computed(held);
+    LAMAS_CHECK(collector_->complete(), "a checkpoint's pending step holds every update of its partition");
+    ready_ = p.step() + 1;
+  }
+
+  void fill_pending(proto::StoreCheckpoint& c) {
+    if (!barrier() || !collector_->complete()) return;
+    proto::PendingStep& p = *c.mutable_pending();
+    const wire::Tick& tick = *collector_->tick();
+    p.set_step(collector_->step());
+    p.set_episode(tick.episode());
+    p.set_episode_step(tick.episode_step());
+    p.set_old_state(tick.old_state());
+    p.set_dummies_act(tick.dummies_act());
+    for (const PendingUpdate& u : collector_->held_updates()) {
+      p.add_automata(static_cast<std::uint32_t>(u.automaton));
+      p.add_actions(static_cast<std::uint32_t>(u.action));
+      p.add_betas(u.beta);
+    }
+  }
+
   void checkpoint(Time now, Outbox& out, bool last = false) {
     const bool sync = last || config_.checkpoint_sync_seconds <= 0 ||
                       !synced_once_ || Seconds(now - last_sync_) >= config_.checkpoint_sync_seconds;
@@ -382,10 +533,18 @@ class StoreMachine::Impl {
     c.set_seed(spec().seed);
     WriteRunConfig(spec().config, c);
     c.set_version(lockstep() ? collector_->step() : counters_.applied);
-    position_->fill(c);
-    const auto& finished = position_->finished();
-    for (std::size_t i = logged_; i < finished.size(); ++i) write.append.push_back(finished[i]);
-    logged_ = finished.size();
+    c.set_partition(static_cast<std::uint32_t>(config_.partition));
+    c.set_partitions(static_cast<std::uint32_t>(spec().partitions));
+    if (follows_run()) {
+      position_->fill(c);
+      const auto& finished = position_->finished();
+      for (std::size_t i = logged_; i < finished.size(); ++i) write.append.push_back(finished[i]);
+      logged_ = finished.size();
+    } else {
+      c.set_old_state(-1);
+      c.set_step(run_step());
+      fill_pending(c);
+    }
     for (int g = 0; g < layout_->num_groups(); ++g) c.add_dummy_positions(layout_->position(g));
     *c.mutable_counters() = CountersToProto(counters_);
     c.set_assignment_epoch(epoch_);
@@ -395,18 +554,24 @@ class StoreMachine::Impl {
       last_sync_ = now;
       synced_once_ = true;
     }
-    schedule_->mark(position_->step(), AsTimePoint(now));
+    schedule_->mark(run_step(), AsTimePoint(now));
     ++checkpoints_;
   }
 
   void publish_all(std::uint64_t version, Outbox& out) {
     version_ = version;
     const std::uint64_t agent_steps = lockstep() ? version : agent_steps_;
-    for (std::uint32_t s = 0; s < changed_.size(); ++s) {
-      out.publish(MakeShard(spec(), *table_, s, version, agent_steps));
+    const ShardSpan own = map_->shards(config_.partition);
+    for (std::uint32_t s = own.first; s < own.end; ++s) {
+      publish_shard(MakeShard(spec(), *table_, s, version, agent_steps), out);
       changed_[s] = 0;
     }
     published_agent_steps_ = agent_steps_;
+  }
+
+  void publish_shard(wire::AutomatonShard shard, Outbox& out) {
+    if (view_) view_->apply(shard);
+    out.publish(std::move(shard));
   }
 
   // Async publication is due every publish_period, and at once when the
@@ -420,9 +585,10 @@ class StoreMachine::Impl {
   void publish_changed(Time now, Outbox& out) {
     version_ = counters_.applied;
     std::int64_t automata = 0;
-    for (std::uint32_t s = 0; s < changed_.size(); ++s) {
+    const ShardSpan own = map_->shards(config_.partition);
+    for (std::uint32_t s = own.first; s < own.end; ++s) {
       if (!changed_[s]) continue;
-      out.publish(MakeShard(spec(), *table_, s, version_, agent_steps_));
+      publish_shard(MakeShard(spec(), *table_, s, version_, agent_steps_), out);
       automata += spec().shard_size;
       changed_[s] = 0;
     }
@@ -446,14 +612,20 @@ class StoreMachine::Impl {
   void publish_stats(Time now, Outbox& out) {
     const double dt = Seconds(now - last_stats_);
     const double rate = dt > 0 ? static_cast<double>(counters_.applied - applied_at_stats_) / dt : 0;
-    out.publish(ToStoreStats(spec(), counters_, version_, rate));
+    wire::StoreStats stats = ToStoreStats(spec(), config_.partition, counters_, version_, rate);
+    if (barrier()) stats.ready_version(ready_);
+    out.publish(std::move(stats));
     last_stats_ = now;
     applied_at_stats_ = counters_.applied;
   }
 
+  // Partition 0 assigns every walker; the others only watch the roster (a
+  // live walker means the dummy groups are computed).
   void reassign(Outbox& out) {
+    if (config_.partition != 0) return;
     ++epoch_;
-    const std::map<std::string, std::vector<int>> next = AssignGroups(spec().dummy_groups, roster_->live());
+    const std::map<std::string, std::vector<int>> next =
+        AssignGroups(group_partition_, spec().partitions, roster_->live());
     for (const auto& [walker, groups] : assigned_) {
       if (next.count(walker) == 0) write_assignment(walker, {}, out);
     }
@@ -474,6 +646,14 @@ class StoreMachine::Impl {
   StoreMachine& self_;
   StoreConfig config_;
   SpecGate gate_;
+  StoreSeat seat_;
+  std::optional<PartitionMap> map_;
+  std::optional<TableReplica> view_;      // partitioned: the whole table, at whole versions
+  std::vector<int> group_partition_;      // per dummy group: the partition of its state
+  std::uint64_t ready_ = 0;               // barrier: the version this partition is ready for
+  std::vector<std::uint64_t> peer_ready_; // ... and the others', from their StoreStats
+  std::vector<std::uint8_t> peer_seen_;   // ... once heard from
+  bool awaiting_peers_ = false;           // resumed with a pending step, nothing published yet
   std::optional<ProbabilityTable> table_;
   std::optional<DummyLayout> layout_;
   std::optional<LockstepCollector> collector_;

@@ -43,7 +43,10 @@ TableReplica::TableReplica(const RunSpec& spec)
       table_(*spec.game),
       versions_(NumShards(spec), 0),
       received_(NumShards(spec), 0),
-      missing_(NumShards(spec)) {}
+      missing_(NumShards(spec)),
+      staging_(spec.mode == RunMode::kLockstep && spec.partitions > 1) {
+  if (staging_) staged_.resize(NumShards(spec));
+}
 
 bool TableReplica::valid(const wire::AutomatonShard& shard, const ShardView& view) const {
   if (shard.run_id() != spec_->run_id || shard.game_hash() != spec_->game_hash) return false;
@@ -79,6 +82,18 @@ bool TableReplica::apply(const wire::AutomatonShard& shard) {
   }
   const std::uint32_t s = shard.shard();
   if (received_[s] && shard.version() < versions_[s]) return true;  // an older copy
+  if (staging_ && complete() && shard.version() > min_version()) {
+    if (!staged_[s] || staged_[s]->version() < shard.version()) staged_[s] = shard;
+    advance();
+    return true;
+  }
+  write(view, shard);
+  if (staging_) advance();
+  return true;
+}
+
+void TableReplica::write(const ShardView& view, const wire::AutomatonShard& shard) {
+  const std::uint32_t s = shard.shard();
   for (std::uint32_t a = view.first(); a < view.first() + view.count(); ++a) {
     table_.assign(static_cast<AutomatonId>(a), view.probabilities(a));
   }
@@ -88,7 +103,20 @@ bool TableReplica::apply(const wire::AutomatonShard& shard) {
   }
   versions_[s] = shard.version();
   agent_steps_ = std::max<std::uint64_t>(agent_steps_, shard.agent_steps());
-  return true;
+}
+
+void TableReplica::advance() {
+  if (!complete()) return;
+  std::uint64_t target = kFinalVersion;
+  for (std::uint32_t s = 0; s < versions_.size(); ++s) {
+    target = std::min(target, staged_[s] ? staged_[s]->version() : versions_[s]);
+  }
+  if (target <= min_version()) return;
+  for (auto& staged : staged_) {
+    if (!staged || staged->version() > target) continue;
+    write(ShardView(*staged), *staged);
+    staged.reset();
+  }
 }
 
 std::string TableReplica::describe() const {

@@ -6,7 +6,9 @@
 // republishes every shard after each step with version = the number of steps
 // applied, so at_version(t) means "the table as it was at the start of step t"
 // (design S5). Shards of another run or game, or malformed ones, are refused
-// (counted), never applied: wire data never trips a contract check.
+// (counted), never applied: wire data never trips a contract check. In a
+// lockstep run over several store partitions the replica moves from one
+// version to the next only when every shard of the next is in.
 //
 //   TableReplica replica(spec);
 //   for (const auto& shard : shards.take()) replica.apply(shard);
@@ -15,6 +17,7 @@
 
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -57,6 +60,9 @@ class TableReplica {
 
  private:
   bool valid(const wire::AutomatonShard& shard, const ShardView& view) const;
+  void write(const ShardView& view, const wire::AutomatonShard& shard);
+  // Staging: applies the staged shards once every shard has a newer version.
+  void advance();
 
   const RunSpec* spec_;
   ProbabilityTable table_;
@@ -65,6 +71,12 @@ class TableReplica {
   std::uint32_t missing_;
   std::uint64_t refused_ = 0;
   std::uint64_t agent_steps_ = 0;
+  // Lockstep with several store partitions: each publishes its shards of
+  // version t + 1 once its own part of step t is applied, while another may
+  // still wait for step t's updates, computed from version t. A shard newer
+  // than the rest waits here, so the table is only ever one whole version.
+  bool staging_;
+  std::vector<std::optional<wire::AutomatonShard>> staged_;
 };
 
 }  // namespace lamas::protocol

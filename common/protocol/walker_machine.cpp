@@ -73,6 +73,10 @@ class WalkerMachine::Impl {
   bool finished() const { return finished_; }
   const RunSpec* spec_or_null() const { return gate_.spec(); }
   std::uint64_t sent() const { return sent_; }
+  std::uint64_t sent_off_home() const {
+    if (sent_to_.empty()) return 0;
+    return sent_ - *std::max_element(sent_to_.begin(), sent_to_.end());
+  }
 
  private:
   const RunSpec& spec() const { return *gate_.spec(); }
@@ -82,6 +86,8 @@ class WalkerMachine::Impl {
     replica_.emplace(spec());
     layout_.emplace(spec());
     K_.emplace(spec().config);
+    map_.emplace(spec());
+    sent_to_.assign(spec().partitions, 0);
     heartbeat(now, out);
   }
 
@@ -184,20 +190,26 @@ class WalkerMachine::Impl {
     return static_cast<double>(sweep_) < config_.sweeps_per_step * steps;
   }
 
+  // One batch per store partition the updates belong to.
   void send(std::uint64_t step, Outbox& out) {
-    wire::ReinforcementBatch batch;
-    batch.source(config_.id);
-    batch.role(wire::SOURCE_ROLE_WALKER);
-    batch.incarnation(config_.incarnation);
-    batch.run_id(spec().run_id);
-    batch.game_hash(spec().game_hash);
-    batch.step(step);
-    batch.batch(batches_++);
-    auto& updates = batch.reinforcements();
-    updates.reserve(updates_.size());
-    for (const PendingUpdate& u : updates_) updates.push_back(ToWire(u));
-    sent_ += updates_.size();
-    out.publish(std::move(batch));
+    ForEachPartition(*map_, updates_, [&](int partition, auto first, auto end) {
+      wire::ReinforcementBatch batch;
+      batch.source(config_.id);
+      batch.role(wire::SOURCE_ROLE_WALKER);
+      batch.incarnation(config_.incarnation);
+      batch.run_id(spec().run_id);
+      batch.game_hash(spec().game_hash);
+      batch.step(step);
+      batch.batch(batches_++);
+      batch.partition(static_cast<std::uint32_t>(partition));
+      auto& updates = batch.reinforcements();
+      updates.reserve(static_cast<std::size_t>(end - first));
+      for (auto u = first; u != end; ++u) updates.push_back(ToWire(*u));
+      const auto n = static_cast<std::uint64_t>(end - first);
+      sent_ += n;
+      sent_to_[partition] += n;
+      out.publish(std::move(batch));
+    });
   }
 
   WalkerMachine& self_;
@@ -207,6 +219,8 @@ class WalkerMachine::Impl {
   std::optional<TableReplica> replica_;
   std::optional<DummyLayout> layout_;
   std::optional<KByEpisode> K_;
+  std::optional<PartitionMap> map_;
+  std::vector<std::uint64_t> sent_to_;  // reinforcements sent, per store partition
   std::optional<wire::Tick> tick_;
   std::map<std::uint64_t, wire::Tick> due_;  // lockstep: announced steps not yet played
   std::uint64_t epoch_ = 0;
@@ -236,6 +250,7 @@ Time WalkerMachine::next_timer() const { return impl_->next_timer(); }
 bool WalkerMachine::finished() const { return impl_->finished(); }
 const RunSpec* WalkerMachine::spec() const { return impl_->spec_or_null(); }
 std::uint64_t WalkerMachine::reinforcements_sent() const { return impl_->sent(); }
+std::uint64_t WalkerMachine::reinforcements_off_home() const { return impl_->sent_off_home(); }
 
 void WalkerMachine::take_groups(std::vector<int>& held, const std::vector<int>& assigned) { held = assigned; }
 

@@ -14,7 +14,7 @@ Cluster::Cluster(std::uint64_t seed, LinkModel model, ClusterHooks& hooks, Trace
     : hooks_(hooks), trace_(trace), network_(queue_, SimRng(seed), model, counts_) {}
 
 int Cluster::add_node(NodeSpec spec) {
-  const int id = network_.add_endpoint(spec.host, spec.reads, spec.writes);
+  const int id = network_.add_endpoint(spec.host, spec.reads, spec.writes, spec.partition);
   Node node;
   node.clock = spec.clock;
   node.announced.assign(protocol::kNumTopics, -1);

@@ -37,6 +37,7 @@ struct NodeSpec {
   int host = 0;
   TopicMask reads = 0;
   TopicMask writes = 0;
+  int partition = -1;   // a store partition: reads only the batches addressed to it
   NodeClock clock;
   RoleMaker make;
   // Simulated processing time of one role call, from what it handled and

@@ -34,14 +34,19 @@ const char* TargetName(Target target) {
 
 namespace {
 
-// Any role node: the referee, the store, an agent or an initial walker.
+// Any role node: the referee, a store partition, an agent or an initial walker.
 std::pair<Target, int> AnyNode(const Topology& t, SimRng& rng) {
-  const std::uint64_t n = 2 + static_cast<std::uint64_t>(t.agents + t.walkers);
+  const std::uint64_t n = 1 + static_cast<std::uint64_t>(t.stores + t.agents + t.walkers);
   const auto k = static_cast<int>(rng.below(n));
   if (k == 0) return {Target::kReferee, 0};
-  if (k == 1) return {Target::kStore, 0};
-  if (k < 2 + t.agents) return {Target::kAgent, k - 2};
-  return {Target::kWalker, k - 2 - t.agents};
+  if (k < 1 + t.stores) return {Target::kStore, k - 1};
+  if (k < 1 + t.stores + t.agents) return {Target::kAgent, k - 1 - t.stores};
+  return {Target::kWalker, k - 1 - t.stores - t.agents};
+}
+
+// One of the store partitions (no draw when there is one).
+int AnyStore(const Topology& t, SimRng& rng) {
+  return t.stores > 1 ? static_cast<int>(rng.below(static_cast<std::uint64_t>(t.stores))) : 0;
 }
 
 }  // namespace
@@ -85,14 +90,16 @@ FaultPlan MakeFaultPlan(FaultOptions faults, const Topology& topology, Time wind
         const double u = rng.uniform();
         if (u < 0.3) {
           c.target = Target::kStore;
-          c.index = 0;
+          c.index = AnyStore(topology, rng);
         } else if (u < 0.5) {
           c.target = Target::kReferee;
           c.index = 0;
         } else {
           std::tie(c.target, c.index) = AnyNode(topology, rng);
         }
-      } while (c.target == Target::kReferee && !lockstep);
+        // An async referee is not restarted; nor is the referee of a
+        // partitioned run (its stores do not follow the run position).
+      } while (c.target == Target::kReferee && (!lockstep || topology.stores > 1));
       c.power_loss = c.target == Target::kStore && !lockstep && rng.chance(0.3);
       note_end(c.at + c.down_for);
       plan.crashes.push_back(c);

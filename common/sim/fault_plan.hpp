@@ -30,6 +30,7 @@ const char* FaultsName(FaultOptions faults);
 struct Topology {
   int agents = 2;
   int walkers = 0;
+  int stores = 1;       // store partitions
   protocol::RunMode mode = protocol::RunMode::kLockstep;
 };
 

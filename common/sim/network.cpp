@@ -65,11 +65,11 @@ void Network::grow(int nodes) {
   capacity_ = capacity;
 }
 
-int Network::add_endpoint(int host, TopicMask reads, TopicMask writes) {
+int Network::add_endpoint(int host, TopicMask reads, TopicMask writes, int partition) {
   LAMAS_CHECK(host >= 0 && host < num_hosts_, "a known host");
   const int node = static_cast<int>(endpoints_.size());
   LAMAS_CHECK(node < 0xffff, "fewer than 65535 nodes");
-  endpoints_.push_back(Endpoint{host, reads, writes, false, 0});
+  endpoints_.push_back(Endpoint{host, reads, writes, false, 0, partition});
   reader_topic_last_.resize(endpoints_.size() * protocol::kNumTopics, Time(0));
   grow(node + 1);
   for (int t = 0; t < protocol::kNumTopics; ++t) {
@@ -177,8 +177,11 @@ void Network::publish(int node, Payload payload, Time now) {
       held.push_back(LeaseInstance{instance, InstanceKeyText(*shared)});
     }
   }
+  const auto* batch = std::get_if<wire::ReinforcementBatch>(shared.get());
   for (int reader : readers_of_[static_cast<int>(topic)]) {
     if (reader == node || !endpoints_[reader].up || !matched(node, reader)) continue;
+    const int partition = endpoints_[reader].partition;
+    if (batch != nullptr && partition >= 0 && batch->partition() != static_cast<std::uint32_t>(partition)) continue;
     send(node, reader, writer, serial, shared, now, 0);
   }
 }

@@ -95,7 +95,9 @@ class Network {
   int add_host();
   void set_latency(int host_a, int host_b, Time one_way);
   // Endpoints are numbered like the cluster's nodes.
-  int add_endpoint(int host, TopicMask reads, TopicMask writes);
+  // `partition` >= 0: a store partition's endpoint, which reads only the
+  // reinforcement batches addressed to it (production: its own topic).
+  int add_endpoint(int host, TopicMask reads, TopicMask writes, int partition = -1);
   int host_of(int node) const { return endpoints_[node].host; }
   int num_hosts() const { return num_hosts_; }
   const LinkModel& model() const { return model_; }
@@ -137,6 +139,7 @@ class Network {
     TopicMask writes = 0;
     bool up = false;
     std::uint32_t incarnation = 0;
+    int partition = -1;
   };
   struct Retained {
     std::uint64_t serial;

@@ -34,12 +34,11 @@ class Schedule : public ClusterHooks {
         factory_(config.factory != nullptr ? *config.factory : default_factory_),
         seed_(seed),
         rng_(seed),
-        spec_(protocol::MakeRunSpec(config.game, config.config, config.seed, config.mode, RunIdFor(seed))),
+        spec_(protocol::MakeRunSpec(config.game, config.config, config.seed, config.mode, RunIdFor(seed), config.stores)),
         layout_(*config.game),
         plan_(MakePlan()),
         trace_(config.trace_tail, config.keep_trace),
         cluster_(rng_.next(), plan_.link, *this, trace_),
-        batches_(spec_, layout_),
         assignments_(spec_, layout_),
         reports_(spec_.run_id) {}
 
@@ -60,7 +59,8 @@ class Schedule : public ClusterHooks {
   static std::uint64_t RunIdFor(std::uint64_t seed) { return Mix64(seed ^ 0x6c616d6173ull) | 1; }
 
   FaultPlan MakePlan() {
-    const Topology topology{.agents = config_.game->num_agents(), .walkers = config_.walkers, .mode = config_.mode};
+    const Topology topology{
+        .agents = config_.game->num_agents(), .walkers = config_.walkers, .stores = config_.stores, .mode = config_.mode};
     // Faults fall while the run is going: about a millisecond a step without
     // them, several with them (re-announced steps, restarts).
     const Time window = std::max(Sec(2), Ms(4) * static_cast<std::int64_t>(reference_.steps));
@@ -117,11 +117,12 @@ class Schedule : public ClusterHooks {
     };
   }
 
-  int add(const std::string& name, RoleKind kind, RoleMaker make, TopicMask writes_too = 0) {
+  int add(const std::string& name, RoleKind kind, RoleMaker make, TopicMask writes_too = 0, int partition = -1) {
     NodeSpec spec;
     spec.name = name;
     spec.host = host_for_next();
-    spec.reads = MaskOf(protocol::TopicsReadBy(kind));
+    spec.partition = partition;
+    spec.reads = MaskOf(protocol::TopicsReadBy(kind, spec_.partitions));
     spec.writes = MaskOf(protocol::TopicsWrittenBy(kind)) | writes_too;
     spec.clock = clock();
     spec.make = std::move(make);
@@ -140,24 +141,35 @@ class Schedule : public ClusterHooks {
       // boot within 50 ms, and the plan's faults fall in the run, not before it.
       c.start_grace = Ms(200);
       c.track_nash = false;
-      if (lockstep && incarnation > 1) {
-        if (std::optional<protocol::Resumed> r = disk_.resumable()) c.resume = std::move(*r);
+      if (lockstep && incarnation > 1 && stores_.size() == 1) {
+        if (std::optional<protocol::Resumed> r = disks_[0].resumable()) c.resume = std::move(*r);
       }
       return factory_.referee(std::move(c));
     });
-    store_ = add("store", RoleKind::kStore, [this, lockstep](std::uint32_t) {
-      protocol::StoreConfig c;
-      c.run_id = spec_.run_id;
-      c.expect_game_hash = spec_.game_hash;
-      c.checkpoint = true;
-      // A lockstep store may not lose a step it published (power loss only hits async stores).
-      c.checkpoint_sync_seconds = lockstep ? 0.0 : 1.0;
-      c.resume = disk_.resumable();
-      disk_.open_log(c.resume ? c.resume->checkpoint.episodes_in_log() : 0);
-      auto store = factory_.store(std::move(c));
-      store_machine_ = store.get();
-      return store;
-    });
+    const int K = spec_.partitions;
+    disks_.resize(K);
+    store_machines_.assign(K, nullptr);
+    last_applied_.assign(K, kUnknown);
+    for (int p = 0; p < K; ++p) {
+      batches_.emplace_back(spec_, layout_);
+      const std::string name = K == 1 ? "store" : "store-" + std::to_string(p);
+      stores_.push_back(add(name, RoleKind::kStore, [this, lockstep, p, K](std::uint32_t) {
+        protocol::StoreConfig c;
+        c.partition = p;
+        c.partitions = K;
+        c.run_id = spec_.run_id;
+        c.expect_game_hash = spec_.game_hash;
+        c.checkpoint = true;
+        // A lockstep store may not lose a step it published (power loss only hits async stores).
+        c.checkpoint_sync_seconds = lockstep ? 0.0 : 1.0;
+        SimDisk& disk = disks_[static_cast<std::size_t>(p)];
+        c.resume = disk.resumable();
+        disk.open_log(c.resume ? c.resume->checkpoint.episodes_in_log() : 0);
+        auto store = factory_.store(std::move(c));
+        store_machines_[static_cast<std::size_t>(p)] = store.get();
+        return store;
+      }, 0, p));
+    }
     for (int i = 0; i < config_.game->num_agents(); ++i) {
       agents_.push_back(add("agent-" + std::to_string(i), RoleKind::kAgent, [this, i](std::uint32_t incarnation) {
         protocol::AgentConfig c;
@@ -213,7 +225,7 @@ class Schedule : public ClusterHooks {
   int node_of(Target target, int index) const {
     switch (target) {
       case Target::kReferee: return referee_;
-      case Target::kStore: return store_;
+      case Target::kStore: return stores_[static_cast<std::size_t>(index) % stores_.size()];
       case Target::kAgent: return agents_[static_cast<std::size_t>(index)];
       case Target::kWalker: return walkers_[static_cast<std::size_t>(index)];
     }
@@ -278,7 +290,7 @@ class Schedule : public ClusterHooks {
         ++counts.crashes;
         if (c.power_loss) {
           ++counts.power_losses;
-          disk_.power_loss();
+          disks_[static_cast<std::size_t>(store_index(node))].power_loss();
         }
         fault(std::string(c.power_loss ? "power loss" : "crash") + ", restart in " +
                   std::to_string(Seconds(c.down_for)) + " s", node);
@@ -319,7 +331,7 @@ class Schedule : public ClusterHooks {
   void inspect(int node, const protocol::Delivery* delivery, const protocol::Outbox& out) override {
     const bool from_rogue = delivery != nullptr && rogue_ >= 0 &&
                             NodeOfWriter(delivery->writer) == static_cast<std::uint32_t>(rogue_);
-    if (node == store_) inspect_store(delivery, from_rogue);
+    if (const int p = store_index(node); p >= 0) inspect_store(p, delivery, from_rogue);
     if (from_rogue) {
       // Periodic work (a shard publication, a heartbeat) may ride on any
       // input; an answer to the sample (an action, updates, a step) may not.
@@ -335,30 +347,38 @@ class Schedule : public ClusterHooks {
     if (const int w = walker_index(node); w >= 0) inspect_walker(walker_ids_[static_cast<std::size_t>(w)], delivery, out);
   }
 
-  void inspect_store(const protocol::Delivery* delivery, bool from_rogue) {
+  void inspect_store(int p, const protocol::Delivery* delivery, bool from_rogue) {
+    const auto i = static_cast<std::size_t>(p);
     if (delivery != nullptr && !from_rogue) {
       if (const auto* batch = std::get_if<wire::ReinforcementBatch>(delivery->payload)) {
-        batches_.delivered(delivery->writer, *batch);
+        batches_[i].delivered(delivery->writer, *batch);
       }
     }
-    if (store_machine_ == nullptr) return;
-    const std::uint64_t applied = store_machine_->updates_applied();
-    if (applied == last_applied_) return;
-    if (from_rogue && last_applied_ != kUnknown) {
-      return fail("other-run", "the store applied " + std::to_string(applied - last_applied_) +
+    protocol::StoreMachine* store = store_machines_[i];
+    if (store == nullptr) return;
+    const std::string name = cluster_.name(stores_[i]);
+    const std::uint64_t applied = store->updates_applied();
+    if (applied == last_applied_[i]) return;
+    if (from_rogue && last_applied_[i] != kUnknown) {
+      return fail("other-run", name + " applied " + std::to_string(applied - last_applied_[i]) +
                                    " update(s) on a sample of another run");
     }
-    const std::uint64_t own = store_machine_->own_dummy_updates();
-    if (applied > batches_.bound() + own) {
-      return fail("applied-twice", "the store applied " + std::to_string(applied) + " updates, but only " +
-                                       std::to_string(batches_.bound()) +
+    const std::uint64_t own = store->own_dummy_updates();
+    if (applied > batches_[i].bound() + own) {
+      return fail("applied-twice", name + " applied " + std::to_string(applied) + " updates, but only " +
+                                       std::to_string(batches_[i].bound()) +
                                        " distinct valid reinforcements of this run reached it (and it computed " +
                                        std::to_string(own) + " itself)");
     }
-    last_applied_ = applied;
-    if (const ProbabilityTable* table = store_machine_->table()) {
-      if (std::string why = TableViolation(*table); !why.empty()) fail("table", "store table: " + why);
+    last_applied_[i] = applied;
+    if (const ProbabilityTable* table = store->table()) {
+      if (std::string why = TableViolation(*table); !why.empty()) fail("table", name + " table: " + why);
     }
+  }
+
+  int store_index(int node) const {
+    const auto it = std::find(stores_.begin(), stores_.end(), node);
+    return it == stores_.end() ? -1 : static_cast<int>(it - stores_.begin());
   }
 
   void inspect_walker(const std::string& id, const protocol::Delivery* delivery, const protocol::Outbox& out) {
@@ -375,8 +395,9 @@ class Schedule : public ClusterHooks {
 
   void on_effect(int node, const protocol::Effect& effect) override {
     if (const auto* write = std::get_if<protocol::CheckpointWrite>(&effect)) {
-      if (node != store_) return;
-      disk_.execute(*write);
+      const int p = store_index(node);
+      if (p < 0) return;
+      disks_[static_cast<std::size_t>(p)].execute(*write);
       step_crash(write->checkpoint);
     } else if (const auto* done = std::get_if<protocol::RunFinished>(&effect)) {
       if (node != referee_ || finished_) return;
@@ -388,7 +409,7 @@ class Schedule : public ClusterHooks {
 
   void on_booted(int node) override {
     if (cluster_.incarnation(node) > 1) ++cluster_.counts().restarts;
-    if (node == store_) last_applied_ = kUnknown;
+    if (const int p = store_index(node); p >= 0) last_applied_[static_cast<std::size_t>(p)] = kUnknown;
     if (const int w = walker_index(node); w >= 0) assignments_.reset(walker_ids_[static_cast<std::size_t>(w)]);
   }
 
@@ -464,8 +485,10 @@ class Schedule : public ClusterHooks {
         return fail("end-state", "the referee finished with " + std::to_string(finished_->episodes.size()) +
                                      " episodes of " + std::to_string(config_.config.episodes));
       }
-      if (store_machine_ == nullptr || store_machine_->table() == nullptr) return fail("end-state", "no store table");
-      if (std::string why = TableViolation(*store_machine_->table()); !why.empty()) return fail("end-state", why);
+      for (protocol::StoreMachine* store : store_machines_) {
+        if (store == nullptr || store->table() == nullptr) return fail("end-state", "no store table");
+        if (std::string why = TableViolation(*store->table()); !why.empty()) return fail("end-state", why);
+      }
     }
   }
 
@@ -478,16 +501,23 @@ class Schedule : public ClusterHooks {
     r.faults.rogue = rogue_sent();
     r.simulated = cluster_.now();
     r.events = cluster_.events();
-    r.store_busy = cluster_.busy(store_);
+    for (int node : stores_) r.store_busy = std::max(r.store_busy, cluster_.busy(node));
     r.finished_at = finished_at_;
     if (finished_) {
       r.table_sha256 = finished_->table_sha256;
       for (const EpisodeMetrics& m : finished_->episodes) r.steps += static_cast<std::uint64_t>(m.steps);
     }
-    if (store_machine_ != nullptr && cluster_.up(store_) ) r.store_applied = store_machine_->updates_applied();
-    if (store_machine_ != nullptr && cluster_.done(store_)) r.store_applied = store_machine_->updates_applied();
-    if (store_machine_ != nullptr && (cluster_.up(store_) || cluster_.done(store_))) {
-      r.store_own_dummy_updates = store_machine_->own_dummy_updates();
+    for (std::size_t p = 0; p < stores_.size(); ++p) {
+      protocol::StoreMachine* store = store_machines_[p];
+      if (store == nullptr || !(cluster_.up(stores_[p]) || cluster_.done(stores_[p]))) continue;
+      r.store_applied += store->updates_applied();
+      r.store_own_dummy_updates += store->own_dummy_updates();
+    }
+    for (int node : walkers_) {
+      const auto* walker = dynamic_cast<const protocol::WalkerMachine*>(cluster_.role(node));
+      if (walker == nullptr) continue;
+      r.walker_updates += walker->reinforcements_sent();
+      r.walker_updates_off_home += walker->reinforcements_off_home();
     }
     if (failure_) {
       r.check = failure_->check;
@@ -521,12 +551,12 @@ class Schedule : public ClusterHooks {
   FaultPlan plan_;
   Trace trace_;
   Cluster cluster_;
-  SimDisk disk_;
-  BatchLedger batches_;
+  std::vector<SimDisk> disks_;              // per store partition
+  std::vector<BatchLedger> batches_;        // per store partition
   AssignmentLedger assignments_;
   ReportLedger reports_;
   int referee_ = -1;
-  int store_ = -1;
+  std::vector<int> stores_;                 // by partition
   int monitor_ = -1;
   int rogue_ = -1;
   int placed_ = 0;
@@ -535,8 +565,8 @@ class Schedule : public ClusterHooks {
   std::vector<std::string> walker_ids_;
   std::vector<std::uint8_t> left_;
   std::vector<std::uint8_t> lost_;  // by planned loss: happened
-  protocol::StoreMachine* store_machine_ = nullptr;  // the store's current incarnation
-  std::uint64_t last_applied_ = kUnknown;
+  std::vector<protocol::StoreMachine*> store_machines_;  // each partition's current incarnation
+  std::vector<std::uint64_t> last_applied_;
   std::optional<protocol::RunFinished> finished_;
   Time finished_at_{0};
   bool ending_ = false;

@@ -63,6 +63,7 @@ struct SimConfig {
   std::uint64_t seed = 1;  // the run's seed (the learning's randomness)
   protocol::RunMode mode = protocol::RunMode::kLockstep;
   int walkers = 3;
+  int stores = 1;  // store partitions (issue 14), each its own node and disk
   FaultOptions faults;
   const RoleFactory* factory = nullptr;  // nullptr: the real machines
   bool keep_trace = false;               // every event, not only the last trace_tail
@@ -98,11 +99,13 @@ struct ScheduleResult {
   Time simulated{0};
   std::uint64_t events = 0;
   std::uint64_t steps = 0;          // real steps the referee played
-  std::uint64_t store_applied = 0;  // updates the store applied (its last incarnation)
-  std::uint64_t store_own_dummy_updates = 0;  // ... of them computed by the store itself (no walker live)
+  std::uint64_t store_applied = 0;  // updates the stores applied (their last incarnations, summed)
+  std::uint64_t store_own_dummy_updates = 0;  // ... of them computed by the stores themselves (no walker live)
+  std::uint64_t walker_updates = 0;           // reinforcements the walkers sent (last incarnations)
+  std::uint64_t walker_updates_off_home = 0;  // ... of them to a partition other than the walker's home
   std::string table_sha256;         // the referee's final table
   Time finished_at{0};              // when the referee finished the run
-  Time store_busy{0};               // the store's simulated processing time (CostModel)
+  Time store_busy{0};               // the busiest store's simulated processing time (CostModel)
 
   // "seed 17: check applied-twice at 1.234567 s: ...\n" and the trace.
   std::string report() const;

@@ -23,6 +23,7 @@ struct SimulateOptions {
   RunFlags run;
   std::string mode = "lockstep";
   int walkers = 3;
+  int stores = 1;
   int schedules = 100;
   std::string faults = "all";
   bool json = false;
@@ -44,6 +45,8 @@ struct Totals {
   std::string table_sha256;  // of the last schedule
   double run_seconds = 0.0;  // simulated, from the start to the referee's end
   double store_busy_seconds = 0.0;
+  std::uint64_t walker_updates = 0;
+  std::uint64_t walker_updates_off_home = 0;
 };
 
 double CpuSeconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
@@ -59,6 +62,7 @@ std::string Json(const Totals& t, double wall_seconds, double cpu_seconds, const
       .field("mode", o.mode)
       .field("faults_enabled", o.faults)
       .field("walkers", o.walkers)
+      .field("stores", o.stores)
       .field("episodes", request.config.episodes)
       .raw_field("seed", std::to_string(request.seed))
       .field("schedules", static_cast<std::int64_t>(t.schedules))
@@ -74,7 +78,10 @@ std::string Json(const Totals& t, double wall_seconds, double cpu_seconds, const
       .field("steps", static_cast<std::int64_t>(t.steps))
       .field("events", static_cast<std::int64_t>(t.events))
       .field("simulated_steps_per_second", per(static_cast<double>(t.steps), t.run_seconds), 6)
-      .field("store_load", per(t.store_busy_seconds, t.run_seconds), 6);
+      .field("store_load", per(t.store_busy_seconds, t.run_seconds), 6)
+      .field("walker_updates", static_cast<std::int64_t>(t.walker_updates))
+      .field("cross_partition_fraction",
+             per(static_cast<double>(t.walker_updates_off_home), static_cast<double>(t.walker_updates)), 6);
   if (t.schedules == 1) json.field("table_sha256", t.table_sha256);
   return json.end_object().str();
 }
@@ -90,6 +97,7 @@ void RunSimulate(const SimulateOptions& o) {
   config.config = request.config;
   config.mode = protocol::ParseMode(o.mode, "--mode");
   config.walkers = o.walkers;
+  config.stores = o.stores;
   config.faults = sim::ParseFaults(o.faults);
   config.keep_trace = o.trace;
   config.hosts = o.hosts;
@@ -100,7 +108,7 @@ void RunSimulate(const SimulateOptions& o) {
     throw UsageError("--hosts must be >= 0 and 0 <= --wan-min-ms <= --wan-max-ms");
   }
   // Refuses what the networked system does not run, before any schedule.
-  (void)protocol::MakeRunSpec(config.game, config.config, request.seed, config.mode, 1);
+  (void)protocol::MakeRunSpec(config.game, config.config, request.seed, config.mode, 1, config.stores);
 
   const auto start = std::chrono::steady_clock::now();
   const double cpu_start = CpuSeconds();
@@ -120,6 +128,8 @@ void RunSimulate(const SimulateOptions& o) {
     totals.table_sha256 = r.table_sha256;
     totals.run_seconds += sim::Seconds(r.finished_at);
     totals.store_busy_seconds += sim::Seconds(r.store_busy);
+    totals.walker_updates += r.walker_updates;
+    totals.walker_updates_off_home += r.walker_updates_off_home;
     if (!r.passed || o.trace) std::cerr << r.report();
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -131,7 +141,8 @@ void RunSimulate(const SimulateOptions& o) {
     std::snprintf(figures, sizeof figures, "%.1f s wall, %.0f schedules/s, %.0f simulated s", wall,
                   wall > 0 ? totals.schedules / wall : 0.0, totals.simulated_seconds);
     std::cout << totals.passed << " of " << totals.schedules << " schedules passed (" << o.run.game << ", "
-              << o.mode << ", faults " << o.faults << ", " << o.walkers << " walkers, " << request.config.episodes
+              << o.mode << ", faults " << o.faults << ", " << o.walkers << " walkers, "
+              << (o.stores > 1 ? std::to_string(o.stores) + " store partitions, " : "") << request.config.episodes
               << " episodes; seeds " << request.seed << ".." << request.seed + static_cast<std::uint64_t>(o.schedules) - 1
               << ") in " << figures << "\n"
               << (totals.passed == totals.schedules ? "faults survived: " : "faults: ") << totals.faults.text()
@@ -139,7 +150,8 @@ void RunSimulate(const SimulateOptions& o) {
     if (totals.schedules == 1) std::cout << "table_sha256: " << totals.table_sha256 << "\n";
     for (std::uint64_t seed : totals.failing_seeds) {
       std::cout << "failed: seed " << seed << "; replay: lamas simulate --game " << o.run.game << " --mode " << o.mode
-                << " --walkers " << o.walkers << " --episodes " << request.config.episodes << " --faults " << o.faults
+                << " --walkers " << o.walkers
+                << (o.stores > 1 ? " --stores " + std::to_string(o.stores) : "") << " --episodes " << request.config.episodes << " --faults " << o.faults
                 << " --seed " << seed << " --schedules 1 --trace\n";
     }
   }
@@ -156,6 +168,8 @@ void AddSimulateCommand(CLI::App& app) {
   AddRunFlags(*simulate, o->run, /*with_runs=*/false);
   simulate->add_option("--mode", o->mode, "lockstep | async")->capture_default_str();
   simulate->add_option("--walkers", o->walkers, "dummy walkers at the start (more may join)")->capture_default_str();
+  simulate->add_option("--stores", o->stores, "store partitions the table is split over (issue 14)")
+      ->capture_default_str();
   simulate->add_option("--schedules", o->schedules, "fault schedules; schedule i has seed --seed + i")
       ->capture_default_str();
   simulate->add_option("--faults", o->faults, "none | network | crash | all")->capture_default_str();

@@ -44,7 +44,7 @@ void BM_StoreApplyPerUpdate(benchmark::State& state) {
   StoreCounters counters;
   std::vector<std::uint8_t> changed(NumShards(spec), 0);
   const wire::ReinforcementBatch batch = Batch(spec, table, 2048);
-  for (auto _ : state) benchmark::DoNotOptimize(ApplyBatch(spec, batch, table, counters, changed));
+  for (auto _ : state) benchmark::DoNotOptimize(ApplyBatch(spec, SeatOf(spec, 0), batch, table, counters, changed));
   state.SetItemsProcessed(state.iterations() * 2048);
 }
 BENCHMARK(BM_StoreApplyPerUpdate);

@@ -104,7 +104,7 @@ TEST(Metrics, EveryRejectionCounterOfTheStoreIsOneSeriesWithItsStoreStatsValue) 
   std::uint64_t value = 1;
   for (const protocol::CounterField& field : protocol::CounterFields()) counters.*field.member = value++;
   protocol::RunSpec spec;
-  metrics.observe(protocol::Payload(protocol::ToStoreStats(spec, counters, 42, 0.0)));
+  metrics.observe(protocol::Payload(protocol::ToStoreStats(spec, 0, counters, 42, 0.0)));
   const std::string text = prometheus::TextSerializer().Serialize(registry.Collect());
   value = 1;
   int rejections = 0;

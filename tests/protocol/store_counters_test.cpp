@@ -29,7 +29,7 @@ TEST(StoreCounterFields, EveryCounterRoundTripsThroughTheCheckpointProto) {
 
 TEST(StoreCounterFields, EveryCounterRoundTripsThroughStoreStats) {
   const StoreCounters c = Distinct();
-  const wire::StoreStats stats = ToStoreStats(RunSpec{}, c, /*version=*/4, /*updates_per_second=*/0);
+  const wire::StoreStats stats = ToStoreStats(RunSpec{}, 0, c, /*version=*/4, /*updates_per_second=*/0);
   ExpectEqual(CountersFromStats(stats), c);
   EXPECT_EQ(stats.batches(), c.batches);
   EXPECT_EQ(stats.applied(), c.applied);
@@ -37,7 +37,7 @@ TEST(StoreCounterFields, EveryCounterRoundTripsThroughStoreStats) {
 
 TEST(StoreCounterFields, RejectionsAreTheTablesRejectionCounters) {
   const StoreCounters c = Distinct();
-  const wire::StoreStats stats = ToStoreStats(RunSpec{}, c, 0, 0);
+  const wire::StoreStats stats = ToStoreStats(RunSpec{}, 0, c, 0, 0);
   std::uint64_t total = 0;
   std::size_t kinds = 0;
   for (const CounterField& f : CounterFields()) {

@@ -20,7 +20,7 @@ TEST(MonitorRejections, ViewListsEachRejectedKindWithItsCountAndTheTotal) {
   RunSpec spec;
   spec.run_id = 9;
   MonitorView view;
-  view.on_stats(ToStoreStats(spec, counters, /*version=*/1, /*updates_per_second=*/0));
+  view.on_stats(ToStoreStats(spec, 0, counters, /*version=*/1, /*updates_per_second=*/0));
   const std::string text = view.render(/*now_s=*/0);
   EXPECT_NE(text.find("40 applied, 11 rejected"), std::string::npos) << text;
   EXPECT_NE(text.find("unknown_automaton 3, non_finite_beta 5, empty_batch 2, oversized_batch 1"),
@@ -40,7 +40,7 @@ TEST(MonitorRejections, StoreStatsCarriesEveryCounterTheStoreKeeps) {
   counters.malformed_batch = 7;
   counters.empty_batch = 8;
   counters.oversized_batch = 9;
-  const wire::StoreStats stats = ToStoreStats(RunSpec{}, counters, 0, 0);
+  const wire::StoreStats stats = ToStoreStats(RunSpec{}, 0, counters, 0, 0);
   EXPECT_EQ(RejectedTotal(stats), counters.rejected());
   std::uint64_t expected = 1;
   for (const auto& [kind, count] : RejectedByKind(stats)) EXPECT_EQ(count, expected++) << kind;

@@ -43,22 +43,22 @@ class StoreChecks : public ::testing::Test {
 };
 
 TEST_F(StoreChecks, EmptyBatchIsRejectedAsEmpty) {
-  EXPECT_EQ(ApplyBatch(spec_, batch(0), table_, counters_, changed_), 0u);
+  EXPECT_EQ(ApplyBatch(spec_, SeatOf(spec_, 0), batch(0), table_, counters_, changed_), 0u);
   EXPECT_EQ(counters_.empty_batch, 1u);
   EXPECT_EQ(counters_.rejected(), 1u);
 }
 
 TEST_F(StoreChecks, BatchPastTheLimitIsRejectedWholeAndOneAtTheLimitApplied) {
-  EXPECT_EQ(ApplyBatch(spec_, batch(BatchLimit(spec_) + 1), table_, counters_, changed_), 0u);
+  EXPECT_EQ(ApplyBatch(spec_, SeatOf(spec_, 0), batch(BatchLimit(spec_) + 1), table_, counters_, changed_), 0u);
   EXPECT_EQ(counters_.oversized_batch, 1u);
-  EXPECT_EQ(ApplyBatch(spec_, batch(BatchLimit(spec_)), table_, counters_, changed_), BatchLimit(spec_));
+  EXPECT_EQ(ApplyBatch(spec_, SeatOf(spec_, 0), batch(BatchLimit(spec_)), table_, counters_, changed_), BatchLimit(spec_));
   EXPECT_EQ(counters_.rejected(), 1u);
 }
 
 TEST_F(StoreChecks, StaleLockstepBatchIsCountedByKindAndItsGoodUpdatesAsDuplicates) {
   spec_.mode = RunMode::kLockstep;
   DummyLayout layout(spec_);
-  LockstepCollector collector(spec_, layout, table_);
+  LockstepCollector collector(spec_, SeatOf(spec_, 0), layout, table_);
   wire::Tick tick;
   tick.run_id(spec_.run_id);
   tick.step(0);
