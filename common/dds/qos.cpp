@@ -31,7 +31,7 @@ constexpr std::array<TopicPolicy, static_cast<std::size_t>(TopicKind::kBench) + 
      .max_samples_per_instance = 64,
      .writer_max_instances = 1},
     /*kShard=*/{.keyed = true, .durable = true, .max_instances = 8192},
-    /*kStoreStats=*/kState,
+    /*kStoreStats=*/{.keyed = true, .durable = true, .max_instances = 256},  // one per store partition
     /*kWalkerHeartbeat=*/
     {.keyed = true, .reliable = false, .max_instances = 1024, .liveliness_lease = milliseconds(1000)},
     /*kWalkerAssignment=*/{.keyed = true, .durable = true, .max_instances = 1024},

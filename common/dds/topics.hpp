@@ -8,9 +8,10 @@
 //   | lamas/tick                | Tick               | referee -> all                 |
 //   | lamas/action              | AgentAction        | agents -> referee              |
 //   | lamas/transition          | Transition         | referee -> agents              |
-//   | lamas/reinforcement       | ReinforcementBatch | agents, walkers -> store       |
+//   | lamas/reinforcement       | ReinforcementBatch | agents, walkers -> store (0)   |
+//   | lamas/reinforcement/P     | ReinforcementBatch | ... -> store partition P > 0   |
 //   | lamas/automaton_shard     | AutomatonShard     | store -> all (durable)         |
-//   | lamas/store_stats         | StoreStats         | store -> monitor               |
+//   | lamas/store_stats         | StoreStats         | stores -> monitor, stores      |
 //   | lamas/walker_heartbeat    | WalkerHeartbeat    | walkers -> assigner            |
 //   | lamas/walker_assignment   | WalkerAssignment   | assigner -> walkers (durable)  |
 //   | lamas/episode_report      | EpisodeReport      | referee -> monitor             |
@@ -18,6 +19,7 @@
 //   lamas::dds::Topic<lamas::wire::Tick> ticks(participant);  // name and QoS from here
 #pragma once
 
+#include <string>
 #include <string_view>
 
 #include "lamas_benchPubSubTypes.h"
@@ -49,6 +51,12 @@ inline constexpr std::string_view kStoreStatsTopic = "lamas/store_stats";
 inline constexpr std::string_view kWalkerHeartbeatTopic = "lamas/walker_heartbeat";
 inline constexpr std::string_view kWalkerAssignmentTopic = "lamas/walker_assignment";
 inline constexpr std::string_view kEpisodeReportTopic = "lamas/episode_report";
+// The reinforcement topic of store partition `partition` (common/protocol/
+// partition_map.hpp): partition 0, the single store's, keeps the plain name.
+inline std::string ReinforcementTopicName(int partition) {
+  return partition == 0 ? std::string(kReinforcementTopic)
+                        : std::string(kReinforcementTopic) + "/" + std::to_string(partition);
+}
 // The benchmark's topics (all of type BenchSample).
 inline constexpr std::string_view kBenchPingTopic = "lamas/bench/ping";
 inline constexpr std::string_view kBenchPongTopic = "lamas/bench/pong";

@@ -24,8 +24,8 @@ namespace {
 // (atomic replace, the previous kept as .prev).
 class CheckpointFiles {
  public:
-  CheckpointFiles(std::string path, std::uint64_t logged, const StoreMachine& store)
-      : path_(std::move(path)), logged_(logged), store_(store) {}
+  CheckpointFiles(std::string path, std::uint64_t logged, const StoreMachine& store, int partition)
+      : path_(std::move(path)), logged_(logged), store_(store), partition_(static_cast<std::uint32_t>(partition)) {}
 
   // Returns the seconds this write took.
   double write(const CheckpointWrite& w) {
@@ -34,6 +34,7 @@ class CheckpointFiles {
     if (!writer_) {
       writer_.emplace(path_, [this](const proto::StoreCheckpoint& c) -> std::string {
         if (c.run_id() != store_.spec()->run_id) return "belongs to run " + std::to_string(c.run_id());
+        if (c.partition() != partition_) return "is of store partition " + std::to_string(c.partition());
         return ValidateAgainst(c, *store_.table(), store_.spec()->game_hash);
       });
     }
@@ -52,6 +53,7 @@ class CheckpointFiles {
   std::string path_;
   std::uint64_t logged_;
   const StoreMachine& store_;
+  std::uint32_t partition_;
   std::optional<EpisodeLogWriter> log_;
   std::optional<CheckpointWriter> writer_;
   std::uint64_t writes_ = 0;
@@ -77,6 +79,10 @@ void AddStoreFlags(CLI::App& app, StoreOptions& options) {
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   app.add_flag("--verbose", options.verbose, "log walker reassignments");
+  app.add_option("--partition", options.partition,
+                 "serve partition i of K (i/K, from 0): the run's table is split by state over K stores "
+                 "(lamas launch --stores K); the run's GameSpec must say K")
+      ->capture_default_str();
   app.add_option("--checkpoint", options.checkpoint,
                  "checkpoint file: written on the schedule below, resumed from when it exists");
   app.add_option("--checkpoint-every-steps", options.checkpoint_every_steps,
@@ -106,6 +112,9 @@ RunEnd AutomataStore::run() {
     if (!why.empty()) std::cerr << "lamas-store: " << why << std::endl;
     if (found) config.resume = Resumed{std::move(*found)};
   }
+  const PartitionId seat = ParsePartition(options_.partition, "--partition");
+  config.partition = seat.index;
+  config.partitions = seat.count;
   config.run_id = options_.run_id;
   config.expect_game_hash = options_.expect_game_hash;
   config.publish_period = std::chrono::milliseconds(options_.publish_ms);
@@ -125,11 +134,12 @@ RunEnd AutomataStore::run() {
   NetNode node(options_.node);
   StoreMachine store(std::move(config));
   StoreMetrics metrics(endpoint.registry(), store);
-  CheckpointFiles files(options_.checkpoint, logged, store);
+  CheckpointFiles files(options_.checkpoint, logged, store, seat.index);
   RoleHost::Handlers handlers;
   handlers.checkpoint = [&](const CheckpointWrite& w) { metrics.observe_checkpoint(files.write(w)); };
   handlers.published = [&](const Payload& p) { metrics.observe(p); };
-  const RunEnd end = RoleHost(node, RoleKind::kStore, "lamas-store").run(store, stop_, handlers);
+  const std::string prefix = seat.count > 1 ? "lamas-store " + PartitionText(seat) : "lamas-store";
+  const RunEnd end = RoleHost(node, RoleKind::kStore, prefix, seat).run(store, stop_, handlers);
   if (end == RunEnd::kFinished && files.writes() > 0) {
     std::cerr << "lamas-store: " << files.writes() << " checkpoints written in " << files.seconds() * 1e3
               << " ms\n";

@@ -29,6 +29,7 @@ struct StoreOptions {
   int stats_ms = 500;              // StoreStats period
   int walker_timeout_ms = 1000;    // a walker silent this long is dropped (issue 5: ~1 s)
   bool verbose = false;
+  std::string partition = "0/1";   // --partition i/K: this store's part of the table (issue 14)
   // Checkpoints (issue 5): "" = none. Written before the version they hold is
   // published, so a restarted store is never behind what anyone has seen when
   // it checkpoints every step (the lockstep default). -1 = the mode's default:

@@ -57,7 +57,13 @@ RunEnd DummyWalker::run() {
   handlers.published = [&](const Payload& p) { metrics.observe(p); };
   const std::string name = "lamas-walker " + options_.id;
   const RunEnd end = RoleHost(node, RoleKind::kWalker, name).run(walker, stop_, handlers);
-  if (end == RunEnd::kFinished) std::cerr << name << ": sent " << walker.reinforcements_sent() << " reinforcements\n";
+  if (end == RunEnd::kFinished) {
+    std::cerr << name << ": sent " << walker.reinforcements_sent() << " reinforcements";
+    if (walker.spec() != nullptr && walker.spec()->partitions > 1) {
+      std::cerr << ", " << walker.reinforcements_off_home() << " of them off its home store partition";
+    }
+    std::cerr << "\n";
+  }
   return end;
 }
 

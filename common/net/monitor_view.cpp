@@ -87,7 +87,7 @@ void MonitorView::on_game_spec(const wire::GameSpec& spec) {
   } catch (const UsageError&) {
     nash_.reset();  // a game this build cannot decode: no Nash-path status
   }
-  stats_.reset();
+  stats_.clear();
   last_episode_ = -1;
   rewards_.assign(spec.num_agents(), {});
   progress_.clear();
@@ -119,7 +119,7 @@ void MonitorView::on_episode(const wire::EpisodeReport& report, double now_s) {
 
 void MonitorView::on_stats(const wire::StoreStats& stats) {
   if (spec_ && stats.run_id() != spec_->run_id()) return;
-  stats_ = stats;
+  stats_[stats.partition()] = stats;
 }
 
 void MonitorView::on_shard(const wire::AutomatonShard& shard) {
@@ -210,13 +210,19 @@ std::string MonitorView::render(double now_s) const {
   out << "steps/s      " << (rate ? Fixed(*rate, 0) : std::string("-")) << "\n";
   render_rewards(out);
   out << "Nash path    " << nash_status() << "\n";
-  if (stats_) {
-    out << "store        " << Fixed(stats_->updates_per_second(), 0) << " updates/s, " << stats_->applied()
-        << " applied, " << RejectedTotal(*stats_) << " rejected\n";
-    // Each kind of bad input the store refused (design section 4), when any.
+  if (!stats_.empty()) {
+    // The store partitions' figures, added up.
+    double rate = 0;
+    for (const auto& [partition, stats] : stats_) rate += stats.updates_per_second();
+    const protocol::StoreCounters sum = protocol::CountersOfPartitions(stats_);
+    out << (stats_.size() == 1 ? std::string("store        ")
+                               : "stores (" + std::to_string(stats_.size()) + ")   ")
+        << Fixed(rate, 0) << " updates/s, " << sum.applied << " applied, " << sum.rejected() << " rejected\n";
+    // Each kind of bad input the stores refused (design section 4), when any.
     std::string kinds;
-    for (const auto& [kind, count] : RejectedByKind(*stats_)) {
-      if (count > 0) kinds += (kinds.empty() ? "" : ", ") + std::string(kind) + " " + std::to_string(count);
+    for (const protocol::CounterField& f : protocol::CounterFields()) {
+      const std::uint64_t count = sum.*f.member;
+      if (f.rejection && count > 0) kinds += (kinds.empty() ? "" : ", ") + std::string(f.name) + " " + std::to_string(count);
     }
     if (!kinds.empty()) out << "  rejected   " << kinds << "\n";
   } else {

@@ -47,7 +47,7 @@ class MonitorView {
   // Other participants on the domain (any run, readable or not).
   void on_participants(int count) { participants_ = count; }
 
-  bool has_data() const { return spec_.has_value() || !rewards_.empty() || stats_.has_value(); }
+  bool has_data() const { return spec_.has_value() || !rewards_.empty() || !stats_.empty(); }
   // Participants seen, but no GameSpec: probably a secure run.
   bool unreadable_run() const { return !spec_ && participants_ > 0; }
   // The last episode of the run has been reported.
@@ -65,7 +65,7 @@ class MonitorView {
   std::optional<wire::GameSpec> spec_;
   std::optional<RunConfig> config_;  // spec_'s, when this build can read it
   std::unique_ptr<NashWatch> nash_;  // spec_'s game and table, when this build can read them
-  std::optional<wire::StoreStats> stats_;
+  std::map<std::uint32_t, wire::StoreStats> stats_;  // by store partition
   std::int64_t last_episode_ = -1;
   std::vector<std::vector<double>> rewards_;  // per agent, per episode
   // (arrival s, cumulative steps, episodes reported) over the last few seconds

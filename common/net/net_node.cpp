@@ -39,6 +39,17 @@ NetNode::NetNode(const NodeOptions& options)
       assignment(participant),
       episode_report(participant) {}
 
+const dds::Topic<wire::ReinforcementBatch>& NetNode::reinforcement_of(int partition) {
+  if (partition == 0) return reinforcement;
+  auto it = partition_reinforcement_.find(partition);
+  if (it == partition_reinforcement_.end()) {
+    it = partition_reinforcement_
+             .emplace(partition, dds::Topic<wire::ReinforcementBatch>(participant, dds::ReinforcementTopicName(partition)))
+             .first;
+  }
+  return it->second;
+}
+
 std::uint64_t FreshIncarnation() {
   std::random_device device;
   return (std::uint64_t{device()} << 32) ^ device();

@@ -9,6 +9,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 
@@ -35,6 +36,13 @@ class NetNode {
   dds::Topic<wire::WalkerHeartbeat> heartbeat;
   dds::Topic<wire::WalkerAssignment> assignment;
   dds::Topic<wire::EpisodeReport> episode_report;
+
+  // The reinforcement topic of store partition `partition` (0: `reinforcement`),
+  // created on first use.
+  const dds::Topic<wire::ReinforcementBatch>& reinforcement_of(int partition);
+
+ private:
+  std::map<int, dds::Topic<wire::ReinforcementBatch>> partition_reinforcement_;
 };
 
 // A fresh identity for this process start (batches are deduplicated by it).

@@ -24,6 +24,10 @@ void AddRefereeFlags(CLI::App& app, RefereeOptions& options) {
   AddNodeFlags(app, options.node);
   AddMetricsFlags(app, options.metrics);
   app.add_option("--run-id", options.run_id, "the run's identifier (0: a fresh one)");
+  app.add_option("--stores", options.stores,
+                 "store partitions the table is split by state over (each a lamas-store --partition i/K)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, kMaxPartitions));
   app.add_option("--wait-walkers", options.wait_walkers,
                  "walkers that must hold groups before step 0 (0: whoever is there after --start-grace)")
       ->capture_default_str()
@@ -81,12 +85,18 @@ std::optional<proto::StoreCheckpoint> FindResumable(const RefereeOptions& o, con
 }  // namespace
 
 RunEnd Referee::run() {
-  RunSpec probe = MakeRunSpec(options_.game, options_.config, options_.seed, options_.mode, 1);
+  RunSpec probe = MakeRunSpec(options_.game, options_.config, options_.seed, options_.mode, 1, options_.stores);
+  if (options_.stores > 1 && !options_.resume_from.empty()) {
+    throw UsageError("--resume-from with --stores " + std::to_string(options_.stores) +
+                     ": a run over several store partitions cannot be resumed by a new referee (the partitions "
+                     "do not follow the run position; each recovers its own part of the table)");
+  }
   std::optional<proto::StoreCheckpoint> resumable = FindResumable(options_, probe);
   if (resumable) options_.run_id = resumable->run_id();
   if (options_.run_id == 0) options_.run_id = FreshRunId();
   RefereeConfig config;
-  config.spec = MakeRunSpec(options_.game, options_.config, options_.seed, options_.mode, options_.run_id);
+  config.spec = MakeRunSpec(options_.game, options_.config, options_.seed, options_.mode, options_.run_id,
+                            options_.stores);
   config.wait_walkers = options_.wait_walkers;
   config.start_grace = std::chrono::duration_cast<Time>(std::chrono::duration<double>(options_.start_grace_s));
   config.walker_grace = std::chrono::duration_cast<Time>(std::chrono::duration<double>(options_.walker_grace_s));

@@ -32,6 +32,7 @@ struct RefereeOptions {
   std::uint64_t seed = 1;
   protocol::RunMode mode = protocol::RunMode::kLockstep;
   std::uint64_t run_id = 0;   // 0: FreshRunId()
+  int stores = 1;             // store partitions the table is split over (issue 14)
   int wait_walkers = 0;       // walkers that must hold groups before step 0 (0: whoever is there)
   double start_grace_s = 2;   // wait_walkers 0: step 0 waits this long for the walkers present
   double walker_grace_s = 5;  // async: no walker this long, the step goes on entropy-only

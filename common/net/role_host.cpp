@@ -46,8 +46,10 @@ class Channel {
   virtual ~Channel() = default;
   virtual const dds::ReaderBase& reader() const = 0;
   virtual Topic topic() const = 0;
-  // Hands what is available to the role; true when more may be waiting.
+  // Hands what is available to the role (each sample first to `observe`);
+  // true when more may be waiting.
   virtual bool pump(Role& role, Time now, Outbox& out) = 0;
+  std::function<void(const Payload&)> observe;
 };
 
 template <class T>
@@ -64,6 +66,7 @@ class ReaderChannel : public Channel {
       if (sample.valid) {
         payload_.template emplace<T>(std::move(sample.data));
         if constexpr (requires { sample.data.walker(); }) remember(sample, std::get<T>(payload_).walker().to_string());
+        if (observe) observe(payload_);
         role.on_input(now, Delivery{&payload_, IdOf(sample.publication)}, out);
       } else if (!sample.alive) {
         gone(role, now, sample, out);
@@ -93,13 +96,14 @@ class ReaderChannel : public Channel {
   std::map<protocol::WriterId, std::string> key_of_;
 };
 
+// `partition`: the store partition whose reinforcement topic is meant.
 template <class T>
-const dds::Topic<T>& TopicFor(NetNode& node) {
+const dds::Topic<T>& TopicFor(NetNode& node, int partition = 0) {
   if constexpr (std::is_same_v<T, wire::GameSpec>) return node.game_spec;
   if constexpr (std::is_same_v<T, wire::Tick>) return node.tick;
   if constexpr (std::is_same_v<T, wire::AgentAction>) return node.action;
   if constexpr (std::is_same_v<T, wire::Transition>) return node.transition;
-  if constexpr (std::is_same_v<T, wire::ReinforcementBatch>) return node.reinforcement;
+  if constexpr (std::is_same_v<T, wire::ReinforcementBatch>) return node.reinforcement_of(partition);
   if constexpr (std::is_same_v<T, wire::AutomatonShard>) return node.shard;
   if constexpr (std::is_same_v<T, wire::StoreStats>) return node.store_stats;
   if constexpr (std::is_same_v<T, wire::WalkerHeartbeat>) return node.heartbeat;
@@ -111,13 +115,31 @@ template <class Variant>
 struct WriterSet;
 template <class... T>
 struct WriterSet<std::variant<T...>> {
+  using BatchWriter = dds::Writer<wire::ReinforcementBatch>;
+  NetNode* node = nullptr;
   std::tuple<std::unique_ptr<dds::Writer<T>>...> writers;
+  // Store partitions 1.. of a partitioned run: their own reinforcement topics.
+  std::map<int, std::unique_ptr<BatchWriter>> partition_writers;
 
-  void open(NetNode& node, const std::vector<Topic>& topics) {
+  void open(NetNode& n, const std::vector<Topic>& topics) {
+    node = &n;
     ((std::find(topics.begin(), topics.end(), TopicOfType<T>()) != topics.end()
-          ? void(std::get<std::unique_ptr<dds::Writer<T>>>(writers) = std::make_unique<dds::Writer<T>>(TopicFor<T>(node)))
+          ? void(std::get<std::unique_ptr<dds::Writer<T>>>(writers) = std::make_unique<dds::Writer<T>>(TopicFor<T>(n)))
           : void()),
      ...);
+  }
+  // A role that writes reinforcements writes to every partition of the run:
+  // the writers are created as soon as the run's GameSpec says how many, so
+  // they are matched before the first batch.
+  void open_partitions(int partitions) {
+    if (std::get<std::unique_ptr<BatchWriter>>(writers) == nullptr) return;
+    for (int p = 1; p < partitions; ++p) batch_writer(p);
+  }
+  BatchWriter& batch_writer(int partition) {
+    if (partition == 0) return *std::get<std::unique_ptr<BatchWriter>>(writers);
+    auto& writer = partition_writers[partition];
+    if (writer == nullptr) writer = std::make_unique<BatchWriter>(node->reinforcement_of(partition));
+    return *writer;
   }
   void write(const Payload& payload) {
     std::visit(
@@ -125,7 +147,13 @@ struct WriterSet<std::variant<T...>> {
           using S = std::decay_t<decltype(sample)>;
           auto& writer = std::get<std::unique_ptr<dds::Writer<S>>>(writers);
           LAMAS_CHECK(writer != nullptr, "a role publishes only on the topics it writes");
-          writer->write(sample);
+          if constexpr (std::is_same_v<S, wire::ReinforcementBatch>) {
+            LAMAS_CHECK(sample.partition() < static_cast<std::uint32_t>(protocol::kMaxPartitions),
+                        "a batch is addressed to a store partition");
+            batch_writer(static_cast<int>(sample.partition())).write(sample);
+          } else {
+            writer->write(sample);
+          }
         },
         payload);
   }
@@ -142,6 +170,11 @@ struct WriterSet<std::variant<T...>> {
            ...);
         },
         writers);
+    for (auto& [partition, w] : partition_writers) {
+      w->native().wait_for_acknowledgments(dds::ToDuration(std::max(
+          std::chrono::milliseconds(0),
+          std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now()))));
+    }
   }
 };
 
@@ -149,9 +182,10 @@ template <class Variant>
 struct ChannelMaker;
 template <class... T>
 struct ChannelMaker<std::variant<T...>> {
-  static void open(NetNode& node, const std::vector<Topic>& topics, std::vector<std::unique_ptr<Channel>>& out) {
+  static void open(NetNode& node, const std::vector<Topic>& topics, int partition,
+                   std::vector<std::unique_ptr<Channel>>& out) {
     ((std::find(topics.begin(), topics.end(), TopicOfType<T>()) != topics.end()
-          ? void(out.push_back(std::make_unique<ReaderChannel<T>>(TopicFor<T>(node))))
+          ? void(out.push_back(std::make_unique<ReaderChannel<T>>(TopicFor<T>(node, partition))))
           : void()),
      ...);
   }
@@ -163,12 +197,21 @@ Time SteadyNow() { return std::chrono::steady_clock::now().time_since_epoch(); }
 
 class RoleHost::Impl {
  public:
-  Impl(NetNode& node, protocol::RoleKind kind, std::string prefix) : prefix_(std::move(prefix)) {
+  Impl(NetNode& node, protocol::RoleKind kind, std::string prefix, protocol::PartitionId seat)
+      : prefix_(std::move(prefix)) {
     writers_.open(node, protocol::TopicsWrittenBy(kind));
-    ChannelMaker<Payload>::open(node, protocol::TopicsReadBy(kind), channels_);
+    ChannelMaker<Payload>::open(node, protocol::TopicsReadBy(kind, seat.count), seat.index, channels_);
     for (const auto& c : channels_) {
       loop_.attach(c->reader());
       if (c->topic() == Topic::kAction) actions_ = &c->reader();
+      if (c->topic() == Topic::kGameSpec) {
+        c->observe = [this](const Payload& p) {
+          const auto& spec = std::get<wire::GameSpec>(p);
+          if (spec.partitions() <= static_cast<std::uint32_t>(protocol::kMaxPartitions)) {
+            writers_.open_partitions(static_cast<int>(spec.partitions()));
+          }
+        };
+      }
     }
   }
 
@@ -242,8 +285,8 @@ class RoleHost::Impl {
   dds::WaitSetLoop loop_;
 };
 
-RoleHost::RoleHost(NetNode& node, protocol::RoleKind kind, std::string log_prefix)
-    : impl_(std::make_unique<Impl>(node, kind, std::move(log_prefix))) {}
+RoleHost::RoleHost(NetNode& node, protocol::RoleKind kind, std::string log_prefix, protocol::PartitionId seat)
+    : impl_(std::make_unique<Impl>(node, kind, std::move(log_prefix), seat)) {}
 RoleHost::~RoleHost() = default;
 RunEnd RoleHost::run(protocol::Role& role, StopSource& stop, const Handlers& handlers) {
   return impl_->run(role, stop, handlers);

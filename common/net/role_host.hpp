@@ -21,6 +21,7 @@
 #include <string>
 
 #include "common/net/net_node.hpp"
+#include "common/protocol/partition_map.hpp"
 #include "common/protocol/role.hpp"
 
 namespace lamas::net {
@@ -33,7 +34,9 @@ class RoleHost {
     std::function<void(const protocol::Payload&)> published;  // after each write
   };
 
-  RoleHost(NetNode& node, protocol::RoleKind kind, std::string log_prefix);
+  // `seat`: a store's partition of the table (it reads that partition's
+  // reinforcement topic; partitioned stores read shards and stats too).
+  RoleHost(NetNode& node, protocol::RoleKind kind, std::string log_prefix, protocol::PartitionId seat = {});
   ~RoleHost();
   RoleHost(const RoleHost&) = delete;
   RoleHost& operator=(const RoleHost&) = delete;

@@ -100,8 +100,13 @@ void AgentMetrics::observe(const Payload&) {
 
 WalkerMetrics::WalkerMetrics(prometheus::Registry& registry, const protocol::WalkerMachine& walker)
     : walker_(walker),
-      sent_(AddCounter(registry, "lamas_walker_reinforcements_sent_total", "reinforcements this walker sent")) {}
+      sent_(AddCounter(registry, "lamas_walker_reinforcements_sent_total", "reinforcements this walker sent")),
+      off_home_(AddCounter(registry, "lamas_walker_reinforcements_off_home_total",
+                           "of them, sent to a store partition other than the one it sends most to")) {}
 
-void WalkerMetrics::observe(const Payload&) { AdvanceTo(sent_, static_cast<double>(walker_.reinforcements_sent())); }
+void WalkerMetrics::observe(const Payload&) {
+  AdvanceTo(sent_, static_cast<double>(walker_.reinforcements_sent()));
+  AdvanceTo(off_home_, static_cast<double>(walker_.reinforcements_off_home()));
+}
 
 }  // namespace lamas::net

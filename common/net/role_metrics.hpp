@@ -13,7 +13,8 @@
 //            run's position (a resumed run goes on from its checkpoint, as the
 //            store's counters do)
 //   agent    lamas_agent_round_trip_seconds (histogram: action -> transition)
-//   walker   lamas_walker_reinforcements_sent_total
+//   walker   lamas_walker_reinforcements_sent_total, ..._off_home_total (to a
+//            store partition other than the one it sends most to)
 //
 //   MetricsEndpoint endpoint(options.metrics);
 //   StoreMetrics metrics(endpoint.registry(), store);
@@ -79,6 +80,7 @@ class WalkerMetrics {
  private:
   const protocol::WalkerMachine& walker_;
   prometheus::Counter& sent_;
+  prometheus::Counter& off_home_;
 };
 
 }  // namespace lamas::net

@@ -196,7 +196,7 @@ class RefereeMachine::Impl {
       replica_.apply(*shard);
     } else if (const auto* stats = std::get_if<wire::StoreStats>(&p)) {
       if (stats->run_id() != spec_.run_id) return;
-      figures_.store = *stats;
+      figures_.stores[stats->partition()] = *stats;
       figures_.store_peak_updates_per_second =
           std::max(figures_.store_peak_updates_per_second, stats->updates_per_second());
     } else if (const auto* a = std::get_if<wire::WalkerAssignment>(&p)) {
@@ -277,7 +277,7 @@ class RefereeMachine::Impl {
         end_loop(now);
         return;
       case Phase::kFinalStats:
-        if (figures_.store.version() == final_version() || now >= deadline_) finish(now, out);
+        if (stores_at(final_version()) || now >= deadline_) finish(now, out);
         return;
       case Phase::kDone:
         return;
@@ -409,6 +409,14 @@ class RefereeMachine::Impl {
   }
 
   std::uint64_t final_version() const { return spec_.mode == RunMode::kLockstep ? driver_.step() : kFinalVersion; }
+  // Every store partition's last StoreStats is of `version`.
+  bool stores_at(std::uint64_t version) const {
+    if (figures_.stores.size() != static_cast<std::size_t>(spec_.partitions)) return false;
+    for (const auto& [partition, stats] : figures_.stores) {
+      if (stats.version() != version) return false;
+    }
+    return true;
+  }
 
   void end_loop(Time now) {
     figures_.loop_seconds = Secs(now - loop_start_);

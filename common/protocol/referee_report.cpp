@@ -67,8 +67,8 @@ std::string Stigmergy(const RunSpec& spec, const NetFigures& f) {
 }  // namespace
 
 std::string NetFiguresJson(const RunSpec& spec, const NetFigures& f) {
-  const wire::StoreStats& s = f.store;
-  const std::uint64_t rejected = RejectedTotal(s);
+  const StoreCounters counters = CountersOfPartitions(f.stores);
+  const std::uint64_t rejected = counters.rejected();
   const auto count = [](std::uint64_t v) { return static_cast<std::int64_t>(v); };
   JsonWriter json;
   json.begin_object()
@@ -78,6 +78,7 @@ std::string NetFiguresJson(const RunSpec& spec, const NetFigures& f) {
       .field("game_hash", spec.game_hash)
       .field("protocol_version", static_cast<int>(wire::WIRE_PROTOCOL_VERSION))
       .field("dummy_groups", spec.dummy_groups)
+      .field("store_partitions", spec.partitions)
       .field("walkers_expected", f.wait_walkers)
       .field("walkers_max", f.walkers_max)
       .field("walkers_distinct", f.walkers_distinct)
@@ -90,11 +91,10 @@ std::string NetFiguresJson(const RunSpec& spec, const NetFigures& f) {
       .field("step_us_p50", Percentile(f.step_us, 0.5), kMeasuredDigits)
       .field("step_us_p99", Percentile(f.step_us, 0.99), kMeasuredDigits)
       .field("store_rejected", count(rejected));
-  const StoreCounters counters = CountersFromStats(s);
   for (const CounterField& c : CounterFields()) json.field("store_" + std::string(c.name), count(counters.*c.member));
   json
       .field("store_updates_per_second_mean",
-             f.loop_seconds > 0 ? static_cast<double>(s.applied()) / f.loop_seconds : 0.0, kMeasuredDigits)
+             f.loop_seconds > 0 ? static_cast<double>(counters.applied) / f.loop_seconds : 0.0, kMeasuredDigits)
       .field("store_updates_per_second_peak", f.store_peak_updates_per_second, kMeasuredDigits)
       .field("resumed_at_step", f.resumed_at_step)
       .field("resumed_episodes_replayed", f.resumed_episodes_replayed)

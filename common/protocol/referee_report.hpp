@@ -8,6 +8,8 @@
 //   WriteTrainOutputs(out, report, NetFiguresJson(figures));
 #pragma once
 
+#include <map>
+
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -29,8 +31,8 @@ struct NetFigures {
   std::uint64_t entropy_only_steps = 0;  // steps whose dummies did not act (no walkers)
   std::vector<double> round_trip_us;     // Tick written -> every agent's action in
   std::vector<double> step_us;           // lockstep: Tick written -> table at t + 1
-  wire::StoreStats store;                // the store's last StoreStats
-  double store_peak_updates_per_second = 0.0;
+  std::map<std::uint32_t, wire::StoreStats> stores;  // each store partition's last StoreStats
+  double store_peak_updates_per_second = 0.0;        // the busiest partition's peak
   std::int64_t resumed_at_step = -1;     // a restarted referee: the step it resumed at
   bool resumed_episodes_replayed = false;  // the episodes before it replayed to judge their Nash path
   std::int64_t agent_waits = 0;          // times an agent was reported missing

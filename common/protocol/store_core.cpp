@@ -64,6 +64,15 @@ StoreCounters CountersFromStats(const wire::StoreStats& s) {
   return out;
 }
 
+StoreCounters CountersOfPartitions(const std::map<std::uint32_t, wire::StoreStats>& by_partition) {
+  StoreCounters sum;
+  for (const auto& [partition, stats] : by_partition) {
+    const StoreCounters c = CountersFromStats(stats);
+    for (const CounterField& f : CounterFields()) sum.*f.member += c.*f.member;
+  }
+  return sum;
+}
+
 std::uint64_t StoreCounters::rejected() const {
   std::uint64_t total = 0;
   for (const CounterField& f : CounterFields()) total += f.rejection ? this->*f.member : 0;

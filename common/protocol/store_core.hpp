@@ -19,6 +19,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <span>
 #include <utility>
@@ -70,6 +71,9 @@ proto::StoreCounters CountersToProto(const StoreCounters& counters);
 StoreCounters CountersFromProto(const proto::StoreCounters& counters);
 // Every counter of a StoreStats sample (batches and applied included).
 StoreCounters CountersFromStats(const wire::StoreStats& stats);
+
+// Every counter of the store partitions' last StoreStats, added up.
+StoreCounters CountersOfPartitions(const std::map<std::uint32_t, wire::StoreStats>& by_partition);
 
 // Rejections by kind, as (name, count) in CounterFields' order; and their sum.
 std::vector<std::pair<const char*, std::uint64_t>> RejectedByKind(const wire::StoreStats& stats);

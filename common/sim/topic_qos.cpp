@@ -22,7 +22,7 @@ const std::array<TopicQos, protocol::kNumTopics> kQos = {{
     /*kTransition=*/kStream,
     /*kReinforcement=*/{.keyed = true, .keep_all = true},
     /*kShard=*/{.keyed = true, .durable = true},
-    /*kStoreStats=*/kState,
+    /*kStoreStats=*/{.keyed = true, .durable = true},
     /*kHeartbeat=*/{.keyed = true, .reliable = false, .liveliness_lease = Ms(1000)},
     /*kAssignment=*/{.keyed = true, .durable = true},
     /*kEpisodeReport=*/{.durable = true, .depth = protocol::kEpisodeReportHistory},
@@ -45,6 +45,8 @@ std::uint64_t InstanceOf(const protocol::Payload& payload) {
       return HashText(std::get<wire::ReinforcementBatch>(payload).source());
     case Topic::kShard:
       return std::get<wire::AutomatonShard>(payload).shard() + 1;
+    case Topic::kStoreStats:
+      return std::get<wire::StoreStats>(payload).partition() + 1;
     case Topic::kHeartbeat:
       return HashText(std::get<wire::WalkerHeartbeat>(payload).walker());
     case Topic::kAssignment:
@@ -62,6 +64,8 @@ std::string InstanceKeyText(const protocol::Payload& payload) {
       return std::get<wire::ReinforcementBatch>(payload).source().to_string();
     case Topic::kShard:
       return std::to_string(std::get<wire::AutomatonShard>(payload).shard());
+    case Topic::kStoreStats:
+      return std::to_string(std::get<wire::StoreStats>(payload).partition());
     case Topic::kHeartbeat:
       return std::get<wire::WalkerHeartbeat>(payload).walker().to_string();
     case Topic::kAssignment:

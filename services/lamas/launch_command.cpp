@@ -47,7 +47,10 @@ std::string ChildCommand::line() const {
   return text;
 }
 
-std::string LaunchCheckpointPath(const std::string& out) { return (fs::path(out) / "store.ckpt").string(); }
+std::string LaunchCheckpointPath(const std::string& out, int partition, int partitions) {
+  const std::string name = partitions == 1 ? "store.ckpt" : "store-" + std::to_string(partition) + ".ckpt";
+  return (fs::path(out) / name).string();
+}
 
 ChildFate DecideChildFate(const net::ChildExit& e, int restarts_so_far, int max_restarts) {
   if (!e.signaled && e.code == 0) return ChildFate::kDone;
@@ -66,24 +69,30 @@ std::vector<ChildCommand> LaunchPlan(const LaunchOptions& o, int num_agents) {
     return args;
   };
   std::vector<ChildCommand> plan;
-  std::vector<std::string> store = node;
-  const std::string checkpoint = LaunchCheckpointPath(o.out);
-  store.insert(store.end(), {"--checkpoint", checkpoint});
-  if (o.checkpoint_every_steps >= 0) {
-    store.insert(store.end(), {"--checkpoint-every-steps", std::to_string(o.checkpoint_every_steps)});
+  for (int p = 0; p < o.stores; ++p) {
+    std::vector<std::string> store = node;
+    store.insert(store.end(), {"--checkpoint", LaunchCheckpointPath(o.out, p, o.stores)});
+    if (o.stores > 1) store.insert(store.end(), {"--partition", protocol::PartitionText({p, o.stores})});
+    if (o.checkpoint_every_steps >= 0) {
+      store.insert(store.end(), {"--checkpoint-every-steps", std::to_string(o.checkpoint_every_steps)});
+    }
+    if (o.checkpoint_every_seconds >= 0) {
+      store.insert(store.end(), {"--checkpoint-every-seconds", Number(o.checkpoint_every_seconds)});
+    }
+    if (o.checkpoint_sync_seconds >= 0) {
+      store.insert(store.end(), {"--checkpoint-sync-seconds", Number(o.checkpoint_sync_seconds)});
+    }
+    plan.push_back({o.stores == 1 ? "store" : "store-" + std::to_string(p), "lamas-store", store});
   }
-  if (o.checkpoint_every_seconds >= 0) {
-    store.insert(store.end(), {"--checkpoint-every-seconds", Number(o.checkpoint_every_seconds)});
-  }
-  if (o.checkpoint_sync_seconds >= 0) {
-    store.insert(store.end(), {"--checkpoint-sync-seconds", Number(o.checkpoint_sync_seconds)});
-  }
-  plan.push_back({"store", "lamas-store", store});
   std::vector<std::string> referee = {"--mode", o.mode};
   const std::vector<std::string> run = RunConfigArgs(o.run.game, ParseSeed(o.run.seed), ConfigAsGiven(o.run));
   referee.insert(referee.end(), run.begin(), run.end());
   if (!o.out.empty()) referee.insert(referee.end(), {"--out", o.out});
-  referee.insert(referee.end(), {"--resume-from", checkpoint, "--quiet"});
+  if (o.stores > 1) {
+    referee.insert(referee.end(), {"--stores", std::to_string(o.stores), "--quiet"});
+  } else {
+    referee.insert(referee.end(), {"--resume-from", LaunchCheckpointPath(o.out), "--quiet"});
+  }
   if (o.wait_walkers > 0) referee.insert(referee.end(), {"--wait-walkers", std::to_string(o.wait_walkers)});
   plan.push_back({"referee", "lamas-referee", with_node(referee)});
   for (int i = 0; i < num_agents; ++i) {
@@ -223,6 +232,10 @@ int Supervise(const LaunchOptions& o, const std::vector<ChildCommand>& plan, con
       const std::string what = e.name + " " + HowItEnded(e) + (why.empty() ? "" : ": " + why);
       switch (fate) {
         case ChildFate::kRestart: {
+          if (e.name == "referee" && o.stores > 1) {
+            throw RuntimeFailure(what + " (not restarted: a run over several store partitions cannot be "
+                                        "resumed by a new referee)");
+          }
           const auto delay = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
               std::chrono::duration<double>(o.restart_delay_s));
           pending.push_back({e, by_name.at(e.name), std::chrono::steady_clock::now() + delay});
@@ -244,7 +257,11 @@ int Supervise(const LaunchOptions& o, const std::vector<ChildCommand>& plan, con
 void RunLaunch(LaunchOptions o) {
   const TrainRequest request = ToTrainRequest(o.run);
   const protocol::RunMode mode = protocol::ParseMode(o.mode, "--mode");
-  protocol::MakeRunSpec(request.game, request.config, request.seed, mode, 1);
+  protocol::MakeRunSpec(request.game, request.config, request.seed, mode, 1, o.stores);
+  if (o.resuming && o.stores > 1) {
+    throw UsageError("--resume " + o.out + ": that launch split the table over " + std::to_string(o.stores) +
+                     " store partitions, and a partitioned run cannot be resumed by a new referee");
+  }
   std::vector<std::string> warnings = IgnoredFlagWarnings(o.run, request.config);
   if (mode == protocol::RunMode::kLockstep && o.max_staleness >= 0) {
     warnings.push_back("--max-staleness has no effect with --mode lockstep");
@@ -288,9 +305,12 @@ void RunLaunch(LaunchOptions o) {
   // A new run: a checkpoint left by an earlier launch into this directory
   // must not be resumed by this one's store or referee.
   if (!o.resuming) {
-    for (const std::string& stale : {LaunchCheckpointPath(o.out), LaunchCheckpointPath(o.out) + ".prev"}) {
-      std::error_code ignored;
-      fs::remove(stale, ignored);
+    for (int p = 0; p < o.stores; ++p) {
+      const std::string path = LaunchCheckpointPath(o.out, p, o.stores);
+      for (const std::string& stale : {path, path + ".prev"}) {
+        std::error_code ignored;
+        fs::remove(stale, ignored);
+      }
     }
     if (temp.path.empty()) SaveLaunchArgs(o.out, o.given_args);
   }
@@ -316,7 +336,10 @@ void RunLaunch(LaunchOptions o) {
   if (!group.stop_all(milliseconds(5000)) || !clean) net::CleanZombieShm();
   if (code != 0) {
     if (code > 128) {
-      if (temp.path.empty()) {
+      if (o.stores > 1) {
+        std::cerr << "lamas launch: interrupted; stopped every process (a run over several store partitions "
+                     "cannot be resumed, so nothing is kept for --resume)\n";
+      } else if (temp.path.empty()) {
         std::cerr << KeepInterruptedWork(o.out, request, mode, code - 128,
                                          std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
       } else {
@@ -344,6 +367,10 @@ CLI::Option* AddLaunchFlags(CLI::App* launch, const std::shared_ptr<LaunchOption
   AddRunFlags(*launch, o->run, /*with_runs=*/false);
   launch->add_option("--mode", o->mode, "lockstep (bit-identical to lamas train) | async")->capture_default_str();
   launch->add_option("--walkers", o->walkers, "dummy-walker processes")->capture_default_str()->check(AtLeast(0));
+  launch->add_option("--stores", o->stores,
+                     "store processes the table is split over by state (each serves one partition; issue 14)")
+      ->capture_default_str()
+      ->check(InRange(1, protocol::kMaxPartitions));
   launch->add_option("--wait-walkers", o->wait_walkers,
                      "walkers that must hold dummy groups before step 0, these or ones started elsewhere "
                      "(0: whoever is there after the referee's start grace)")

@@ -42,6 +42,7 @@ struct LaunchOptions {
   RunFlags run;
   std::string mode = "lockstep";
   int walkers = 2;
+  int stores = 1;            // store partitions (lamas-store --partition i/K each)
   int wait_walkers = 0;      // the referee's --wait-walkers (0: whoever is there after its start grace)
   double walker_pace = 1.0;  // async: walkers' --sweeps-per-step (0: no cap)
   int domain = 0;
@@ -85,7 +86,9 @@ enum class ChildFate {
 ChildFate DecideChildFate(const net::ChildExit& exit, int restarts_so_far, int max_restarts);
 
 // The store's checkpoint in a launch's output directory.
-std::string LaunchCheckpointPath(const std::string& out);
+// The checkpoint file of store partition `partition` of `partitions` in `out`
+// (store.ckpt for the single store, store-P.ckpt for partition P).
+std::string LaunchCheckpointPath(const std::string& out, int partition = 0, int partitions = 1);
 
 void AddLaunchCommand(CLI::App& app);
 void AddMonitorCommand(CLI::App& app);

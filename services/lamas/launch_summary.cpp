@@ -132,7 +132,10 @@ std::string LaunchHumanSummary(const LaunchSummaryInput& in) {
   SummaryFigures figures = FiguresOf(summary);
   UseLargestProcess(summary.object("processes"), figures);
   text << SummaryFigureLines(figures);
-  text << SummaryLabel("network") << dds.text("mode") << ", " << RoundedText(dds.number("steps_per_second"), 3)
+  const double stores = dds.number("store_partitions");
+  text << SummaryLabel("network") << dds.text("mode") << ", "
+       << (stores > 1 ? RoundedText(stores, 3) + " store partitions, " : "")
+       << RoundedText(dds.number("steps_per_second"), 3)
        << " steps/s, agent round trip p50 " << Milliseconds(dds.number("agent_round_trip_us_p50")) << " (p99 "
        << Milliseconds(dds.number("agent_round_trip_us_p99")) << ")\n";
   if (const std::string cpu = CpuLine(summary.object("processes")); !cpu.empty()) {

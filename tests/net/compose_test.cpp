@@ -68,8 +68,8 @@ std::map<std::string, ComposeService> ParseConfig(const std::string& yaml) {
   return services;
 }
 
-std::map<std::string, ComposeService> ComposeConfig() {
-  const auto r = RunCommand("docker-compose -f " + kCompose + " config");
+std::map<std::string, ComposeService> ComposeConfig(const std::string& file = kCompose) {
+  const auto r = RunCommand("docker-compose -f " + file + " config");
   EXPECT_EQ(r.exit_code, 0) << r.err;
   return ParseConfig(r.out);
 }
@@ -77,10 +77,11 @@ std::map<std::string, ComposeService> ComposeConfig() {
 // The walkers' metrics port in the compose file: every walker container has
 // its own network namespace, so all take the first walker's port of the launch.
 constexpr int kMetricsPort = 9464;
-constexpr int kWalkerMetricsPort = kMetricsPort + 4;  // after the store, the referee and two agents
 
-// `line` with a walker's --metrics-port replaced by the compose walkers' one.
-std::string AsComposeWalker(std::string line) {
+// `line` with a walker's --metrics-port replaced by the compose walkers' one
+// (after the stores, the referee and two agents).
+std::string AsComposeWalker(std::string line, int stores) {
+  const int kWalkerMetricsPort = kMetricsPort + stores + 3;
   const std::string flag = " --metrics-port ";
   const auto at = line.find(flag);
   if (line.rfind("lamas-walker ", 0) != 0 || at == std::string::npos) return line;
@@ -91,14 +92,14 @@ std::string AsComposeWalker(std::string line) {
 
 // The command lines of `lamas launch` for the compose run, one per role (the
 // walkers' metrics ports as in compose).
-std::set<std::string> LaunchCommands() {
+std::set<std::string> LaunchCommands(int stores = 1) {
   const auto r = RunCommand(Bin("lamas") + " launch --dry-run --domain 0 --run gg1 --walkers 8 --episodes 1000 "
                             "--out /data/out --profile " + kProfile + " --metrics-port " + std::to_string(kMetricsPort) +
-                            " --metrics-address 0.0.0.0");
+                            " --metrics-address 0.0.0.0" + (stores > 1 ? " --stores " + std::to_string(stores) : ""));
   EXPECT_EQ(r.exit_code, 0) << r.err;
   std::set<std::string> lines;
   std::istringstream in(r.out);
-  for (std::string line; std::getline(in, line);) lines.insert(AsComposeWalker(line));
+  for (std::string line; std::getline(in, line);) lines.insert(AsComposeWalker(line, stores));
   return lines;
 }
 
@@ -121,6 +122,31 @@ TEST(Compose, EveryLamasServiceRunsExactlyTheCommandLamasLaunchUses) {
     if (name != "discovery") compose.insert(s.command);
   }
   EXPECT_EQ(compose, launch);
+}
+
+// Issue 14: scripts/compose_stores.sh K gives each store partition its own
+// service (a fixed --partition P/K), and every service still runs exactly the
+// command line of `lamas launch --stores K`.
+TEST(Compose, GeneratedPartitionedFileRunsExactlyTheCommandsOfLamasLaunchWithStores) {
+  for (int stores : {2, 3}) {
+    lamas::testing::TempDir dir;
+    const std::string file = dir.path() + "/deploy/docker-compose.stores.yml";  // the build context is ..
+    const auto made = RunCommand("mkdir -p " + dir.path() + "/deploy && " + std::string(LAMAS_SOURCE_DIR) +
+                                 "/scripts/compose_stores.sh " + std::to_string(stores) + " > " + file);
+    ASSERT_EQ(made.exit_code, 0) << made.err;
+    const auto services = ComposeConfig(file);
+    std::set<std::string> names, compose;
+    for (const auto& [name, s] : services) {
+      names.insert(name);
+      if (name != "discovery") compose.insert(s.command);
+    }
+    for (int p = 0; p < stores; ++p) EXPECT_EQ(names.count("store-" + std::to_string(p)), 1u) << p;
+    EXPECT_EQ(names.count("store"), 0u);
+    EXPECT_EQ(compose, LaunchCommands(stores)) << stores << " partitions";
+    EXPECT_EQ(services.at("referee").restart, "\"no\"");
+    EXPECT_EQ(services.at("store-1").restart, "on-failure");
+  }
+  EXPECT_NE(RunCommand(std::string(LAMAS_SOURCE_DIR) + "/scripts/compose_stores.sh 0").exit_code, 0);
 }
 
 TEST(Compose, EveryServiceUsesTheDiscoveryServerProfile) {

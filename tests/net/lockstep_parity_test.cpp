@@ -65,5 +65,34 @@ TEST(LockstepParity, ZeroWalkersGiveTheInProcessProposedTable) {
   EXPECT_EQ(JsonField(launch.out, "la_updates"), JsonField(train, "la_updates"));
 }
 
+// The table split by state over store processes (issue 14): each serves its
+// partition's automata, walkers send each update to its owner, and the run
+// is still the in-process one, with walkers and without (the partitions then
+// compute the dummy groups themselves from each other's shards).
+void ExpectPartitionedLaunchMatchesTrain(int stores, int walkers, int episodes, int seed) {
+  const std::string flags = QuickRunFlags(episodes, seed);
+  const std::string train = TrainSummary(flags);
+  const auto launch = Launch(flags + " --mode lockstep --stores " + std::to_string(stores) + " --walkers " +
+                             std::to_string(walkers));
+  ASSERT_EQ(launch.exit_code, 0) << launch.err;
+  ASSERT_FALSE(JsonField(train, "table_sha256").empty());
+  EXPECT_EQ(JsonField(launch.out, "table_sha256"), JsonField(train, "table_sha256"));
+  EXPECT_EQ(JsonField(launch.out, "la_updates"), JsonField(train, "la_updates"));
+  EXPECT_EQ(JsonField(launch.out, "store_partitions"), std::to_string(stores));
+  EXPECT_EQ(JsonField(launch.out, "store_rejected"), "0");
+  EXPECT_EQ(JsonField(launch.out, "entropy_only_steps"), "0");
+  for (int p = 0; p < stores; ++p) {
+    EXPECT_NE(launch.out.find("\"store-" + std::to_string(p) + "\""), std::string::npos) << launch.out;
+  }
+}
+
+TEST(LockstepParity, TwoStorePartitionsAndThreeWalkerProcessesGiveTheInProcessTable) {
+  ExpectPartitionedLaunchMatchesTrain(2, 3, 20, 16);
+}
+
+TEST(LockstepParity, ThreeStorePartitionsWithoutWalkersGiveTheInProcessTable) {
+  ExpectPartitionedLaunchMatchesTrain(3, 0, 15, 17);
+}
+
 }  // namespace
 }  // namespace lamas::net::testing

@@ -95,6 +95,26 @@ class MultiHostRun {
     start_lamas(3, "agent-1", {"lamas-agent"}, {"--agent", "1"});
   }
 
+  // Issue 14: the table split over two store partitions, each on its own
+  // host beside the walker that serves it (the locality assignment gives
+  // walker w, in id order, partition w mod 2): store-0 and walker-h1 on h1,
+  // store-1 and walker-h2 on h2; the referee and the agents on h0, a third
+  // walker (partition 0's second) on h3.
+  void start_partitioned_topology(int episodes) {
+    start_on(0, "discovery", {"/usr/bin/fast-discovery-server", "-i", "0", "-l", "10.77.0.1", "-p", "11811"});
+    start_lamas(1, "store-0", {"lamas-store"}, {"--partition", "0/2"});
+    start_lamas(2, "store-1", {"lamas-store"}, {"--partition", "1/2"});
+    start_lamas(0, "referee", {"lamas-referee"},
+                {"--mode", "lockstep", "--stores", "2", "--wait-walkers", "3", "--game", "gg1", "--algorithm",
+                 "proposed", "--episodes", std::to_string(episodes), "--seed", std::to_string(kSeed), "--quiet",
+                 "--out", dir_.path() + "/out"});
+    start_lamas(1, "walker-h1", {"lamas-walker"}, {"--id", "walker-h1"});
+    start_lamas(2, "walker-h2", {"lamas-walker"}, {"--id", "walker-h2"});
+    start_lamas(3, "walker-h3", {"lamas-walker"}, {"--id", "walker-h3"});
+    start_lamas(0, "agent-0", {"lamas-agent"}, {"--agent", "0"});
+    start_lamas(0, "agent-1", {"lamas-agent"}, {"--agent", "1"});
+  }
+
   int wait(const std::string& name, std::chrono::milliseconds timeout) {
     if (group_.running(name) && !group_.wait_for(name, timeout)) return -1;
     return group_.exits().at(name).code;
@@ -159,6 +179,34 @@ TEST(MultiHost, CuttingOneWalkerHostsLinkMidRunStillCompletesTheRun) {
   EXPECT_EQ(JsonField(run.summary(), "table_sha256"), InProcessHash(kEpisodes));
   EXPECT_EQ(run.wait("walker-h1", 10s), 0) << run.log("walker-h1");
   EXPECT_TRUE(run.running("walker-h2")) << "cut off, it never sees the end: " << run.log("walker-h2");
+}
+
+TEST(MultiHost, TwoStorePartitionHostsWithTheirWalkersAndACutWalkerLinkGiveTheInProcessTable) {
+  if (!NetnsAvailable()) GTEST_SKIP() << "needs root and `ip netns`";
+  constexpr int kEpisodes = 60;
+  MultiHostRun run;
+  ASSERT_TRUE(run.ok()) << run.hosts().error();
+  run.start_partitioned_topology(kEpisodes);
+  run.start_lamas(0, "monitor", {"lamas", "monitor"}, {});
+  const auto deadline = std::chrono::steady_clock::now() + 60s;
+  while (run.monitored_episode() < 3 && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(50ms);
+  }
+  ASSERT_GE(run.monitored_episode(), 3) << run.log("monitor") << run.log("referee") << run.log("store-0")
+                                        << run.log("store-1");
+  ASSERT_TRUE(run.running("referee")) << "the run ended before the link was cut";
+  run.hosts().set_link(3, false);
+
+  ASSERT_EQ(run.wait("referee", 180s), 0) << run.log("referee") << run.log("store-0") << run.log("store-1");
+  const std::string summary = run.summary();
+  EXPECT_EQ(JsonField(summary, "table_sha256"), InProcessHash(kEpisodes));
+  EXPECT_EQ(JsonField(summary, "store_partitions"), "2");
+  EXPECT_EQ(JsonField(summary, "walkers_max"), "3");
+  EXPECT_EQ(JsonField(summary, "store_rejected"), "0");
+  for (const std::string name : {"store-0", "store-1", "walker-h1", "walker-h2", "agent-0", "agent-1"}) {
+    EXPECT_EQ(run.wait(name, 10s), 0) << name << ": " << run.log(name);
+  }
+  EXPECT_TRUE(run.running("walker-h3")) << "cut off, it never sees the end: " << run.log("walker-h3");
 }
 
 }  // namespace

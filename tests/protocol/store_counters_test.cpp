@@ -48,7 +48,7 @@ TEST(StoreCounterFields, RejectionsAreTheTablesRejectionCounters) {
   EXPECT_EQ(c.rejected(), total);
   EXPECT_EQ(RejectedTotal(stats), total);
   EXPECT_EQ(RejectedByKind(stats).size(), kinds);
-  EXPECT_EQ(kinds, 9u);  // duplicates and conflicts are not rejections
+  EXPECT_EQ(kinds, 11u);  // duplicates and conflicts are not rejections
 }
 
 }  // namespace

@@ -61,6 +61,18 @@ pid_t ChildOf(pid_t parent, const std::string& program) {
   return -1;
 }
 
+pid_t ChildOfWithArg(pid_t parent, const std::string& program, const std::string& arg) {
+  for (const auto& [pid, exe] : ChildrenOf(parent)) {
+    if (exe != program) continue;
+    std::ifstream cmdline("/proc/" + std::to_string(pid) + "/cmdline");
+    std::string word;
+    while (std::getline(cmdline, word, '\0')) {
+      if (word == arg) return pid;
+    }
+  }
+  return -1;
+}
+
 std::string ChildStacks(pid_t parent) {
   if (!std::filesystem::exists("/usr/bin/gdb")) return "";
   std::string text;

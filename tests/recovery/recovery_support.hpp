@@ -52,6 +52,9 @@ std::vector<std::string> RunFlags(int episodes);
 // The pid of the child of `parent` whose executable is `program` (e.g.
 // "lamas-store"), or -1.
 pid_t ChildOf(pid_t parent, const std::string& program);
+// ... whose command line also holds the argument `arg` (e.g. "1/2" for a
+// store partition), or -1.
+pid_t ChildOfWithArg(pid_t parent, const std::string& program, const std::string& arg);
 
 // The threads' stacks of every child of `parent` (gdb, when installed; ""
 // otherwise): a stalled multi-process run shows where each process waits.

@@ -58,7 +58,7 @@ int EpisodeRows(const RunUnderTest& run) {
 
 std::string Diagnostics(const RunUnderTest& run) {
   std::string text = "launch: " + ReadText(run.log("launch"));
-  for (const char* role : {"store", "referee", "agent-0", "agent-1", "walker-0", "walker-1"}) {
+  for (const char* role : {"store", "store-0", "store-1", "referee", "agent-0", "agent-1", "walker-0", "walker-1"}) {
     text += std::string("\n--- ") + role + ": " + ReadText(run.out() + "/logs/" + role + ".log");
   }
   return text + ChildStacks(run.group.pid_of("launch"));
@@ -93,6 +93,30 @@ TEST(Recovery, LockstepRunWithKilledStoreAndWalkerEndsWithTheUninterruptedTable)
   EXPECT_NE(log.find("(pid " + std::to_string(walker) + ") killed by signal 9; restarted as pid"),
             std::string::npos) << log;
   EXPECT_NE(ReadText(run.out() + "/logs/store.log").find("lamas-store: resumed run"), std::string::npos);
+  EXPECT_EQ(EpisodeRows(run), kEpisodes);
+  EXPECT_EQ(JsonField(Summary(run), "table_sha256"), UninterruptedTableSha(kEpisodes)) << Diagnostics(run);
+}
+
+// Issue 14: one store partition of two SIGKILLed mid-run comes back from its
+// own checkpoint (the table at its version and the step it had announced)
+// while the other goes on, and the run ends with the uninterrupted table.
+TEST(Recovery, LockstepRunWithAKilledStorePartitionEndsWithTheUninterruptedTable) {
+  constexpr int kEpisodes = 200;
+  RunUnderTest run;
+  const pid_t launch = Launch(run, kEpisodes, {"--stores", "2"});
+  const std::string checkpoint = run.out() + "/store-1.ckpt";
+  ASSERT_TRUE(WaitUntil([&] { return CheckpointVersion(checkpoint) >= 80; }, seconds(60))) << Diagnostics(run);
+  const pid_t store = ChildOfWithArg(launch, "lamas-store", "1/2");
+  ASSERT_GT(store, 0);
+  ASSERT_EQ(::kill(store, SIGKILL), 0);
+  const std::int64_t at_kill = CheckpointVersion(checkpoint);
+  ASSERT_TRUE(WaitUntil([&] { return CheckpointVersion(checkpoint) > at_kill; }, seconds(30))) << Diagnostics(run);
+
+  ASSERT_EQ(LaunchExit(run), 0) << Diagnostics(run);
+  const std::string log = ReadText(run.log("launch"));
+  EXPECT_NE(log.find("store-1 (pid " + std::to_string(store) + ") killed by signal 9; restarted as pid"),
+            std::string::npos) << log;
+  EXPECT_NE(ReadText(run.out() + "/logs/store-1.log").find("resumed run"), std::string::npos);
   EXPECT_EQ(EpisodeRows(run), kEpisodes);
   EXPECT_EQ(JsonField(Summary(run), "table_sha256"), UninterruptedTableSha(kEpisodes)) << Diagnostics(run);
 }

@@ -5,6 +5,6 @@ lamas_add_test(NAME sim_network_test
   DEPS lamas::sim lamas::dds
   LABELS "sim;unit")
 lamas_add_test(NAME sim_topology_test
-  SRCS simulation_test.cpp scenarios_test.cpp planted_defects_test.cpp
+  SRCS simulation_test.cpp scenarios_test.cpp planted_defects_test.cpp partition_test.cpp
   DEPS lamas::sim lamas::games
   LABELS "sim")

@@ -40,6 +40,8 @@ TEST(MonitorRejections, StoreStatsCarriesEveryCounterTheStoreKeeps) {
   counters.malformed_batch = 7;
   counters.empty_batch = 8;
   counters.oversized_batch = 9;
+  counters.wrong_partition = 10;
+  counters.not_owned = 11;
   const wire::StoreStats stats = ToStoreStats(RunSpec{}, 0, counters, 0, 0);
   EXPECT_EQ(RejectedTotal(stats), counters.rejected());
   std::uint64_t expected = 1;

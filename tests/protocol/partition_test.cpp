@@ -1,0 +1,169 @@
+// The partitioned store's core (issue 14; common/protocol/partition_map.hpp):
+// shards hold whole states, partitions cover the table in order, the flag
+// i/K parses or is refused by name, the locality assignment keeps a walker on
+// one partition when the walker count allows, a replica of a partitioned
+// lockstep run only ever holds one whole table version, and a partition's
+// store refuses what another partition owns.
+#include <gtest/gtest.h>
+
+#include "common/core/error.hpp"
+#include "common/games/registry.hpp"
+#include "common/protocol/assignment.hpp"
+#include "common/protocol/partition_map.hpp"
+#include "common/protocol/store_core.hpp"
+#include "common/protocol/table_replica.hpp"
+
+namespace lamas::protocol {
+namespace {
+
+RunSpec PartitionedGG1(int partitions, RunMode mode = RunMode::kLockstep) {
+  RunConfig config;
+  config.algorithm = "proposed";
+  return MakeRunSpec(LoadGame("gg1"), config, /*seed=*/1, mode, /*run_id=*/9, partitions);
+}
+
+TEST(PartitionMap, ShardsHoldWholeStatesAndThePartitionsCoverTheTableInOrder) {
+  for (int k = 1; k <= 4; ++k) {
+    const RunSpec spec = PartitionedGG1(k);
+    const ProbabilityTable table(*spec.game);
+    const PartitionMap map(spec);
+    ASSERT_EQ(map.partitions(), k);
+    EXPECT_EQ(spec.shard_size % 2, 0u) << "GG1 has two agents: a shard holds whole states";
+    std::uint32_t next = 0;
+    for (int p = 0; p < k; ++p) {
+      const AutomatonRange r = map.automata(p);
+      EXPECT_EQ(r.first, next) << "partition " << p << " of " << k;
+      EXPECT_GT(r.size(), 0u);
+      for (std::uint32_t a = r.first; a < r.end; ++a) ASSERT_EQ(map.owner(a), p);
+      next = r.end;
+    }
+    EXPECT_EQ(next, static_cast<std::uint32_t>(table.num_automata()));
+    // Both agents' automata of a state have one owner.
+    for (AutomatonId a = 0; a < table.num_automata(); a += 2) {
+      ASSERT_EQ(map.owner(static_cast<std::uint32_t>(a)), map.owner(static_cast<std::uint32_t>(a + 1)));
+    }
+  }
+}
+
+TEST(PartitionMap, OnePartitionKeepsTheDefaultShardSizeAndThreeAgentsGetWholeStateShards) {
+  EXPECT_EQ(PartitionedShardSize(200000, 2, 1), kDefaultShardSize);
+  EXPECT_EQ(PartitionedShardSize(200000, 3, 2), 1023u);
+  EXPECT_EQ(PartitionedShardSize(120, 2, 4), 30u);
+}
+
+TEST(PartitionMap, MorePartitionsThanStatesAreRefusedByTheStoresFlag) {
+  try {
+    PartitionedShardSize(/*total_automata=*/4, /*num_agents=*/2, /*partitions=*/3);
+    FAIL() << "three partitions of two states";
+  } catch (const UsageError& e) {
+    EXPECT_NE(std::string(e.what()).find("--stores 3"), std::string::npos) << e.what();
+  }
+}
+
+TEST(PartitionMap, PartitionFlagParsesIOfKAndRefusesTheRestByName) {
+  const PartitionId id = ParsePartition("1/4", "--partition");
+  EXPECT_EQ(id.index, 1);
+  EXPECT_EQ(id.count, 4);
+  EXPECT_EQ(PartitionText(id), "1/4");
+  for (const char* bad : {"4/4", "x", "1/0", "-1/2", "1/2x", "/2", "1/"}) {
+    try {
+      ParsePartition(bad, "--partition");
+      FAIL() << bad;
+    } catch (const UsageError& e) {
+      EXPECT_NE(std::string(e.what()).find("--partition"), std::string::npos) << e.what();
+    }
+  }
+}
+
+TEST(Assignment, OnePartitionGivesGroupGToWalkerGModW) {
+  const std::vector<int> groups(7, 0);
+  const auto a = AssignGroups(groups, 1, {"a", "b", "c"});
+  EXPECT_EQ(a.at("a"), (std::vector<int>{0, 3, 6}));
+  EXPECT_EQ(a.at("b"), (std::vector<int>{1, 4}));
+  EXPECT_EQ(a.at("c"), (std::vector<int>{2, 5}));
+}
+
+TEST(Assignment, WithAsManyWalkersAsPartitionsEachWalkerServesOnePartition) {
+  // Groups 0-3 stand in partition 0, 4-7 in partition 1.
+  const std::vector<int> groups = {0, 0, 0, 0, 1, 1, 1, 1};
+  const auto a = AssignGroups(groups, 2, {"w0", "w1", "w2", "w3"});
+  EXPECT_EQ(a.at("w0"), (std::vector<int>{0, 2}));
+  EXPECT_EQ(a.at("w2"), (std::vector<int>{1, 3}));
+  EXPECT_EQ(a.at("w1"), (std::vector<int>{4, 6}));
+  EXPECT_EQ(a.at("w3"), (std::vector<int>{5, 7}));
+}
+
+TEST(Assignment, WithFewerWalkersThanPartitionsEveryPartitionHasOneWalker) {
+  const std::vector<int> groups = {0, 1, 2, 3, 0, 1, 2, 3};
+  const auto a = AssignGroups(groups, 4, {"w0", "w1"});
+  EXPECT_EQ(a.at("w0"), (std::vector<int>{0, 2, 4, 6}));  // partitions 0 and 2
+  EXPECT_EQ(a.at("w1"), (std::vector<int>{1, 3, 5, 7}));  // partitions 1 and 3
+  EXPECT_TRUE(AssignGroups(groups, 4, {}).empty());
+}
+
+// Partition 1 publishes version 1 while partition 0 still collects step 0:
+// the replica keeps the table of version 0 (what step 0's updates are
+// computed from) until partition 0's version 1 is in too.
+TEST(TableReplica, PartitionedLockstepReplicaHoldsOneWholeVersionAtATime) {
+  const RunSpec spec = PartitionedGG1(2);
+  const PartitionMap map(spec);
+  ProbabilityTable table(*spec.game);
+  TableReplica replica(spec);
+  for (std::uint32_t s = 0; s < NumShards(spec); ++s) replica.apply(MakeShard(spec, table, s, 0, 0));
+  ASSERT_TRUE(replica.at_version(0));
+
+  const auto a0 = static_cast<AutomatonId>(map.automata(0).first);
+  const auto a1 = static_cast<AutomatonId>(map.automata(1).first);
+  const std::vector<double> before0(table.probabilities(a0).begin(), table.probabilities(a0).end());
+  const std::vector<double> before1(table.probabilities(a1).begin(), table.probabilities(a1).end());
+  const LinearScheme scheme = spec.params().scheme;
+  table.update(a0, 0, 0.9, scheme);
+  table.update(a1, 0, 0.9, scheme);
+  const ShardSpan second = map.shards(1);
+  for (std::uint32_t s = second.first; s < second.end; ++s) replica.apply(MakeShard(spec, table, s, 1, 1));
+  EXPECT_TRUE(replica.at_version(0));
+  EXPECT_EQ(std::vector<double>(replica.table().probabilities(a1).begin(), replica.table().probabilities(a1).end()),
+            before1);
+
+  const ShardSpan first = map.shards(0);
+  for (std::uint32_t s = first.first; s < first.end; ++s) replica.apply(MakeShard(spec, table, s, 1, 1));
+  EXPECT_TRUE(replica.at_version(1));
+  EXPECT_NE(std::vector<double>(replica.table().probabilities(a0).begin(), replica.table().probabilities(a0).end()),
+            before0);
+  EXPECT_NE(std::vector<double>(replica.table().probabilities(a1).begin(), replica.table().probabilities(a1).end()),
+            before1);
+}
+
+wire::ReinforcementBatch BatchOf(const RunSpec& spec, int partition, std::uint32_t automaton) {
+  wire::ReinforcementBatch b;
+  b.run_id(spec.run_id);
+  b.game_hash(spec.game_hash);
+  b.partition(static_cast<std::uint32_t>(partition));
+  wire::Reinforcement r;
+  r.automaton(automaton);
+  r.action(0);
+  r.beta(0.5);
+  b.reinforcements().push_back(r);
+  return b;
+}
+
+TEST(StoreChecks, APartitionRefusesBatchesOfAnotherPartitionAndAutomataItDoesNotOwn) {
+  const RunSpec spec = PartitionedGG1(2, RunMode::kAsync);
+  const PartitionMap map(spec);
+  const StoreSeat seat = SeatOf(spec, 1);
+  ProbabilityTable table(*spec.game);
+  StoreCounters counters;
+  std::vector<std::uint8_t> changed(NumShards(spec), 0);
+  const std::uint32_t theirs = map.automata(0).first;
+  const std::uint32_t mine = map.automata(1).first;
+  EXPECT_EQ(ApplyBatch(spec, seat, BatchOf(spec, 0, mine), table, counters, changed), 0u);
+  EXPECT_EQ(counters.wrong_partition, 1u);
+  EXPECT_EQ(ApplyBatch(spec, seat, BatchOf(spec, 1, theirs), table, counters, changed), 0u);
+  EXPECT_EQ(counters.not_owned, 1u);
+  EXPECT_EQ(ApplyBatch(spec, seat, BatchOf(spec, 1, mine), table, counters, changed), 1u);
+  EXPECT_EQ(counters.rejected(), 2u);
+  EXPECT_EQ(changed[map.shards(1).first], 1);
+}
+
+}  // namespace
+}  // namespace lamas::protocol

@@ -1,0 +1,111 @@
+// The partitioned store in simulated time (issue 14): K store partitions,
+// each its own node and disk. Lockstep over 1 to 4 partitions, with and
+// without walkers, ends with the in-process table; a partition crashed after
+// its checkpoint recovers bit-identically; every invariant holds under all
+// faults (partition crashes among them); the locality assignment keeps each
+// walker's updates on one partition when there are enough walkers.
+#include <gtest/gtest.h>
+
+#include "tests/sim/sim_support.hpp"
+
+namespace lamas::sim {
+namespace {
+
+using protocol::RunMode;
+using testing::SmallRun;
+
+SimConfig Partitioned(RunMode mode, const char* faults, int stores, int walkers, int episodes = 20) {
+  SimConfig config = SmallRun(mode, ParseFaults(faults), episodes, walkers);
+  config.stores = stores;
+  return config;
+}
+
+bool Said(const ScheduleResult& r, const std::string& who, const std::string& what) {
+  for (const std::string& line : r.trace) {
+    if (line.find(who) != std::string::npos && line.find(what) != std::string::npos) return true;
+  }
+  return false;
+}
+
+TEST(Partitions, FaultFreeLockstepOverOneToFourPartitionsEndsWithTheInProcessTable) {
+  for (int stores = 1; stores <= 4; ++stores) {
+    for (int walkers : {0, 1, 3}) {
+      const SimConfig config = Partitioned(RunMode::kLockstep, "none", stores, walkers);
+      const Reference reference = RunReference(config);
+      const ScheduleResult r = RunSchedule(config, reference, 1);
+      ASSERT_TRUE(r.passed) << stores << " stores, " << walkers << " walkers: " << r.report();
+      EXPECT_EQ(r.table_sha256, reference.table_sha256) << stores << " stores, " << walkers << " walkers";
+      EXPECT_EQ(r.steps, reference.steps);
+      if (walkers == 0) EXPECT_GT(r.store_own_dummy_updates, 0u);
+    }
+  }
+}
+
+TEST(Partitions, LockstepOverTwoToFourPartitionsKeepsEveryInvariantUnderAllFaults) {
+  for (int stores : {2, 3, 4}) {
+    const SimConfig config = Partitioned(RunMode::kLockstep, "all", stores, 3);
+    const Reference reference = RunReference(config);
+    FaultCounts faults;
+    for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+      const ScheduleResult r = RunSchedule(config, reference, seed);
+      ASSERT_TRUE(r.passed) << stores << " stores: " << r.report();
+      faults += r.faults;
+    }
+    EXPECT_GT(faults.crashes, 0u);
+    EXPECT_GT(faults.partitions, 0u);
+  }
+}
+
+TEST(Partitions, AsyncOverThreePartitionsKeepsEveryInvariantUnderAllFaults) {
+  const SimConfig config = Partitioned(RunMode::kAsync, "all", 3, 3);
+  const Reference reference = RunReference(config);
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    const ScheduleResult r = RunSchedule(config, reference, seed);
+    ASSERT_TRUE(r.passed) << r.report();
+    EXPECT_GT(r.store_applied, 0u);
+  }
+}
+
+// A partition killed right after its checkpoint of step 30 (its pending step
+// announced to the others, not yet applied) comes back from it and the run
+// ends with the in-process table; so does one killed with no walker live,
+// where the partitions compute the dummy groups themselves.
+TEST(Partitions, APartitionKilledAfterItsCheckpointRecoversBitIdentically) {
+  for (int walkers : {0, 3}) {
+    for (int index : {0, 2}) {
+      SimConfig config = Partitioned(RunMode::kLockstep, "none", 3, walkers);
+      config.keep_trace = true;
+      FaultPlan plan;
+      plan.step_crashes = {StepCrash{.step = 30, .target = Target::kStore, .index = index, .down_for = Ms(700)}};
+      config.plan = plan;
+      const Reference reference = RunReference(config);
+      const ScheduleResult r = RunSchedule(config, reference, 1);
+      ASSERT_TRUE(r.passed) << "store-" << index << ", " << walkers << " walkers: " << r.report();
+      EXPECT_EQ(r.faults.crashes, 1u);
+      EXPECT_EQ(r.faults.restarts, 1u);
+      EXPECT_EQ(r.table_sha256, reference.table_sha256);
+      EXPECT_TRUE(Said(r, "store-" + std::to_string(index), "log: resumed run")) << r.report();
+    }
+  }
+}
+
+// Only the first steps, before every walker's first heartbeat reached
+// partition 0 (the assignment then still gives one walker both partitions),
+// leave a walker's home: under 2% of 200 episodes' walker updates (measured:
+// 1.2%, all of them in the first 30 steps).
+TEST(Partitions, LocalityAssignmentKeepsEachWalkersUpdatesOnOnePartitionWhenWalkersSuffice) {
+  const SimConfig enough = Partitioned(RunMode::kLockstep, "none", 2, 4, /*episodes=*/200);
+  const ScheduleResult a = RunSchedule(enough, RunReference(enough), 1);
+  ASSERT_TRUE(a.passed) << a.report();
+  EXPECT_GT(a.walker_updates, 0u);
+  EXPECT_LT(static_cast<double>(a.walker_updates_off_home), 0.02 * static_cast<double>(a.walker_updates));
+  // Two walkers for four partitions: each serves two, so some updates leave its home.
+  const SimConfig few = Partitioned(RunMode::kLockstep, "none", 4, 2);
+  const ScheduleResult b = RunSchedule(few, RunReference(few), 1);
+  ASSERT_TRUE(b.passed) << b.report();
+  EXPECT_GT(b.walker_updates_off_home, 0u);
+  EXPECT_LT(b.walker_updates_off_home, b.walker_updates);
+}
+
+}  // namespace
+}  // namespace lamas::sim
