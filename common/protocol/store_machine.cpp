@@ -170,7 +170,7 @@ class StoreMachine::Impl {
     map_.emplace(spec());
     table_.emplace(*spec().game);
     layout_.emplace(spec());
-    if (spec().partitions > 1) view_.emplace(spec());
+    if (barrier()) view_.emplace(spec());  // lockstep: what cover_unwalked computes from
     peer_ready_.assign(spec().partitions, 0);
     peer_seen_.assign(spec().partitions, 0);
     collector_.emplace(spec(), seat_, *layout_, *table_);

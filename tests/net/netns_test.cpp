@@ -115,6 +115,24 @@ class MultiHostRun {
     start_lamas(0, "agent-1", {"lamas-agent"}, {"--agent", "1"});
   }
 
+  // Starts `lamas monitor` on h0 and, once it has shown episode 3 while the
+  // referee still runs, cuts host `host`'s link; false (with the logs in
+  // `why`) when that moment never came.
+  bool cut_link_after_three_episodes(int host, std::string& why) {
+    start_lamas(0, "monitor", {"lamas", "monitor"}, {});
+    const auto deadline = std::chrono::steady_clock::now() + 60s;
+    while (monitored_episode() < 3 && std::chrono::steady_clock::now() < deadline) {
+      std::this_thread::sleep_for(50ms);
+    }
+    if (monitored_episode() < 3 || !running("referee")) {
+      why = "the monitor showed episode " + std::to_string(monitored_episode()) + ", referee " +
+            (running("referee") ? "running" : "ended") + "\n" + log("monitor") + log("referee");
+      return false;
+    }
+    hosts_.set_link(host, false);
+    return true;
+  }
+
   int wait(const std::string& name, std::chrono::milliseconds timeout) {
     if (group_.running(name) && !group_.wait_for(name, timeout)) return -1;
     return group_.exits().at(name).code;
@@ -165,14 +183,8 @@ TEST(MultiHost, CuttingOneWalkerHostsLinkMidRunStillCompletesTheRun) {
   MultiHostRun run;
   ASSERT_TRUE(run.ok()) << run.hosts().error();
   run.start_topology(kEpisodes);
-  run.start_lamas(0, "monitor", {"lamas", "monitor"}, {});
-  const auto deadline = std::chrono::steady_clock::now() + 60s;
-  while (run.monitored_episode() < 3 && std::chrono::steady_clock::now() < deadline) {
-    std::this_thread::sleep_for(50ms);
-  }
-  ASSERT_GE(run.monitored_episode(), 3) << run.log("monitor") << run.log("referee");
-  ASSERT_TRUE(run.running("referee")) << "the run ended before the link was cut";
-  run.hosts().set_link(2, false);
+  std::string why;
+  ASSERT_TRUE(run.cut_link_after_three_episodes(2, why)) << why;
 
   ASSERT_EQ(run.wait("referee", 120s), 0) << run.log("referee") << run.log("store");
   // h1's walker took over h2's groups; S7 makes the recomputed steps identical.
@@ -187,15 +199,8 @@ TEST(MultiHost, TwoStorePartitionHostsWithTheirWalkersAndACutWalkerLinkGiveTheIn
   MultiHostRun run;
   ASSERT_TRUE(run.ok()) << run.hosts().error();
   run.start_partitioned_topology(kEpisodes);
-  run.start_lamas(0, "monitor", {"lamas", "monitor"}, {});
-  const auto deadline = std::chrono::steady_clock::now() + 60s;
-  while (run.monitored_episode() < 3 && std::chrono::steady_clock::now() < deadline) {
-    std::this_thread::sleep_for(50ms);
-  }
-  ASSERT_GE(run.monitored_episode(), 3) << run.log("monitor") << run.log("referee") << run.log("store-0")
-                                        << run.log("store-1");
-  ASSERT_TRUE(run.running("referee")) << "the run ended before the link was cut";
-  run.hosts().set_link(3, false);
+  std::string why;
+  ASSERT_TRUE(run.cut_link_after_three_episodes(3, why)) << why << run.log("store-0") << run.log("store-1");
 
   ASSERT_EQ(run.wait("referee", 180s), 0) << run.log("referee") << run.log("store-0") << run.log("store-1");
   const std::string summary = run.summary();
