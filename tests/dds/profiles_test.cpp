@@ -5,6 +5,8 @@
 // is loaded in a peer process: Fast DDS's profile registry is process-wide.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include <signal.h>
 
 #include "tests/dds/support.hpp"
@@ -25,11 +27,19 @@ std::string CheckProfile(const std::string& spec, const std::vector<std::string>
   return line;
 }
 
+// Every .xml in deploy/profiles, so a new profile cannot be shipped untested.
 TEST(ShippedProfiles, EachFileParsesAndDefinesItsParticipantProfile) {
-  EXPECT_EQ(CheckProfile(kProfiles + "loopback.xml"), "ok");
-  EXPECT_EQ(CheckProfile(kProfiles + "loopback-shm.xml"), "ok");
-  EXPECT_EQ(CheckProfile(kProfiles + "cross-host.xml"), "ok");
-  EXPECT_EQ(CheckProfile(kDiscoveryServerProfile, {"ROS_DISCOVERY_SERVER=127.0.0.1:11811"}), "ok");
+  int checked = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(kProfiles)) {
+    if (entry.path().extension() != ".xml") continue;
+    const std::string path = entry.path().string();
+    const std::vector<std::string> env =
+        path == kDiscoveryServerProfile ? std::vector<std::string>{"ROS_DISCOVERY_SERVER=127.0.0.1:11811"}
+                                        : std::vector<std::string>{};
+    EXPECT_EQ(CheckProfile(path, env), "ok") << path;
+    ++checked;
+  }
+  EXPECT_GE(checked, 5);  // loopback, loopback-shm, cross-host, discovery-server, lossy-10
   EXPECT_EQ(CheckProfile("lamas_participant_static_server@" + kDiscoveryServerProfile,
                          {"ROS_DISCOVERY_SERVER"}),
             "ok");
