@@ -94,6 +94,7 @@ std::vector<ChildCommand> LaunchPlan(const LaunchOptions& o, int num_agents) {
     referee.insert(referee.end(), {"--resume-from", LaunchCheckpointPath(o.out), "--quiet"});
   }
   if (o.wait_walkers > 0) referee.insert(referee.end(), {"--wait-walkers", std::to_string(o.wait_walkers)});
+  if (o.start_grace_s >= 0) referee.insert(referee.end(), {"--start-grace", Number(o.start_grace_s)});
   plan.push_back({"referee", "lamas-referee", with_node(referee)});
   for (int i = 0; i < num_agents; ++i) {
     std::vector<std::string> agent = {"--agent", std::to_string(i)};
@@ -371,6 +372,9 @@ CLI::Option* AddLaunchFlags(CLI::App* launch, const std::shared_ptr<LaunchOption
                      "store processes the table is split over by state (each serves one partition; issue 14)")
       ->capture_default_str()
       ->check(InRange(1, protocol::kMaxPartitions));
+  launch->add_option("--start-grace", o->start_grace_s,
+                     "seconds step 0 waits for walkers when --wait-walkers is 0 (default 2)")
+      ->check(AtLeast(0));
   launch->add_option("--wait-walkers", o->wait_walkers,
                      "walkers that must hold dummy groups before step 0, these or ones started elsewhere "
                      "(0: whoever is there after the referee's start grace)")

@@ -44,6 +44,7 @@ struct LaunchOptions {
   int walkers = 2;
   int stores = 1;            // store partitions (lamas-store --partition i/K each)
   int wait_walkers = 0;      // the referee's --wait-walkers (0: whoever is there after its start grace)
+  double start_grace_s = -1; // the referee's --start-grace (-1: its default, 2 s)
   double walker_pace = 1.0;  // async: walkers' --sweeps-per-step (0: no cap)
   int domain = 0;
   std::string run_name;  // --run: the run's name on the domain ("" = a fresh one)

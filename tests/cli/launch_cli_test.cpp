@@ -127,6 +127,26 @@ TEST(LaunchCli, WaitWalkersReachesTheRefereeAloneAndOnlyWhenGiven) {
   EXPECT_EQ(none, 0);
 }
 
+TEST(LaunchCli, StartGraceReachesTheRefereeOnlyWhenGiven) {
+  EXPECT_NE(DryRunReferee("--start-grace 0.5").first.find(" --start-grace 0.5"), std::string::npos);
+  EXPECT_EQ(DryRunReferee("").first.find("--start-grace"), std::string::npos);
+}
+
+// Issue 14: one store process per partition, each with its own checkpoint,
+// and the referee told how many (it is not given a checkpoint to resume).
+TEST(LaunchCli, StoresKStartsAStoreProcessPerPartition) {
+  const auto r = RunCommand(kLamas + " launch --dry-run --stores 3 --out /o");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (int p = 0; p < 3; ++p) {
+    const std::string store = "lamas-store --domain 0 --checkpoint /o/store-" + std::to_string(p) +
+                              ".ckpt --partition " + std::to_string(p) + "/3";
+    EXPECT_NE(r.out.find(store + "\n"), std::string::npos) << r.out;
+  }
+  const std::string referee = DryRunReferee("--stores 3 --out /o").first;
+  EXPECT_NE(referee.find(" --stores 3"), std::string::npos) << referee;
+  EXPECT_EQ(referee.find("--resume-from"), std::string::npos) << referee;
+}
+
 TEST(LaunchCli, WaitWalkersAboveTheLaunchedWalkersWarnsThatStepZeroWaitsForOthers) {
   const auto r = RunCommand(kLamas + " launch --dry-run --walkers 1 --wait-walkers 2");
   ASSERT_EQ(r.exit_code, 0) << r.err;
