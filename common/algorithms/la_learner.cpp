@@ -29,31 +29,81 @@ LaLearner::LaLearner(GamePtr game, const RunConfig& config, LaVariant variant, s
       rng_(seed, static_cast<std::uint64_t>(run)),
       table_(*game_),
       dummies_(*game_, DummyGroupsFor(*game_, config, variant), config.dummy_mode, rng_),
-      driver_(*game_, config_, rng_) {
+      driver_(*game_, config_, rng_),
+      outcomes_(OutcomeCache::Build(*game_)) {
   if (config.normalization == Normalization::kCumulative) history_.emplace(table_.num_automata());
   pending_.reserve(static_cast<std::size_t>(dummies_.num_groups() + 1) * game_->num_agents());
 }
 
-ActorMove LaLearner::step(std::int64_t& updates) {
+int LaLearner::play_cached(const StepDraws& draws, int actor, StateId from, RewardHistory* history,
+                           std::array<int, kMaxAgents>& joint) {
+  const int n = table_.num_agents();
+  const AutomatonId first = table_.automaton(from, 0);
+  for (int i = 0; i < n; ++i) {
+    joint[i] = SelectAction(table_.probabilities(first + i), draws.action[i].uniform(actor));
+  }
+  const std::int32_t entry = outcomes_->entry(from, joint.data());
+  const int k = outcomes_->pick(entry, outcomes_->needs_draw(entry) ? draws.transition.uniform(actor) : 0.0);
+  const Outcome& outcome = outcomes_->outcome(k);
+  const AutomatonId next_first = table_.automaton(outcome.next, 0);
+  // As AppendReinforcements: terminal states are exactly the states without automata.
+  const bool next_terminal = next_first == kNoAutomaton;
+  for (int i = 0; i < n; ++i) {
+    const AutomatonId id = first + i;
+    ReinforcementInput in;
+    in.reached_own_goal = outcome.reached_goal(i);
+    in.next_terminal = next_terminal;
+    in.normalized_reward = history == nullptr
+                               ? outcomes_->normalized_reward(k, i)
+                               : NormalizeReward(history->add_and_mean(id, outcome.reward[i]),
+                                                 params_.reward_bounds[i]);
+    in.use_entropy = params_.variant.use_entropy;
+    if (!next_terminal && in.use_entropy) {
+      in.next_entropy = table_.entropy(next_first + i);
+      in.next_num_actions = table_.num_actions(next_first + i);
+    }
+    pending_.push_back({id, joint[i], Reinforcement(in, params_.entropy)});
+  }
+  return k;
+}
+
+template <class Play>
+ActorMove LaLearner::step(std::int64_t& updates, Play play) {
   const StateId state = driver_.state();
   const std::uint64_t t = driver_.step();  // the randomness key
   params_.entropy.set_K(driver_.K());
   pending_.clear();
   RewardHistory* history = history_ ? &*history_ : nullptr;
-  const StepDraws draws(rng_, t, game_->num_agents());
-  const ActorMove real = PlayActor(*game_, table_, draws, /*actor=*/0, state);
-  AppendReinforcements(*game_, table_, real, params_, history, pending_);
+  const StepDraws draws(rng_, t, table_.num_agents());
+  ActorMove real;
+  real.from = state;
+  real.outcome = play(draws, /*actor=*/0, state, history, real.joint);
   dummies_.acting_groups(state, acting_);
+  std::array<int, kMaxAgents> joint{};
   for (int g : acting_) {
-    const ActorMove dummy = PlayActor(*game_, table_, draws, g + 1, dummies_.positions()[g]);
-    AppendReinforcements(*game_, table_, dummy, params_, history, pending_);
-    dummies_.advance(g, dummy.outcome.next,
-                     table_.automaton(dummy.outcome.next, 0) == kNoAutomaton, t);
+    const StateId next = play(draws, g + 1, dummies_.positions()[g], history, joint).next;
+    dummies_.advance(g, next, table_.automaton(next, 0) == kNoAutomaton, t);
   }
   dummies_.restart_blocked(t);
-  ApplyUpdates(pending_, params_.scheme, table_);
+  for (const PendingUpdate& u : pending_) table_.update_lazy(u.automaton, u.action, u.beta, params_.scheme);
   updates = static_cast<std::int64_t>(pending_.size());
   return real;
+}
+
+ActorMove LaLearner::step(std::int64_t& updates) {
+  if (outcomes_) {
+    return step(updates, [this](const StepDraws& draws, int actor, StateId from, RewardHistory* history,
+                                std::array<int, kMaxAgents>& joint) -> const Outcome& {
+      return outcomes_->outcome(play_cached(draws, actor, from, history, joint));
+    });
+  }
+  return step(updates, [this](const StepDraws& draws, int actor, StateId from, RewardHistory* history,
+                              std::array<int, kMaxAgents>& joint) -> const Outcome& {
+    move_ = PlayActor(*game_, table_, draws, actor, from);
+    AppendReinforcements(*game_, table_, move_, params_, history, pending_);
+    joint = move_.joint;
+    return move_.outcome;
+  });
 }
 
 EpisodeMetrics LaLearner::run_episode(int episode) {

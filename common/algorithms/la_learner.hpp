@@ -24,6 +24,7 @@
 #include "common/algorithms/dummy_agents.hpp"
 #include "common/algorithms/episode_driver.hpp"
 #include "common/algorithms/la_step.hpp"
+#include "common/algorithms/outcome_cache.hpp"
 #include "common/algorithms/learner.hpp"
 
 namespace lamas {
@@ -48,8 +49,17 @@ class LaLearner : public Learner {
 
  private:
   // One synchronous step from the driver's state; returns the real agents'
-  // move and counts its updates in `updates`.
+  // move and counts its updates in `updates`. Each entropy is computed when
+  // read (ProbabilityTable::update_lazy).
   ActorMove step(std::int64_t& updates);
+  // The step with play(draws, actor, from, history, joint): one actor's move
+  // (its joint action into `joint`, its updates appended), returning its outcome.
+  template <class Play>
+  ActorMove step(std::int64_t& updates, Play play);
+  // play for a game with an OutcomeCache: PlayActor and AppendReinforcements
+  // over the cache, the same draws, outcome and signals; returns the outcome index.
+  int play_cached(const StepDraws& draws, int actor, StateId from, RewardHistory* history,
+                  std::array<int, kMaxAgents>& joint);
 
   GamePtr game_;
   RunConfig config_;
@@ -59,8 +69,10 @@ class LaLearner : public Learner {
   DummyAgents dummies_;
   std::optional<RewardHistory> history_;
   EpisodeDriver driver_;  // the episode loop, shared with the networked referee
+  std::optional<OutcomeCache> outcomes_;  // nullopt: a game too large to cache
   std::vector<PendingUpdate> pending_;
   std::vector<int> acting_;
+  ActorMove move_;  // the last move, for games without an OutcomeCache
 };
 
 JointPolicy GreedyPolicy(const MarkovGame& game, const ProbabilityTable& table);

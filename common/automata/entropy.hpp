@@ -7,15 +7,29 @@
 
 #include <cmath>
 #include <span>
+#include <type_traits>
 
 namespace lamas {
 
-inline double EntropyBits(std::span<const double> p) {
+namespace internal {
+// r an int or a std::integral_constant (unrolled); the same operations either way.
+template <class Size>
+inline double EntropyBitsOf(const double* p, Size r) {
   double h = 0.0;
-  for (double q : p) {
-    if (q > 0.0) h -= q * std::log2(q);
+  for (int j = 0; j < r; ++j) {
+    if (p[j] > 0.0) h -= p[j] * std::log2(p[j]);
   }
   return h;
+}
+}  // namespace internal
+
+inline double EntropyBits(std::span<const double> p) {
+  switch (p.size()) {
+    case 2: return internal::EntropyBitsOf(p.data(), std::integral_constant<int, 2>{});
+    case 3: return internal::EntropyBitsOf(p.data(), std::integral_constant<int, 3>{});
+    case 4: return internal::EntropyBitsOf(p.data(), std::integral_constant<int, 4>{});
+    default: return internal::EntropyBitsOf(p.data(), static_cast<int>(p.size()));
+  }
 }
 
 inline double MaxEntropyBits(int num_actions) { return std::log2(static_cast<double>(num_actions)); }

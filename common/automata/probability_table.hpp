@@ -59,6 +59,15 @@ class ProbabilityTable {
                  beta, scheme);
     refresh_entropy(id);
   }
+  // The same update, its entropy computed when first read (entropy(),
+  // mean_entropy()): the same double, since the entropy is a function of the
+  // values alone, and no log2 for an automaton updated again before anyone
+  // reads it. For a table read and written by one thread (the engine's run).
+  void update_lazy(AutomatonId id, int action, double beta, const LinearScheme& scheme) {
+    UpdateSModel({values_.data() + offsets_[id], static_cast<std::size_t>(num_actions(id))}, action,
+                 beta, scheme);
+    stale_[id] = 1;
+  }
   // Overwrites one automaton (checkpoints, wire shards); the values must be a
   // probability vector of the right size. Its entropy is computed when first
   // read: a replica overwritten by every shard reads only a few of them.

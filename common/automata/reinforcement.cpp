@@ -12,11 +12,18 @@ double EntropyScaleOf(int num_actions, double K) {
 
 void EntropyScale::recompute(double K) {
   K_ = K;
-  for (int r = 0; r < kCachedActions; ++r) cached_[r] = r <= 1 ? 0.0 : EntropyScaleOf(r, K);
+  for (int r = 0; r < kCachedActions; ++r) {
+    cached_[r] = r <= 1 ? 0.0 : EntropyScaleOf(r, K);
+    // d = 2^e exactly (frexp's mantissa 0.5) with 1/d a normal double: 1/d is exact.
+    int exponent = 0;
+    const bool power_of_two = cached_[r] > 0.0 && std::frexp(cached_[r], &exponent) == 0.5;
+    const double inverse = power_of_two ? 1.0 / cached_[r] : 0.0;
+    exact_inverse_[r] = power_of_two && std::isnormal(inverse) ? inverse : 0.0;
+  }
 }
 
 double Reinforcement(const ReinforcementInput& in) {
-  return internal::Beta(in, [&in](int r) { return EntropyScaleOf(r, in.K); });
+  return internal::Beta(in, [&in](double x, int r) { return x / EntropyScaleOf(r, in.K); });
 }
 
 }  // namespace lamas

@@ -11,7 +11,11 @@
 //
 // EntropyScale holds the denominators Hmax(r)^K for one K, each computed once
 // with the same std::pow call as Reinforcement makes, so a signal computed
-// with it is bit-identical to Reinforcement's, without a pow per signal.
+// with it is bit-identical to Reinforcement's, without a pow per signal. Where
+// a denominator is a power of two (r = 2 for every K; r = 4 for integer K) it
+// also keeps the reciprocal, exact then, and multiplies by it: x * (1/d) and
+// x / d are the correctly rounded values of the same real number, so the same
+// double, without a division.
 //
 // Example:
 //   EntropyScale scale(/*K=*/1.0);
@@ -56,22 +60,30 @@ class EntropyScale {
   double of(int num_actions) const {
     return num_actions < kCachedActions ? cached_[num_actions] : EntropyScaleOf(num_actions, K_);
   }
+  // x / of(num_actions), by the exact reciprocal where there is one.
+  double divide(double x, int num_actions) const {
+    if (num_actions < kCachedActions && exact_inverse_[num_actions] != 0.0) {
+      return x * exact_inverse_[num_actions];
+    }
+    return x / of(num_actions);
+  }
 
  private:
   void recompute(double K);
 
   double K_ = 1.0;
   std::array<double, kCachedActions> cached_{};
+  std::array<double, kCachedActions> exact_inverse_{};  // 1 / cached_[r] when exact, else 0
 };
 
 namespace internal {
-// Eq. (13) once, for both entry points; scale_of(r) returns Hmax(r)^K.
-template <class ScaleOf>
-double Beta(const ReinforcementInput& in, ScaleOf scale_of) {
+// Eq. (13) once, for both entry points; divide(x, r) returns x / Hmax(r)^K.
+template <class Divide>
+double Beta(const ReinforcementInput& in, Divide divide) {
   if (in.reached_own_goal) return 0.0;
   if (in.next_terminal || !in.use_entropy) return in.normalized_reward;
   if (in.next_num_actions <= 1) return 0.0;
-  const double beta = in.normalized_reward * in.next_entropy / scale_of(in.next_num_actions);
+  const double beta = divide(in.normalized_reward * in.next_entropy, in.next_num_actions);
   return beta < 0.0 ? 0.0 : (beta > 1.0 ? 1.0 : beta);
 }
 }  // namespace internal
@@ -81,7 +93,7 @@ double Reinforcement(const ReinforcementInput& in);
 
 // The same beta with K = scale.K() (in.K is not read).
 inline double Reinforcement(const ReinforcementInput& in, const EntropyScale& scale) {
-  return internal::Beta(in, [&scale](int r) { return scale.of(r); });
+  return internal::Beta(in, [&scale](double x, int r) { return scale.divide(x, r); });
 }
 
 }  // namespace lamas

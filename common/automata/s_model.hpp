@@ -36,44 +36,72 @@ struct LinearScheme {
 // Throws UsageError naming the parameter when a or b is out of range.
 void ValidateScheme(const LinearScheme& scheme);
 
-// Inline: the engine's innermost loop (every LA update of every run).
+namespace internal {
+// Eq. (7) for one probability q of r (q in [0, 1]), clamped to [0, 1].
+// L_R-I (b = 0): the penalty terms are +0, and x - (+0), x + (+0) and the
+// expressions without them round to the same double for every q in [0, 1]
+// (a -0 only ever meets a q that absorbs it), so the first form is the general
+// one to the last bit, without its division.
+inline double RewardInactionStep(double q, bool chosen, double reward) {
+  q += chosen ? reward * (1.0 - q) : -reward * q;
+  return q < 0.0 ? 0.0 : (q > 1.0 ? 1.0 : q);
+}
+inline double LinearStep(double q, bool chosen, double reward, double penalty, double spread) {
+  if (chosen) {
+    q += reward * (1.0 - q) - penalty * q;
+  } else {
+    q += -reward * q + spread - penalty * q;
+  }
+  return q < 0.0 ? 0.0 : (q > 1.0 ? 1.0 : q);
+}
+
+// Eq. (7) on p[0..r): the steps above in action order, summed in that order,
+// then the renormalisation. With kFixed > 0 (r == kFixed) the vector is
+// worked on in registers and stored once: the same operations in the same
+// order, so the same doubles, without a store-to-load round trip per value.
+template <int kFixed>
+inline void UpdateSModelOn(double* p, int r, int chosen, double beta, const LinearScheme& scheme) {
+  constexpr int kSlots = kFixed > 0 ? kFixed : 1;
+  double local[kSlots];
+  double* q = kFixed > 0 ? local : p;
+  const int size = kFixed > 0 ? kFixed : r;
+  const double reward = scheme.a * (1.0 - beta);
+  double sum = 0.0;
+  if (scheme.b == 0.0) {
+#pragma GCC unroll 8
+    for (int j = 0; j < size; ++j) {
+      q[j] = RewardInactionStep(p[j], j == chosen, reward);
+      sum += q[j];
+    }
+  } else {
+    const double penalty = scheme.b * beta;
+    const double spread = penalty / (size - 1);
+#pragma GCC unroll 8
+    for (int j = 0; j < size; ++j) {
+      q[j] = LinearStep(p[j], j == chosen, reward, penalty, spread);
+      sum += q[j];
+    }
+  }
+  LAMAS_CHECK(std::isfinite(sum) && sum > 0.0, "probability vector degenerated");
+  const double inverse = 1.0 / sum;
+#pragma GCC unroll 8
+  for (int j = 0; j < size; ++j) p[j] = q[j] * inverse;
+}
+}  // namespace internal
+
+// Inline: the engine's innermost loop (every LA update of every run). Two to
+// four actions (the grid games' automata) take the copies that work in registers.
 inline void UpdateSModel(std::span<double> p, int chosen, double beta, const LinearScheme& scheme) {
   const int r = static_cast<int>(p.size());
   LAMAS_CHECK(chosen >= 0 && chosen < r, "action out of range");
   LAMAS_CHECK(beta >= 0.0 && beta <= 1.0, "beta outside [0, 1]");
   if (r == 1) return;  // a single action is certain whatever the response
-  const double reward = scheme.a * (1.0 - beta);
-  double sum = 0.0;
-  if (scheme.b == 0.0) {
-    // L_R-I: the penalty terms below are +0, and x - (+0), x + (+0) and the
-    // expressions without them round to the same double for every q in [0, 1]
-    // (a -0 only ever meets a q that absorbs it), so this branch is the general
-    // one to the last bit, without its division.
-    for (int j = 0; j < r; ++j) {
-      double q = p[j];
-      q += j == chosen ? reward * (1.0 - q) : -reward * q;
-      q = q < 0.0 ? 0.0 : (q > 1.0 ? 1.0 : q);
-      p[j] = q;
-      sum += q;
-    }
-  } else {
-    const double penalty = scheme.b * beta;
-    const double spread = penalty / (r - 1);
-    for (int j = 0; j < r; ++j) {
-      double q = p[j];
-      if (j == chosen) {
-        q += reward * (1.0 - q) - penalty * q;
-      } else {
-        q += -reward * q + spread - penalty * q;
-      }
-      q = q < 0.0 ? 0.0 : (q > 1.0 ? 1.0 : q);
-      p[j] = q;
-      sum += q;
-    }
+  switch (r) {
+    case 2: return internal::UpdateSModelOn<2>(p.data(), r, chosen, beta, scheme);
+    case 3: return internal::UpdateSModelOn<3>(p.data(), r, chosen, beta, scheme);
+    case 4: return internal::UpdateSModelOn<4>(p.data(), r, chosen, beta, scheme);
+    default: return internal::UpdateSModelOn<0>(p.data(), r, chosen, beta, scheme);
   }
-  LAMAS_CHECK(std::isfinite(sum) && sum > 0.0, "probability vector degenerated");
-  const double inverse = 1.0 / sum;
-  for (double& q : p) q *= inverse;
 }
 
 // Index of the first action whose cumulative probability exceeds u in [0, 1).

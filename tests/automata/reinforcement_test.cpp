@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
 #include "common/automata/entropy.hpp"
@@ -93,6 +95,26 @@ TEST(EntropyScale, CachedSignalIsBitIdenticalToOnePowPerSignal) {
       ASSERT_EQ(Reinforcement(in, scale), Reinforcement(in)) << "K " << K << " r " << r;
       if (r > 1) {
         ASSERT_EQ(scale.of(r), std::pow(MaxEntropyBits(r), K));
+      }
+    }
+  }
+}
+
+// The exact reciprocals (power-of-two denominators: r = 2, and r = 4 at integer
+// K) against the division, over many numerators including subnormal ones.
+TEST(EntropyScale, DivisionByAnExactReciprocalIsBitIdenticalToTheDivision) {
+  const double numerators[] = {0.0, 0x1p-1074, 0x1p-1060, 0x1p-1022, 1e-300, 1e-17, 0.1, 1.0 / 3.0,
+                               0.5, 100.0 / 101.0, 1.0, 1.0 - 0x1p-53, 1.9999999999999998, 2.0};
+  for (double K : {0.0, 0.5, 1.0, 1.5, 2.0, 3.0, 2.37, 10.0}) {
+    const EntropyScale scale(K);
+    for (int r = 2; r <= EntropyScale::kCachedActions + 4; ++r) {
+      for (double x : numerators) {
+        for (int k = 0; k < 200; ++k) {
+          const double y = x * (1.0 + k * 0x1p-40);
+          ASSERT_EQ(std::bit_cast<std::uint64_t>(scale.divide(y, r)),
+                    std::bit_cast<std::uint64_t>(y / std::pow(MaxEntropyBits(r), K)))
+              << "K " << K << " r " << r << " x " << y;
+        }
       }
     }
   }

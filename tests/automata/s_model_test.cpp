@@ -2,11 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <bit>
 #include <cstdint>
 #include <numeric>
 #include <vector>
 
+#include "common/automata/entropy.hpp"
 #include "common/core/counter_rng.hpp"
 #include "common/core/error.hpp"
 
@@ -145,6 +147,47 @@ TEST(SModel, RewardInactionBranchIsBitIdenticalToTheGeneralUpdate) {
       ASSERT_EQ(std::bit_cast<std::uint64_t>(fast[j]), std::bit_cast<std::uint64_t>(general[j]))
           << "update " << t << " action " << j;
     }
+  }
+}
+
+// The two-, three- and four-action copies (in registers) against the run-time-size loop, for every scheme
+// (L_R-I, L_R-eP, L_R-P) and for the entropy: the same bits.
+TEST(SModel, FixedSizeUpdatesAndEntropyAreBitIdenticalToTheRunTimeSizeLoops) {
+  const CounterRng rng(6, 0);
+  const double edges[] = {0.0, 1.0, 0x1p-1074, 0x1p-1022, 1e-300, 0.5, 1.0 - 0x1p-53};
+  const LinearScheme schemes[] = {LinearScheme::RewardInaction(0.05), LinearScheme::RewardEpsilonPenalty(0.05, 0.1),
+                                  LinearScheme::RewardPenalty(0.05), LinearScheme::RewardInaction(1.0)};
+  for (int t = 0; t < 20000; ++t) {
+    std::array<double, 4> p{};
+    double sum = 0.0;
+    for (int j = 0; j < 4; ++j) {
+      p[j] = t % 3 == 0 ? edges[(t + j) % 7] : rng.uniform(t, Stream::kBaseline, j, 0);
+      sum += p[j];
+    }
+    if (sum == 0.0) p[0] = sum = 1.0;
+    for (double& q : p) q /= sum;
+    const double beta = t % 4 == 0 ? (t % 8 == 0 ? 0.0 : 1.0) : rng.uniform(t, Stream::kBaseline, -1, 1);
+    std::array<double, 4> unrolled = p;
+    std::array<double, 4> loop = p;
+    internal::UpdateSModelOn<4>(unrolled.data(), 4, t % 4, beta, schemes[t % 4]);
+    std::array<double, 3> three{p[0], p[1], 1.0 - p[0] - p[1] < 0.0 ? 0.0 : 1.0 - p[0] - p[1]};
+    std::array<double, 3> three_loop = three;
+    internal::UpdateSModelOn<3>(three.data(), 3, t % 3, beta, schemes[t % 4]);
+    internal::UpdateSModelOn<0>(three_loop.data(), 3, t % 3, beta, schemes[t % 4]);
+    std::array<double, 2> two{p[0], 1.0 - p[0]};
+    std::array<double, 2> two_loop = two;
+    internal::UpdateSModelOn<2>(two.data(), 2, t % 2, beta, schemes[t % 4]);
+    internal::UpdateSModelOn<0>(two_loop.data(), 2, t % 2, beta, schemes[t % 4]);
+    ASSERT_EQ(three, three_loop) << "update " << t;
+    ASSERT_EQ(two, two_loop) << "update " << t;
+    internal::UpdateSModelOn<0>(loop.data(), 4, t % 4, beta, schemes[t % 4]);
+    for (int j = 0; j < 4; ++j) {
+      ASSERT_EQ(std::bit_cast<std::uint64_t>(unrolled[j]), std::bit_cast<std::uint64_t>(loop[j]))
+          << "update " << t << " action " << j;
+    }
+    ASSERT_EQ(std::bit_cast<std::uint64_t>(internal::EntropyBitsOf(p.data(), std::integral_constant<int, 4>{})),
+              std::bit_cast<std::uint64_t>(internal::EntropyBitsOf(p.data(), 4)))
+        << "entropy " << t;
   }
 }
 

@@ -1,0 +1,73 @@
+// File: outcome_cache.hpp
+// Every outcome of every (non-terminal state, joint action) of a small game, read
+// once from MarkovGame::outcomes, with MarkovGame::sample's draw replayed on them:
+// for every u in [0, 1), outcome(entry(s, joint), u) equals game.sample(s, joint, u)
+// (the interface requires every game's sample to equal the default, which is this
+// draw). The engine's hot path then makes no virtual call per move, builds no
+// Outcome, and draws the transition's uniform only where an entry has more than
+// one outcome. Each outcome also keeps every agent's immediately normalised reward
+// (NormalizeReward with the game's bounds: the same function, computed once).
+//
+// Games with more than kMaxEntries joint actions over their states are not cached
+// (Build returns nullopt) and take the game's own sample.
+//
+//   std::optional<OutcomeCache> cache = OutcomeCache::Build(game);
+//   const std::int32_t e = cache->entry(s, joint);
+//   const int k = cache->pick(e, cache->needs_draw(e) ? u : 0.0);
+//   const Outcome& o = cache->outcome(k);
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "common/core/markov_game.hpp"
+
+namespace lamas {
+
+class OutcomeCache {
+ public:
+  static constexpr std::int64_t kMaxEntries = std::int64_t{1} << 16;
+
+  static std::optional<OutcomeCache> Build(const MarkovGame& game);
+
+  // The entry of `joint` (one local action per agent) in non-terminal `s`.
+  std::int32_t entry(StateId s, const int* joint) const {
+    const std::int32_t* stride = stride_.data() + static_cast<std::size_t>(s) * num_agents_;
+    std::int32_t e = first_entry_[s];
+    for (int i = 0; i < num_agents_; ++i) e += joint[i] * stride[i];
+    return e;
+  }
+  // Whether the entry's outcome depends on the transition's uniform.
+  bool needs_draw(std::int32_t e) const { return first_outcome_[e + 1] - first_outcome_[e] > 1; }
+  // The outcome index sample(s, joint, u) returns: the first whose cumulative
+  // probability exceeds u, else the last.
+  int pick(std::int32_t e, double u) const {
+    const int first = first_outcome_[e];
+    const int last = first_outcome_[e + 1] - 1;
+    double cumulative = 0.0;
+    for (int k = first; k < last; ++k) {
+      cumulative += outcomes_[k].probability;
+      if (u < cumulative) return k;
+    }
+    return last;
+  }
+  const Outcome& outcome(int k) const { return outcomes_[k]; }
+  // NormalizeReward(outcome(k).reward[agent], game.reward_bounds(agent)).
+  double normalized_reward(int k, int agent) const {
+    return normalized_[static_cast<std::size_t>(k) * num_agents_ + agent];
+  }
+
+ private:
+  OutcomeCache() = default;
+
+  int num_agents_ = 0;
+  std::vector<std::int32_t> first_entry_;  // per state; -1 for terminal states
+  std::vector<std::int32_t> stride_;       // per (state, agent): joint-index weight
+  std::vector<std::int32_t> first_outcome_;  // per entry, and one past the last
+  std::vector<Outcome> outcomes_;
+  std::vector<double> normalized_;         // per (outcome, agent)
+};
+
+}  // namespace lamas
