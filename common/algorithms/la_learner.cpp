@@ -80,9 +80,10 @@ ActorMove LaLearner::step(std::int64_t& updates, Play play) {
   real.outcome = play(draws, /*actor=*/0, state, history, real.joint);
   dummies_.acting_groups(state, acting_);
   std::array<int, kMaxAgents> joint{};
+  const bool walking = dummies_.mode() == DummyMode::kWalking;  // anchored groups stay
   for (int g : acting_) {
     const StateId next = play(draws, g + 1, dummies_.positions()[g], history, joint).next;
-    dummies_.advance(g, next, table_.automaton(next, 0) == kNoAutomaton, t);
+    if (walking) dummies_.advance(g, next, table_.automaton(next, 0) == kNoAutomaton, t);
   }
   dummies_.restart_blocked(t);
   for (const PendingUpdate& u : pending_) table_.update_lazy(u.automaton, u.action, u.beta, params_.scheme);

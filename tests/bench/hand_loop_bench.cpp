@@ -125,9 +125,13 @@ MoveTable BuildGG1Moves() {
   return table;
 }
 
-constexpr std::uint64_t kStepsPerRun = 13000;
-
+// Steps before the automata start afresh (the benchmark's argument): 13,000 was
+// taken for one run of 1000 GG1 episodes; `lamas train --game gg1 --episodes
+// 1000` in fact averages about 26,500 steps per run (episodes lengthen when
+// runs lock in), and from about 20,000 updates on the losing probabilities
+// fall into the subnormal range, where the FPU slows down.
 void BM_HandWrittenLaStep(benchmark::State& state) {
+  const auto kStepsPerRun = static_cast<std::uint64_t>(state.range(0));
   const MoveTable moves = BuildGG1Moves();
   const int automata = moves.slots * 2;
   std::vector<double> p(static_cast<std::size_t>(automata) * kActions, 1.0 / kActions);
@@ -185,6 +189,6 @@ void BM_HandWrittenLaStep(benchmark::State& state) {
   state.counters["la_updates_per_second"] =
       benchmark::Counter(static_cast<double>(updates), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_HandWrittenLaStep)->MinTime(0.5);
+BENCHMARK(BM_HandWrittenLaStep)->Arg(13000)->Arg(26500)->MinTime(0.5);
 
 }  // namespace
