@@ -5,7 +5,10 @@ Runs, interleaved and repeated in one session (the machine is shared, so only
 ratios measured side by side mean anything):
   * BM_HandWrittenLaStep (tests/bench/hand_loop_bench.cpp, -march=native): the
     limit, the step's whole LA work written tight (draws, selection, signal,
-    update, entropy); and BM_HandWrittenLaLoop, the update arithmetic alone;
+    update, entropy), its automata restarted every 13,000 steps (the length
+    first assumed for a run) and every 26,500 (the length `lamas train` runs
+    actually average here, which reaches subnormal probabilities); and
+    BM_HandWrittenLaLoop, the update arithmetic alone;
   * `lamas train --game gg1 --algorithm proposed --dummies max --episodes 1000
     --runs 20 --threads 1 --out TMP --json`: the CLI end to end (judging and the
     output files included), rate = la_updates / the child's user+sys CPU seconds;
@@ -53,15 +56,18 @@ def main():
     parser.add_argument("--lamas", help="the lamas executable to time (default BUILD/bin/lamas)")
     parser.add_argument("--skip-bench-train", action="store_true", help="only the CLI against the loop")
     args = parser.parse_args()
-    ratios = {"train/step": [], "train/loop": [], "bench/step": []}
+    ratios = {"train/step": [], "train/step26500": [], "train/loop": [], "bench/step": []}
     with tempfile.TemporaryDirectory() as tmp:
         for rep in range(args.repetitions):
-            step = bench_rate(args.build, "BM_HandWrittenLaStep")
+            step = bench_rate(args.build, "BM_HandWrittenLaStep/13000")
+            step_long = bench_rate(args.build, "BM_HandWrittenLaStep/26500")
             loop = bench_rate(args.build, "BM_HandWrittenLaLoop")
             rate, sha = train_rate(args.lamas or f"{args.build}/bin/lamas", os.path.join(tmp, "out"))
             ratios["train/step"].append(rate / step)
+            ratios["train/step26500"].append(rate / step_long)
             ratios["train/loop"].append(rate / loop)
-            line = (f"rep {rep + 1}: step loop {step / 1e6:6.2f} M/s  update loop {loop / 1e6:6.2f} M/s"
+            line = (f"rep {rep + 1}: step loop {step / 1e6:6.2f} M/s  step loop at 26,500 steps/run"
+                    f" {step_long / 1e6:6.2f} M/s  update loop {loop / 1e6:6.2f} M/s"
                     f"  lamas train {rate / 1e6:6.2f} M/s")
             if not args.skip_bench_train:
                 engine = bench_rate(args.build, "BM_TrainGG1ProposedMaxDummies")
@@ -69,9 +75,10 @@ def main():
                 line += f"  BM_Train {engine / 1e6:6.2f} M/s"
             print(line, flush=True)
     print(f"table_sha256 {sha}")
-    names = {"train/step": "lamas train / BM_HandWrittenLaStep",
+    names = {"train/step": "lamas train / BM_HandWrittenLaStep/13000",
+             "train/step26500": "lamas train / BM_HandWrittenLaStep/26500 (the run's own length)",
              "train/loop": "lamas train / BM_HandWrittenLaLoop",
-             "bench/step": "BM_TrainGG1ProposedMaxDummies / BM_HandWrittenLaStep"}
+             "bench/step": "BM_TrainGG1ProposedMaxDummies / BM_HandWrittenLaStep/13000"}
     for key, values in ratios.items():
         if values:
             print(f"{names[key]}: min {min(values):.3f}  median {statistics.median(values):.3f}"
