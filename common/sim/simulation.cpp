@@ -45,7 +45,9 @@ class Schedule : public ClusterHooks {
   ScheduleResult run() {
     build();
     apply_plan();
-    const Time per_step = Ms(20);
+    // A step is a handful of one-way hops: under WAN latency (Build 9) each
+    // of them may take wan_max.
+    const Time per_step = Ms(20) + config_.wan_max * 10;
     const std::uint64_t work =
         config_.mode == RunMode::kLockstep
             ? reference_.steps
@@ -71,10 +73,23 @@ class Schedule : public ClusterHooks {
 
   // ---- topology -----------------------------------------------------------
 
-  int host_for_next() {
+  // Placement::kSpread: round-robin over every host. kGameHost: the referee
+  // and the agents share host 0, the rest go round-robin over hosts
+  // 1..hosts-1. kDatacenter: as kGameHost, and store partition p has host
+  // 1 + p in the same site as host 0 (no WAN between them).
+  int host_for(RoleKind kind, int partition) {
     if (config_.hosts <= 0) return cluster_.add_host();
     while (cluster_.network().num_hosts() < config_.hosts) cluster_.add_host();
-    return placed_++ % config_.hosts;
+    if (config_.placement == Placement::kSpread || config_.hosts < 2) return placed_++ % config_.hosts;
+    if (kind == RoleKind::kReferee || kind == RoleKind::kAgent) return 0;
+    const int site = site_hosts();
+    if (config_.placement == Placement::kDatacenter && kind == RoleKind::kStore) return 1 + partition % (site - 1);
+    if (config_.hosts <= site) return placed_++ % config_.hosts;
+    return site + placed_++ % (config_.hosts - site);
+  }
+  // Hosts 0..site_hosts()-1 share one site (LAN latency between them).
+  int site_hosts() const {
+    return config_.placement == Placement::kDatacenter ? 1 + config_.stores : 1;
   }
 
   NodeClock clock() {
@@ -120,7 +135,7 @@ class Schedule : public ClusterHooks {
   int add(const std::string& name, RoleKind kind, RoleMaker make, TopicMask writes_too = 0, int partition = -1) {
     NodeSpec spec;
     spec.name = name;
-    spec.host = host_for_next();
+    spec.host = host_for(kind, partition);
     spec.partition = partition;
     spec.reads = MaskOf(protocol::TopicsReadBy(kind, spec_.partitions));
     spec.writes = MaskOf(protocol::TopicsWrittenBy(kind)) | writes_too;
@@ -192,7 +207,10 @@ class Schedule : public ClusterHooks {
     if (config_.wan_max > Time(0)) {
       Network& net = cluster_.network();
       for (int a = 0; a < net.num_hosts(); ++a) {
-        for (int b = a + 1; b < net.num_hosts(); ++b) net.set_latency(a, b, rng_.between(config_.wan_min, config_.wan_max));
+        for (int b = a + 1; b < net.num_hosts(); ++b) {
+          const Time wan = rng_.between(config_.wan_min, config_.wan_max);  // drawn for every pair, site or not
+          if (config_.placement == Placement::kSpread || b >= site_hosts()) net.set_latency(a, b, wan);
+        }
       }
     }
     const Time stagger = config_.faults.network ? Ms(50) : Time(0);
@@ -371,7 +389,7 @@ class Schedule : public ClusterHooks {
                                        std::to_string(own) + " itself)");
     }
     last_applied_[i] = applied;
-    if (const ProbabilityTable* table = store->table()) {
+    if (const ProbabilityTable* table = store->table(); table != nullptr && config_.check_table_every_change) {
       if (std::string why = TableViolation(*table); !why.empty()) fail("table", name + " table: " + why);
     }
   }
@@ -502,6 +520,12 @@ class Schedule : public ClusterHooks {
     r.simulated = cluster_.now();
     r.events = cluster_.events();
     for (int node : stores_) r.store_busy = std::max(r.store_busy, cluster_.busy(node));
+    r.referee_busy.add(cluster_.busy(referee_));
+    for (int node : stores_) r.stores_busy.add(cluster_.busy(node));
+    for (int node : agents_) r.agents_busy.add(cluster_.busy(node));
+    for (int node : walkers_) {
+      if (cluster_.incarnation(node) > 0) r.walkers_busy.add(cluster_.busy(node));
+    }
     r.finished_at = finished_at_;
     if (finished_) {
       r.table_sha256 = finished_->table_sha256;

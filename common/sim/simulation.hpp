@@ -28,6 +28,7 @@
 //   if (!r.passed) std::cerr << r.report();
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -44,17 +45,27 @@ namespace lamas::sim {
 
 // What the roles' processing costs in simulated time (issue 9, Build 9): the
 // measured costs of the real components (tests/bench/sim_costs_bench.cpp,
-// docs/simulator.md). Disabled: every role call is instant.
+// CPU time, median of 3 repetitions, re-measured 2026-12-20 on the 2-core VM
+// after the partitioned store: docs/scaling.md). per_call is not measured
+// by the bench (the host's wake-up and sample hand-over). Disabled: every
+// role call is instant.
 struct CostModel {
   bool enabled = false;
   Time per_call{Us(2)};                 // waking a role and handing it one input
-  Time store_per_update{Time(40)};      // the store applies one reinforcement
-  Time shard_encode_per_automaton{Time(10)};  // MakeShard
-  Time shard_decode_per_automaton{Time(12)};  // TableReplica::apply
-  Time checkpoint_per_automaton{Time(40)};    // CheckpointFromTable and the write
-  Time agent_action{Time(300)};         // RealAction
-  Time agent_update{Time(400)};         // RealUpdate
-  Time walker_per_update{Time(90)};     // DummyUpdates, per reinforcement
+  Time store_per_update{Time(295)};     // the store applies one reinforcement (BM_StoreApplyPerUpdate)
+  Time shard_encode_per_automaton{Time(2)};   // MakeShard (BM_ShardEncodePerAutomaton)
+  Time shard_decode_per_automaton{Time(10)};  // TableReplica::apply (BM_ShardDecodePerAutomaton)
+  Time checkpoint_per_automaton{Time(71)};    // CheckpointFromTable and the write (BM_CheckpointPerAutomaton)
+  Time agent_action{Time(22)};          // RealAction (BM_AgentAction)
+  Time agent_update{Time(340)};         // RealUpdate (BM_AgentUpdate)
+  Time walker_per_update{Time(42)};     // DummyUpdates, per reinforcement (BM_WalkerPerUpdate)
+};
+
+// Where the processes go over `hosts` hosts (SimConfig::hosts > 0).
+enum class Placement : std::uint8_t {
+  kSpread,      // round-robin over every host, WAN between any two
+  kGameHost,    // the referee and the agents share host 0, the rest round-robin over the others
+  kDatacenter,  // as kGameHost, and each store partition on its own host in host 0's site (LAN)
 };
 
 struct SimConfig {
@@ -74,7 +85,12 @@ struct SimConfig {
   int hosts = 0;
   Time wan_min{0};
   Time wan_max{0};
+  Placement placement = Placement::kSpread;
   CostModel costs;
+  // The `table` check after every delivery that changed a store's table
+  // (false: only the end state's, for large tables in scaling runs: the
+  // check walks the whole table, which is a third of the CPU on 16x16).
+  bool check_table_every_change = true;
   // A scenario's own plan instead of one drawn from the schedule's seed
   // (its last_fault is the scenario's to set).
   std::optional<FaultPlan> plan;
@@ -106,6 +122,16 @@ struct ScheduleResult {
   std::string table_sha256;         // the referee's final table
   Time finished_at{0};              // when the referee finished the run
   Time store_busy{0};               // the busiest store's simulated processing time (CostModel)
+  // Simulated processing time (CostModel) by role kind, every incarnation:
+  // the busiest node of the kind and the kind's total. Divided by
+  // finished_at, a node's busy fraction: near 1, that role bounds the run.
+  struct KindBusy {
+    Time max{0};
+    Time total{0};
+    int nodes = 0;
+    void add(Time t) { max = std::max(max, t); total += t; ++nodes; }
+  };
+  KindBusy referee_busy, stores_busy, agents_busy, walkers_busy;
 
   // "seed 17: check applied-twice at 1.234567 s: ...\n" and the trace.
   std::string report() const;

@@ -32,6 +32,21 @@ struct SimulateOptions {
   double wan_min_ms = 0;
   double wan_max_ms = 0;
   bool model_costs = false;
+  double store_update_ns = -1;  // < 0: the CostModel's
+  std::string placement = "spread";
+  std::string table_check = "every";
+};
+
+// Simulated processing seconds of one role kind, summed over schedules.
+struct KindSeconds {
+  double max = 0.0;    // of the busiest node, per schedule
+  double total = 0.0;  // of every node of the kind
+  int nodes = 0;       // of the last schedule
+  void add(const sim::ScheduleResult::KindBusy& b) {
+    max += sim::Seconds(b.max);
+    total += sim::Seconds(b.total);
+    nodes = b.nodes;
+  }
 };
 
 struct Totals {
@@ -47,7 +62,28 @@ struct Totals {
   double store_busy_seconds = 0.0;
   std::uint64_t walker_updates = 0;
   std::uint64_t walker_updates_off_home = 0;
+  KindSeconds referee, stores, agents, walkers;
 };
+
+// {"referee":{"max":0.91,"mean":0.91},...}: each kind's busiest node and its
+// mean node busy fraction of the simulated run time (CostModel).
+std::string BusyJson(const Totals& t) {
+  const auto kind = [&](const KindSeconds& k) {
+    JsonWriter j;
+    j.begin_object()
+        .field("max", t.run_seconds > 0 ? k.max / t.run_seconds : 0.0, 6)
+        .field("mean", t.run_seconds > 0 && k.nodes > 0 ? k.total / k.nodes / t.run_seconds : 0.0, 6)
+        .field("nodes", static_cast<std::int64_t>(k.nodes));
+    return j.end_object().str();
+  };
+  JsonWriter json;
+  json.begin_object()
+      .raw_field("referee", kind(t.referee))
+      .raw_field("store", kind(t.stores))
+      .raw_field("agent", kind(t.agents))
+      .raw_field("walker", kind(t.walkers));
+  return json.end_object().str();
+}
 
 double CpuSeconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
 
@@ -63,6 +99,11 @@ std::string Json(const Totals& t, double wall_seconds, double cpu_seconds, const
       .field("faults_enabled", o.faults)
       .field("walkers", o.walkers)
       .field("stores", o.stores)
+      .field("hosts", o.hosts)
+      .field("wan_min_ms", o.wan_min_ms, 3)
+      .field("wan_max_ms", o.wan_max_ms, 3)
+      .field("placement", o.placement)
+      .field("model_costs", o.model_costs)
       .field("episodes", request.config.episodes)
       .raw_field("seed", std::to_string(request.seed))
       .field("schedules", static_cast<std::int64_t>(t.schedules))
@@ -77,11 +118,13 @@ std::string Json(const Totals& t, double wall_seconds, double cpu_seconds, const
       .field("schedules_per_cpu_second", per(static_cast<double>(t.schedules), cpu_seconds), 6)
       .field("steps", static_cast<std::int64_t>(t.steps))
       .field("events", static_cast<std::int64_t>(t.events))
+      .field("simulated_run_seconds", t.run_seconds, 6)
       .field("simulated_steps_per_second", per(static_cast<double>(t.steps), t.run_seconds), 6)
       .field("store_load", per(t.store_busy_seconds, t.run_seconds), 6)
       .field("walker_updates", static_cast<std::int64_t>(t.walker_updates))
       .field("cross_partition_fraction",
-             per(static_cast<double>(t.walker_updates_off_home), static_cast<double>(t.walker_updates)), 6);
+             per(static_cast<double>(t.walker_updates_off_home), static_cast<double>(t.walker_updates)), 6)
+      .raw_field("busy_fraction", BusyJson(t));
   if (t.schedules == 1) json.field("table_sha256", t.table_sha256);
   return json.end_object().str();
 }
@@ -104,6 +147,30 @@ void RunSimulate(const SimulateOptions& o) {
   config.wan_min = std::chrono::duration_cast<sim::Time>(std::chrono::duration<double, std::milli>(o.wan_min_ms));
   config.wan_max = std::chrono::duration_cast<sim::Time>(std::chrono::duration<double, std::milli>(o.wan_max_ms));
   config.costs.enabled = o.model_costs;
+  if (o.store_update_ns >= 0) {
+    if (!o.model_costs) throw UsageError("--store-update-ns needs --model-costs");
+    config.costs.store_per_update = sim::Time(static_cast<std::int64_t>(o.store_update_ns));
+  }
+  if (o.placement == "spread") {
+    config.placement = sim::Placement::kSpread;
+  } else if (o.placement == "game-host") {
+    config.placement = sim::Placement::kGameHost;
+  } else if (o.placement == "datacenter") {
+    config.placement = sim::Placement::kDatacenter;
+  } else {
+    throw UsageError("--placement must be spread, game-host or datacenter, got " + o.placement);
+  }
+  const bool datacenter = config.placement == sim::Placement::kDatacenter;
+  const int hosts_needed = 2 + (datacenter ? o.stores : 0);  // the game's host (and the stores'), one for the rest
+  if (config.placement != sim::Placement::kSpread && o.hosts < hosts_needed) {
+    throw UsageError("--placement " + o.placement + " needs --hosts " + std::to_string(hosts_needed) +
+                     " or more (the game's host" + (datacenter ? ", one per store" : "") +
+                     " and at least one for the rest), got " + std::to_string(o.hosts));
+  }
+  if (o.table_check != "every" && o.table_check != "end") {
+    throw UsageError("--table-check must be every or end, got " + o.table_check);
+  }
+  config.check_table_every_change = o.table_check == "every";
   if (o.hosts < 0 || o.wan_min_ms < 0 || o.wan_max_ms < o.wan_min_ms) {
     throw UsageError("--hosts must be >= 0 and 0 <= --wan-min-ms <= --wan-max-ms");
   }
@@ -130,6 +197,10 @@ void RunSimulate(const SimulateOptions& o) {
     totals.store_busy_seconds += sim::Seconds(r.store_busy);
     totals.walker_updates += r.walker_updates;
     totals.walker_updates_off_home += r.walker_updates_off_home;
+    totals.referee.add(r.referee_busy);
+    totals.stores.add(r.stores_busy);
+    totals.agents.add(r.agents_busy);
+    totals.walkers.add(r.walkers_busy);
     if (!r.passed || o.trace) std::cerr << r.report();
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -181,6 +252,15 @@ void AddSimulateCommand(CLI::App& app) {
   simulate->add_option("--wan-max-ms", o->wan_max_ms, "... at most (0: the LAN default)")->capture_default_str();
   simulate->add_flag("--model-costs", o->model_costs,
                      "the roles' processing takes simulated time (measured costs, docs/simulator.md)");
+  simulate->add_option("--store-update-ns", o->store_update_ns,
+                       "with --model-costs: the store's cost of one applied update, ns (default: the CostModel's)");
+  simulate->add_option("--placement", o->placement,
+                       "with --hosts: spread (round-robin) | game-host (referee and agents share host 0) | "
+                       "datacenter (game-host, and each store on its own host in host 0's site, no WAN between them)")
+      ->capture_default_str();
+  simulate->add_option("--table-check", o->table_check,
+                       "every: check the stores' tables after every change; end: only the end state (large tables)")
+      ->capture_default_str();
   simulate->add_flag("--trace", o->trace, "print every schedule's whole event trace on stderr");
   simulate->callback([o] { RunSimulate(*o); });
 }
