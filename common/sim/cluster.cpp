@@ -42,6 +42,8 @@ void Cluster::crash(int id, const std::string& why) {
   node.timer_at = kNever;
   ++node.timer_gen;
   node.busy_until = Time(0);
+  node.waiting.clear();
+  node.wake_pending = false;  // a wake still queued is of this incarnation: ignored
   network_.down(id, now_);
 }
 
@@ -76,6 +78,7 @@ void Cluster::dispatch(Event& event) {
     case EventKind::kTimer: return on_timer(event);
     case EventKind::kMatch: return on_match(event);
     case EventKind::kLivelinessLost: return on_liveliness(event);
+    case EventKind::kWake: return on_wake(event);
     case EventKind::kControl: {
       // Moved out first: the action may schedule more actions.
       std::function<void()> action = std::move(controls_[event.number]);
@@ -106,11 +109,40 @@ void Cluster::on_deliver(Event& event) {
   const int id = static_cast<int>(event.node);
   Node& node = nodes_[id];
   if (node.state != State::kUp || node.incarnation != event.incarnation) return;
-  if (now_ < node.busy_until) {  // the process is still busy: the sample waits in its reader
-    event.at = node.busy_until;
-    queue_.push(std::move(event));
+  if (now_ < node.busy_until || !node.waiting.empty()) {  // busy: the sample waits in its reader
+    node.waiting.push_back(std::move(event));
+    wake_at(id, node.busy_until);
     return;
   }
+  deliver(id, event);
+}
+
+void Cluster::wake_at(int id, Time at) {
+  Node& node = nodes_[id];
+  if (node.wake_pending) return;
+  node.wake_pending = true;
+  Event wake;
+  wake.at = std::max(at, now_);
+  wake.kind = EventKind::kWake;
+  wake.node = static_cast<std::uint32_t>(id);
+  wake.incarnation = node.incarnation;
+  queue_.push(std::move(wake));
+}
+
+void Cluster::on_wake(const Event& event) {
+  const int id = static_cast<int>(event.node);
+  Node& node = nodes_[id];
+  if (node.state != State::kUp || node.incarnation != event.incarnation || !node.wake_pending) return;
+  node.wake_pending = false;
+  if (now_ < node.busy_until) return wake_at(id, node.busy_until);
+  if (node.waiting.empty()) return;
+  Event next = std::move(node.waiting.front());
+  node.waiting.pop_front();
+  deliver(id, next);
+  if (node.state == State::kUp && !node.waiting.empty()) wake_at(id, node.busy_until);
+}
+
+void Cluster::deliver(int id, Event& event) {
   std::uint64_t a = 0, b = 0;
   Summarize(*event.payload, a, b);
   const Topic topic = protocol::TopicOf(*event.payload);

@@ -15,6 +15,7 @@
 #pragma once
 
 #include <cstdint>
+#include <deque>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -116,6 +117,12 @@ class Cluster {
     std::uint64_t timer_gen = 0;
     Time busy_until{0};
     Time busy_total{0};
+    // Samples that reached the node while it was busy, in arrival order,
+    // and whether a kWake event for them is in the queue. (One wake at a
+    // time, not every waiting sample back in the queue at busy_until: a
+    // burst of S samples to a busy node cost O(S^2) queue operations.)
+    std::deque<Event> waiting;
+    bool wake_pending = false;
     std::vector<int> announced;       // WritersMatched last delivered, by topic (-1: never)
   };
 
@@ -125,6 +132,10 @@ class Cluster {
   void on_timer(const Event& event);
   void on_match(const Event& event);
   void on_liveliness(const Event& event);
+  void on_wake(const Event& event);
+  void wake_at(int node, Time at);
+  // Hands a delivery to the node's role (it is not busy and nothing waits before it).
+  void deliver(int node, Event& event);
   // Calls the role, then executes its effects and reschedules its timer.
   template <class Call>
   void call(int node, const protocol::Delivery* delivery, Call&& invoke);

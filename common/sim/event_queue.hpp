@@ -25,6 +25,7 @@ enum class EventKind : std::uint8_t {
   kMatch,            // discovery between `node` and `other` is complete
   kLivelinessLost,   // `node` notices that writer `writer` (of node `other`) is gone
   kControl,          // a scheduled action of the fault plan or the runner (`number`)
+  kWake,             // busy `node` is free: it takes the next sample waiting for it
 };
 
 // Sample flags.
