@@ -12,11 +12,12 @@
 # cost.csv (each game's train time against every simulated configuration) and,
 # when /usr/bin/python3 has matplotlib, scaling.png. Quick by default (a few
 # minutes on an idle 2-core machine); --full adds the 250- and 1,000-walker and
-# 64-partition points and the 24x24 grid (an hour or more).
+# 64-partition points and the 24x24 grid (an hour or more; the 1,000-walker points
+# need about 32 GB of memory: every walker is a real machine with its own game).
 # LAMAS_BIN overrides the binaries' directory (default: build/bin).
 set -euo pipefail
 
-usage() { sed -n '2,17p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,18p' "$0" | sed 's/^# \{0,1\}//'; }
 FULL=0
 TABLES_ONLY=0
 OUT=""
@@ -75,8 +76,8 @@ train() {
   json=$(nice -n 5 /usr/bin/time -o "$OUT/$label.time" -f "%U %S" "$B/lamas" train --game "$game" \
            --episodes "$episodes" --runs 1 --threads 1 --seed 1 --out "$OUT/$label" --json "$@")
   cpu=$(awk '{ print $1 + $2 }' "$OUT/$label.time")
-  printf '{"label":"%s","series":"train","command":"lamas train --game %s --episodes %s --runs 1 --threads 1 --seed 1 --json %s","cpu_seconds":%s,"train":%s}\n' \
-    "$label" "$game" "$episodes" "$*" "$cpu" "$json" >> "$POINTS"
+  printf '{"label":"%s","series":"train","command":"lamas train --game %s --episodes %s --runs 1 --threads 1 --seed 1 --json %s","episodes":%s,"cpu_seconds":%s,"train":%s}\n' \
+    "$label" "$game" "$episodes" "$*" "$episodes" "$cpu" "$json" >> "$POINTS"
 }
 
 # Every process on its own host. --placement datacenter: the referee and the
@@ -154,7 +155,7 @@ cols = ["label", "series", "game", "mode", "walkers", "stores", "hosts", "placem
         "busy_agent_max", "busy_walker_max", "busy_walker_mean", "cross_partition_fraction", "walker_updates",
         "events", "sim_wall_seconds", "sim_cpu_seconds"]
 with open(f"{out}/points.csv", "w", newline="") as f:
-    w = csv.writer(f)
+    w = csv.writer(f, lineterminator="\n")
     w.writerow(cols)
     for p in points:
         if "train" in p:
@@ -167,7 +168,7 @@ with open(f"{out}/points.csv", "w", newline="") as f:
                     s["events"], s["wall_seconds"], s["cpu_seconds"]])
 trains = [p for p in points if "train" in p]
 with open(f"{out}/cost.csv", "w", newline="") as f:
-    w = csv.writer(f)
+    w = csv.writer(f, lineterminator="\n")
     w.writerow(["game", "episodes", "train", "train_wall_seconds", "train_cpu_seconds", "label", "processes", "hosts",
                 "placement", "wan_max_ms", "simulated_run_seconds", "work_fraction", "speedup_over_train_cpu",
                 "beats_train_cpu"])
@@ -177,7 +178,7 @@ with open(f"{out}/cost.csv", "w", newline="") as f:
         rows = []
         for p in points:
             s = p.get("sim")
-            if s is None or s["game"].split("/")[-1] != game or s["episodes"] != t["train"]["episodes"]:
+            if s is None or s["game"].split("/")[-1] != game or s["episodes"] != t["episodes"]:
                 continue
             processes = 1 + 2 + s["stores"] + s["walkers"]  # referee, two agents, stores, walkers
             run = s["simulated_run_seconds"]
