@@ -46,8 +46,12 @@ class Schedule : public ClusterHooks {
     build();
     apply_plan();
     // A step is a handful of one-way hops: under WAN latency (Build 9) each
-    // of them may take wan_max.
-    const Time per_step = Ms(20) + config_.wan_max * 10;
+    // of them may take wan_max. A lockstep step over several store partitions
+    // has one more, the partitions' ready_version announcements to each
+    // other: K(K - 1) reliable samples, any of which a lossy link repairs
+    // only after kRepairDelay to three times it, holding back its stream.
+    const bool barrier = config_.mode == RunMode::kLockstep && spec_.partitions > 1;
+    const Time per_step = Ms(20) + config_.wan_max * 10 + (barrier ? 3 * kRepairDelay : Time(0));
     const std::uint64_t work =
         config_.mode == RunMode::kLockstep
             ? reference_.steps
