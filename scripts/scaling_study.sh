@@ -33,6 +33,15 @@ for arg in "$@"; do
 done
 ROOT="$(cd "$(dirname "$0")/.." && pwd)"
 OUT="${OUT:-out/scaling}"
+# The 1,000-walker points hold a game per simulated walker: refuse them on a
+# machine that cannot (LAMAS_SCALING_FORCE=1 tries anyway).
+if (( FULL )) && [[ -z ${LAMAS_SCALING_FORCE:-} ]]; then
+  mem_gb=$(awk '/^MemTotal:/ { printf "%d", $2 / 1048576 }' /proc/meminfo)
+  if (( mem_gb < 32 )); then
+    echo "scaling_study.sh: --full needs about 32 GB of memory for its 1,000-walker points; this machine has ${mem_gb} GB (LAMAS_SCALING_FORCE=1 to try anyway)" >&2
+    exit 2
+  fi
+fi
 B="${LAMAS_BIN:-$ROOT/build/bin}"
 if [[ ! -x "$B/lamas" ]]; then
   echo "scaling_study.sh: no $B/lamas; build first (scripts/setup.sh) or set LAMAS_BIN" >&2; exit 2
