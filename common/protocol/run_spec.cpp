@@ -71,7 +71,7 @@ namespace {
 // of every schedule. Games are immutable, so sharing one is safe.
 struct CodedGame {
   GamePtr game;
-  std::vector<std::uint8_t> bytes;
+  std::shared_ptr<const std::vector<std::uint8_t>> bytes;  // shared by every RunSpec of the game
   std::string hash;
 };
 
@@ -87,7 +87,7 @@ class GameCodeCache {
   std::shared_ptr<const CodedGame> by_bytes(const std::vector<std::uint8_t>& bytes) {
     std::lock_guard<std::mutex> lock(mutex_);
     for (const auto& c : coded_) {
-      if (c->bytes == bytes) return c;
+      if (*c->bytes == bytes) return c;
     }
     return nullptr;
   }
@@ -156,7 +156,8 @@ RunSpec MakeRunSpec(GamePtr game, const RunConfig& config, std::uint64_t seed, R
   if (coded == nullptr) {
     std::vector<std::uint8_t> bytes = EncodeGame(*spec.game);
     std::string hash = PayloadHash(bytes);
-    coded = std::make_shared<const CodedGame>(CodedGame{spec.game, std::move(bytes), std::move(hash)});
+    coded = std::make_shared<const CodedGame>(CodedGame{
+        spec.game, std::make_shared<const std::vector<std::uint8_t>>(std::move(bytes)), std::move(hash)});
     Codes().add(coded);
   }
   spec.game_bytes = coded->bytes;
@@ -172,7 +173,7 @@ wire::GameSpec ToGameSpec(const RunSpec& spec) {
   out.game_hash(spec.game_hash);
   out.game_name(spec.game->name().substr(0, 128));
   out.num_agents(static_cast<std::uint32_t>(spec.game->num_agents()));
-  out.game_definition(spec.game_bytes);
+  out.game_definition(*spec.game_bytes);
   for (const auto& [name, value] : ToParameters(spec.config)) {
     wire::RunParameter p;
     p.name(name);
@@ -213,7 +214,10 @@ RunSpec FromGameSpec(const wire::GameSpec& in, const std::string& expect_game_ha
   const RunConfig config = ConfigOfGameSpec(in);
   const RunMode mode = in.mode() == wire::RUN_MODE_LOCKSTEP ? RunMode::kLockstep : RunMode::kAsync;
   GamePtr game = known != nullptr ? known->game : DecodeGame(in.game_definition());
-  if (known == nullptr) Codes().add(std::make_shared<const CodedGame>(CodedGame{game, in.game_definition(), hash}));
+  if (known == nullptr) {
+    Codes().add(std::make_shared<const CodedGame>(
+        CodedGame{game, std::make_shared<const std::vector<std::uint8_t>>(in.game_definition()), hash}));
+  }
   if (in.partitions() < 1 || in.partitions() > static_cast<std::uint32_t>(kMaxPartitions)) {
     throw UsageError("GameSpec: partitions " + std::to_string(in.partitions()) + " is not 1.." +
                      std::to_string(kMaxPartitions));

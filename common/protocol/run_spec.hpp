@@ -18,6 +18,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -43,7 +44,9 @@ struct RunSpec {
   std::uint64_t seed = 1;
   std::uint64_t run_id = 0;
   RunMode mode = RunMode::kLockstep;
-  std::vector<std::uint8_t> game_bytes;
+  // The game on the wire, shared by every RunSpec of the game in this process
+  // (a simulator holds one per role: a copy each would be the game's size each).
+  std::shared_ptr<const std::vector<std::uint8_t>> game_bytes;
   std::string game_hash;    // hex SHA-256 of game_bytes
   int dummy_groups = 0;     // resolved: 0 when the variant has no dummies
   std::uint32_t total_automata = 0;

@@ -43,6 +43,7 @@ void Cluster::crash(int id, const std::string& why) {
   ++node.timer_gen;
   node.busy_until = Time(0);
   node.waiting.clear();
+  node.last_of.clear();
   node.wake_pending = false;  // a wake still queued is of this incarnation: ignored
   network_.down(id, now_);
 }
@@ -110,7 +111,16 @@ void Cluster::on_deliver(Event& event) {
   Node& node = nodes_[id];
   if (node.state != State::kUp || node.incarnation != event.incarnation) return;
   if (now_ < node.busy_until || !node.waiting.empty()) {  // busy: the sample waits in its reader
-    node.waiting.push_back(std::move(event));
+    const Topic topic = protocol::TopicOf(*event.payload);
+    const TopicQos& qos = QosOf(topic);
+    if (!qos.keep_all && qos.depth == 1) {
+      const std::pair<int, std::uint64_t> key{static_cast<int>(topic), InstanceOf(*event.payload)};
+      if (const auto held = node.last_of.find(key); held != node.last_of.end()) node.waiting.erase(held->second);
+      node.waiting.push_back(std::move(event));
+      node.last_of[key] = std::prev(node.waiting.end());
+    } else {
+      node.waiting.push_back(std::move(event));
+    }
     wake_at(id, node.busy_until);
     return;
   }
@@ -138,6 +148,10 @@ void Cluster::on_wake(const Event& event) {
   if (node.waiting.empty()) return;
   Event next = std::move(node.waiting.front());
   node.waiting.pop_front();
+  const Topic topic = protocol::TopicOf(*next.payload);
+  if (const TopicQos& qos = QosOf(topic); !qos.keep_all && qos.depth == 1) {
+    node.last_of.erase({static_cast<int>(topic), InstanceOf(*next.payload)});
+  }
   deliver(id, next);
   if (node.state == State::kUp && !node.waiting.empty()) wake_at(id, node.busy_until);
 }

@@ -17,6 +17,8 @@
 #include <cstdint>
 #include <deque>
 #include <functional>
+#include <list>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -121,7 +123,11 @@ class Cluster {
     // and whether a kWake event for them is in the queue. (One wake at a
     // time, not every waiting sample back in the queue at busy_until: a
     // burst of S samples to a busy node cost O(S^2) queue operations.)
-    std::deque<Event> waiting;
+    // As in a DDS reader's history, a keep-last-1 topic's instance holds
+    // one waiting sample: a newer one replaces it (`last_of`, by topic and
+    // instance), so a reader slower than its writer never piles up shards.
+    std::list<Event> waiting;
+    std::map<std::pair<int, std::uint64_t>, std::list<Event>::iterator> last_of;
     bool wake_pending = false;
     std::vector<int> announced;       // WritersMatched last delivered, by topic (-1: never)
   };
