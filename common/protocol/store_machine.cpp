@@ -68,6 +68,9 @@ std::string RefuseForRun(const proto::StoreCheckpoint& c, const RunSpec& spec, i
 // a large table does not starve ingest.
 constexpr Time kPublishCostPerAutomaton = std::chrono::nanoseconds(20);
 
+// Roster changes within this long of the first are assigned together.
+constexpr Time kReassignDelay = std::chrono::milliseconds(20);
+
 }  // namespace
 
 class StoreMachine::Impl {
@@ -107,9 +110,9 @@ class StoreMachine::Impl {
     } else if (const auto* transition = SampleOf<wire::Transition>(input)) {
       take_transition(*transition);
     } else if (const auto* beat = SampleOf<wire::WalkerHeartbeat>(input)) {
-      take_heartbeat(now, *beat, out);
+      take_heartbeat(now, *beat);
     } else if (const auto* gone = std::get_if<InstanceGone>(&input)) {
-      if (gone->topic == Topic::kHeartbeat && roster_->lost(gone->key)) reassign(out);
+      if (gone->topic == Topic::kHeartbeat && roster_->lost(gone->key)) reassign(now);
     } else if (const auto* report = SampleOf<wire::EpisodeReport>(input)) {
       if (IsFinalReport(spec(), *report) && !final_seen_) {
         final_seen_ = true;
@@ -121,13 +124,13 @@ class StoreMachine::Impl {
 
   void on_timer(Time now, Outbox& out) {
     if (finished_ || !table_) return;
-    if (roster_->expire(AsTimePoint(now))) reassign(out);
+    if (roster_->expire(AsTimePoint(now))) reassign(now);
     advance(now, out);
   }
 
   Time next_timer() const {
     if (finished_ || !table_) return kNever;
-    Time next = last_stats_ + config_.stats_period;
+    Time next = std::min(last_stats_ + config_.stats_period, reassign_at_);
     next = std::min(next, now_ + config_.walker_timeout / 4);
     if (spec().mode == RunMode::kAsync) {
       next = std::min(next, next_publish_);
@@ -199,7 +202,7 @@ class StoreMachine::Impl {
     awaiting_peers_ = barrier() && ready_ > version_;
     if (!awaiting_peers_) publish_all(version_, out);
     if (barrier()) publish_stats(now, out);  // the other partitions learn where it stands
-    reassign(out);
+    write_assignments(out);
     last_stats_ = now;
     next_publish_ = now;
   }
@@ -278,7 +281,7 @@ class StoreMachine::Impl {
     transitions_of_[t.step()] = t;
   }
 
-  void take_heartbeat(Time now, const wire::WalkerHeartbeat& beat, Outbox& out) {
+  void take_heartbeat(Time now, const wire::WalkerHeartbeat& beat) {
     // (group_partition_ is filled in begin, before any heartbeat is taken.)
     if (beat.run_id() != spec().run_id) return;
     bool changed = roster_->seen(beat.walker().to_string(), AsTimePoint(now));
@@ -288,13 +291,17 @@ class StoreMachine::Impl {
       epoch_ = beat.assignment_epoch();
       changed = true;
     }
-    if (changed) reassign(out);
+    if (changed) reassign(now);
   }
 
   // --- progress -----------------------------------------------------------
 
   void advance(Time now, Outbox& out) {
     now_ = now;
+    if (reassign_at_ <= now) {
+      reassign_at_ = kNever;
+      write_assignments(out);
+    }
     if (lockstep()) {
       while (!held_back(out) && (cover_unwalked(), apply_lockstep(now, out))) {
       }
@@ -619,9 +626,18 @@ class StoreMachine::Impl {
     applied_at_stats_ = counters_.applied;
   }
 
-  // Partition 0 assigns every walker; the others only watch the roster (a
-  // live walker means the dummy groups are computed).
-  void reassign(Outbox& out) {
+  // The roster changed: the walkers are assigned again kReassignDelay later,
+  // once for all the changes in that time (walkers starting together would
+  // otherwise cost a reassignment of every walker each, every walker reading
+  // them all: cubic in the walker count). Partition 0 assigns every walker;
+  // the others only watch the roster (a live walker means the dummy groups
+  // are computed).
+  void reassign(Time now) {
+    if (config_.partition != 0) return;
+    reassign_at_ = std::min(reassign_at_, now + kReassignDelay);
+  }
+
+  void write_assignments(Outbox& out) {
     if (config_.partition != 0) return;
     ++epoch_;
     const std::map<std::string, std::vector<int>> next =
@@ -654,6 +670,7 @@ class StoreMachine::Impl {
   std::vector<std::uint64_t> peer_ready_; // ... and the others', from their StoreStats
   std::vector<std::uint8_t> peer_seen_;   // ... once heard from
   bool awaiting_peers_ = false;           // resumed with a pending step, nothing published yet
+  Time reassign_at_ = kNever;             // partition 0: when the roster's changes are assigned
   std::optional<ProbabilityTable> table_;
   std::optional<DummyLayout> layout_;
   std::optional<LockstepCollector> collector_;

@@ -52,20 +52,30 @@ TEST(Scenario, AgentCrashingMidRunIsNamedByTheRefereeAndTheRunGoesOnWhenItReturn
 // lockstep stays the in-process run throughout.
 TEST(Scenario, WalkerCrashingForLongerThanItsLeaseIsReassignedAwayFromAndBack) {
   FaultPlan plan;
-  plan.step_crashes = {StepCrash{.step = 20, .target = Target::kWalker, .index = 0, .down_for = Ms(2500)}};
-  SimConfig config = SmallRun(RunMode::kLockstep, {});
+  // Down 1.5 s (its lease is 1 s), over 100 episodes: the run is still going
+  // when the walker returns (20 episodes end before it does, and nothing
+  // would be given back).
+  plan.step_crashes = {StepCrash{.step = 20, .target = Target::kWalker, .index = 0, .down_for = Ms(1500)}};
+  SimConfig config = SmallRun(RunMode::kLockstep, {}, /*episodes=*/100);
   config.keep_trace = true;
   const ScheduleResult r = RunPlan(config, plan);
   ASSERT_TRUE(r.passed) << r.report();
   EXPECT_EQ(r.faults.crashes, 1u);
-  std::size_t assignments = 0;
+  // Away: after the crash the store writes walker-0 an empty assignment (its
+  // groups go to the other two). Back: the restarted walker-0 receives groups.
+  bool crashed = false, away = false, back = false;
   for (const std::string& line : r.trace) {
-    if (line.find("store#") != std::string::npos && line.find("publishes assignment") != std::string::npos) {
-      ++assignments;
+    if (line.find("walker-0#1 crashes") != std::string::npos) crashed = true;
+    if (crashed && line.find("store#") != std::string::npos && line.find("publishes assignment (") != std::string::npos &&
+        line.find(", 0)") != std::string::npos) {
+      away = true;
+    }
+    if (away && line.find("walker-0#2 <- assignment (") != std::string::npos && line.find(", 0)") == std::string::npos) {
+      back = true;
     }
   }
-  // 3 walkers at the start, 2 after the lease, 3 after the return: at least 3 + 2 + 3.
-  EXPECT_GE(assignments, 8u) << r.report();
+  EXPECT_TRUE(away) << r.report();
+  EXPECT_TRUE(back) << r.report();
 }
 
 TEST(Scenario, WalkerJoiningMidRunKeepsLockstepIdentical) {
