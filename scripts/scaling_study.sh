@@ -12,8 +12,8 @@
 # cost.csv (each game's train time against every simulated configuration) and,
 # when /usr/bin/python3 has matplotlib, scaling.png. Quick by default (a few
 # minutes on an idle 2-core machine); --full adds the 250- and 1,000-walker and
-# 64-partition points and the 24x24 grid (an hour or more; the 1,000-walker points
-# need about 32 GB of memory: every walker is a real machine with its own game).
+# 64-partition points and the 24x24 grid (an hour or more; a 1,000-walker point,
+# 1 episode, peaks at about 0.9 GB and 30 CPU s: docs/scaling.md).
 # LAMAS_BIN overrides the binaries' directory (default: build/bin).
 set -euo pipefail
 
@@ -33,15 +33,6 @@ for arg in "$@"; do
 done
 ROOT="$(cd "$(dirname "$0")/.." && pwd)"
 OUT="${OUT:-out/scaling}"
-# The 1,000-walker points hold a game per simulated walker: refuse them on a
-# machine that cannot (LAMAS_SCALING_FORCE=1 tries anyway).
-if (( FULL )) && [[ -z ${LAMAS_SCALING_FORCE:-} ]]; then
-  mem_gb=$(awk '/^MemTotal:/ { printf "%d", $2 / 1048576 }' /proc/meminfo)
-  if (( mem_gb < 32 )); then
-    echo "scaling_study.sh: --full needs about 32 GB of memory for its 1,000-walker points; this machine has ${mem_gb} GB (LAMAS_SCALING_FORCE=1 to try anyway)" >&2
-    exit 2
-  fi
-fi
 B="${LAMAS_BIN:-$ROOT/build/bin}"
 if [[ ! -x "$B/lamas" ]]; then
   echo "scaling_study.sh: no $B/lamas; build first (scripts/setup.sh) or set LAMAS_BIN" >&2; exit 2
