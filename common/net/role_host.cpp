@@ -160,21 +160,13 @@ struct WriterSet<std::variant<T...>> {
   // Waits until every matched reader acknowledged the writers' samples.
   void flush(std::chrono::milliseconds timeout) {
     const auto deadline = std::chrono::steady_clock::now() + timeout;
-    std::apply(
-        [&](auto&... w) {
-          (((w != nullptr)
-                ? void(w->native().wait_for_acknowledgments(dds::ToDuration(std::max(
-                      std::chrono::milliseconds(0), std::chrono::duration_cast<std::chrono::milliseconds>(
-                                                        deadline - std::chrono::steady_clock::now())))))
-                : void()),
-           ...);
-        },
-        writers);
-    for (auto& [partition, w] : partition_writers) {
-      w->native().wait_for_acknowledgments(dds::ToDuration(std::max(
-          std::chrono::milliseconds(0),
-          std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now()))));
-    }
+    const auto left = [&] {
+      return dds::ToDuration(std::max(std::chrono::milliseconds(0), std::chrono::duration_cast<std::chrono::milliseconds>(
+                                                                       deadline - std::chrono::steady_clock::now())));
+    };
+    std::apply([&](auto&... w) { ((w != nullptr ? void(w->native().wait_for_acknowledgments(left())) : void()), ...); },
+               writers);
+    for (auto& [partition, w] : partition_writers) w->native().wait_for_acknowledgments(left());
   }
 };
 

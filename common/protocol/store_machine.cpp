@@ -282,7 +282,6 @@ class StoreMachine::Impl {
   }
 
   void take_heartbeat(Time now, const wire::WalkerHeartbeat& beat) {
-    // (group_partition_ is filled in begin, before any heartbeat is taken.)
     if (beat.run_id() != spec().run_id) return;
     bool changed = roster_->seen(beat.walker().to_string(), AsTimePoint(now));
     // A restarted store continues the epochs above what walkers hold, or
@@ -453,8 +452,6 @@ class StoreMachine::Impl {
     finished_ = true;
   }
 
-  // --- outputs ------------------------------------------------------------
-
   // --- partitions (lockstep) ------------------------------------------------
 
   bool barrier() const { return lockstep() && spec().partitions > 1; }
@@ -528,6 +525,8 @@ class StoreMachine::Impl {
       p.add_betas(u.beta);
     }
   }
+
+  // --- outputs ------------------------------------------------------------
 
   void checkpoint(Time now, Outbox& out, bool last = false) {
     const bool sync = last || config_.checkpoint_sync_seconds <= 0 ||
