@@ -1,3 +1,3 @@
 lamas_add_library(NAME automata
-  SRCS s_model.cpp reinforcement.cpp probability_table.cpp
+  SRCS s_model.cpp reinforcement.cpp probability_table.cpp entropy.cpp
   DEPS lamas::core)

@@ -5,19 +5,34 @@
 // entropy over all automata.
 #pragma once
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <span>
 #include <type_traits>
 
 namespace lamas {
 
 namespace internal {
+// x * log2(x) for the subnormal x of fewer than kTinyEntropyUnits units of
+// 2^-1074 (subnormal.hpp), indexed by x's bits: the same expression, computed
+// once. A converged automaton's losing actions sit there for good, and both
+// log2 and the product take the FPU's slow path on them.
+inline constexpr std::uint64_t kTinyEntropyUnits = 4096;
+const double* TinyEntropyTerms();
+
+// x * log2(x) for x > 0, bit for bit.
+inline double XLog2X(double x) {
+  const std::uint64_t units = std::bit_cast<std::uint64_t>(x);
+  return units < kTinyEntropyUnits ? TinyEntropyTerms()[units] : x * std::log2(x);
+}
+
 // r an int or a std::integral_constant (unrolled); the same operations either way.
 template <class Size>
 inline double EntropyBitsOf(const double* p, Size r) {
   double h = 0.0;
   for (int j = 0; j < r; ++j) {
-    if (p[j] > 0.0) h -= p[j] * std::log2(p[j]);
+    if (p[j] > 0.0) h -= XLog2X(p[j]);
   }
   return h;
 }

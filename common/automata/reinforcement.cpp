@@ -23,7 +23,7 @@ void EntropyScale::recompute(double K) {
 }
 
 double Reinforcement(const ReinforcementInput& in) {
-  return internal::Beta(in, [&in](double x, int r) { return x / EntropyScaleOf(r, in.K); });
+  return internal::Beta(in, [&in](double x, int r) { return DividedExactly(x, EntropyScaleOf(r, in.K)); });
 }
 
 }  // namespace lamas

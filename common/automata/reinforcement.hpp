@@ -24,6 +24,7 @@
 
 #include <array>
 
+#include "common/automata/subnormal.hpp"
 #include "common/core/markov_game.hpp"
 
 namespace lamas {
@@ -63,9 +64,9 @@ class EntropyScale {
   // x / of(num_actions), by the exact reciprocal where there is one.
   double divide(double x, int num_actions) const {
     if (num_actions < kCachedActions && exact_inverse_[num_actions] != 0.0) {
-      return x * exact_inverse_[num_actions];
+      return TimesExactly(x, exact_inverse_[num_actions]);
     }
-    return x / of(num_actions);
+    return DividedExactly(x, of(num_actions));
   }
 
  private:
@@ -83,7 +84,9 @@ double Beta(const ReinforcementInput& in, Divide divide) {
   if (in.reached_own_goal) return 0.0;
   if (in.next_terminal || !in.use_entropy) return in.normalized_reward;
   if (in.next_num_actions <= 1) return 0.0;
-  const double beta = divide(in.normalized_reward * in.next_entropy, in.next_num_actions);
+  // A converged next state's entropy is subnormal: multiplied on the exact
+  // integer path (subnormal.hpp), the same double as rn * H.
+  const double beta = divide(TimesExactly(in.next_entropy, in.normalized_reward), in.next_num_actions);
   return beta < 0.0 ? 0.0 : (beta > 1.0 ? 1.0 : beta);
 }
 }  // namespace internal

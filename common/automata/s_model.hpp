@@ -17,6 +17,7 @@
 #include <span>
 #include <string>
 
+#include "common/automata/subnormal.hpp"
 #include "common/core/error.hpp"
 
 namespace lamas {
@@ -42,15 +43,17 @@ namespace internal {
 // expressions without them round to the same double for every q in [0, 1]
 // (a -0 only ever meets a q that absorbs it), so the first form is the general
 // one to the last bit, without its division.
+// A subnormal q is multiplied exactly on the integer path (subnormal.hpp):
+// the same double as reward * q, without the FPU's slow path.
 inline double RewardInactionStep(double q, bool chosen, double reward) {
-  q += chosen ? reward * (1.0 - q) : -reward * q;
+  q += chosen ? reward * (1.0 - q) : -TimesExactly(q, reward);
   return q < 0.0 ? 0.0 : (q > 1.0 ? 1.0 : q);
 }
 inline double LinearStep(double q, bool chosen, double reward, double penalty, double spread) {
   if (chosen) {
-    q += reward * (1.0 - q) - penalty * q;
+    q += reward * (1.0 - q) - TimesExactly(q, penalty);
   } else {
-    q += -reward * q + spread - penalty * q;
+    q += -TimesExactly(q, reward) + spread - TimesExactly(q, penalty);
   }
   return q < 0.0 ? 0.0 : (q > 1.0 ? 1.0 : q);
 }
@@ -83,9 +86,17 @@ inline void UpdateSModelOn(double* p, int r, int chosen, double beta, const Line
     }
   }
   LAMAS_CHECK(std::isfinite(sum) && sum > 0.0, "probability vector degenerated");
+  // sum == 1 (a converged vector, almost always): q * (1 / 1) == q for every
+  // double, so the values are stored as they are, without the division.
+  if (sum == 1.0) {
+    if constexpr (kFixed > 0) {
+      for (int j = 0; j < size; ++j) p[j] = q[j];
+    }
+    return;
+  }
   const double inverse = 1.0 / sum;
 #pragma GCC unroll 8
-  for (int j = 0; j < size; ++j) p[j] = q[j] * inverse;
+  for (int j = 0; j < size; ++j) p[j] = TimesExactly(q[j], inverse);
 }
 }  // namespace internal
 

@@ -1,0 +1,214 @@
+// The integer paths for subnormal probabilities (subnormal.hpp, entropy.hpp)
+// against the FPU: the hardware's product, quotient and log2 are the oracle,
+// bit for bit, over millions of drawn operands, the rounding ties and the
+// edges of the grid.
+#include "common/automata/subnormal.hpp"
+
+#include <gtest/gtest.h>
+
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <random>
+#include <vector>
+
+#include "common/automata/entropy.hpp"
+#include "common/automata/reinforcement.hpp"
+#include "common/automata/s_model.hpp"
+
+namespace lamas {
+namespace {
+
+std::uint64_t Bits(double x) { return std::bit_cast<std::uint64_t>(x); }
+double FromBits(std::uint64_t b) { return std::bit_cast<double>(b); }
+
+// The FPU's operations, kept out of the compiler's constant folding.
+double HardwareProduct(double a, double b) {
+  volatile double x = a;
+  volatile double y = b;
+  return x * y;
+}
+double HardwareQuotient(double a, double b) {
+  volatile double x = a;
+  volatile double y = b;
+  return x / y;
+}
+
+// A subnormal (or zero) drawn log-uniformly over its 52 bits, so small unit
+// counts (where the automata get stuck) are as likely as large ones.
+double DrawTiny(std::mt19937_64& rng) {
+  const int width = static_cast<int>(rng() % 53);  // 0..52 bits
+  const std::uint64_t units = width == 0 ? 0 : (rng() >> (64 - width));
+  return FromBits(units);
+}
+
+TEST(Subnormal, IntegerProductIsTheHardwareProductBitForBit) {
+  std::mt19937_64 rng(20261220);
+  std::uniform_real_distribution<double> factor(0.0, 2.0);
+  std::uniform_real_distribution<double> near_one(-1e-12, 1e-12);
+  int compared = 0;
+  for (int i = 0; i < 2'000'000; ++i) {
+    const double t = DrawTiny(rng);
+    double x = 0.0;
+    switch (i % 5) {
+      case 0: x = factor(rng); break;                                    // anywhere in [0, 2)
+      case 1: x = 1.0 + near_one(rng); break;                            // a renormalisation
+      case 2: x = std::ldexp(factor(rng), -static_cast<int>(rng() % 60)); break;  // small rewards
+      case 3: x = FromBits(rng() % (std::uint64_t{1} << 52)); break;    // subnormal x
+      case 4: x = std::ldexp(static_cast<double>(rng() % 8 + 1), -3); break;  // k/8: exact ties
+    }
+    ASSERT_EQ(Bits(internal::TinyTimes(t, x)), Bits(HardwareProduct(t, x)))
+        << "t units " << Bits(t) << ", x " << x;
+    ++compared;
+  }
+  // The grid's edges: the largest subnormal, into the lowest normal binade.
+  const double largest = FromBits((std::uint64_t{1} << 52) - 1);
+  for (double x : {0.0, 0.5, 1.0, std::nextafter(1.0, 2.0), 1.5, std::nextafter(2.0, 0.0)}) {
+    EXPECT_EQ(Bits(internal::TinyTimes(largest, x)), Bits(HardwareProduct(largest, x))) << x;
+    ++compared;
+  }
+  EXPECT_EQ(compared, 2'000'006);
+}
+
+TEST(Subnormal, TiesRoundToEven) {
+  // 3 units * 0.5 = 1.5 -> 2; 5 units * 0.5 = 2.5 -> 2; 7 * 0.5 = 3.5 -> 4.
+  EXPECT_EQ(Bits(internal::TinyTimes(FromBits(3), 0.5)), 2u);
+  EXPECT_EQ(Bits(internal::TinyTimes(FromBits(5), 0.5)), 2u);
+  EXPECT_EQ(Bits(internal::TinyTimes(FromBits(7), 0.5)), 4u);
+  EXPECT_EQ(Bits(internal::TinyDividedBy(FromBits(5), 2.0)), 2u);
+  EXPECT_EQ(Bits(internal::TinyDividedBy(FromBits(7), 2.0)), 4u);
+  // Where L_R-I with a = 0.05 gets stuck: 9 units * 0.05 rounds to 0, so q - a q stays 9 units;
+  // 10 units * 0.05 (the double is a little above 0.05) rounds to 1.
+  EXPECT_EQ(Bits(internal::TinyTimes(FromBits(9), 0.05)), 0u);
+  EXPECT_EQ(Bits(internal::TinyTimes(FromBits(10), 0.05)), 1u);
+}
+
+TEST(Subnormal, IntegerQuotientIsTheHardwareQuotientBitForBit) {
+  std::mt19937_64 rng(17);
+  std::uniform_real_distribution<double> mantissa(1.0, 2.0);
+  int compared = 0;
+  for (int i = 0; i < 1'000'000; ++i) {
+    const double t = DrawTiny(rng);
+    double d = 1.0;
+    switch (i % 4) {
+      case 0: d = mantissa(rng); break;
+      case 1: d = std::ldexp(mantissa(rng), static_cast<int>(rng() % 140)); break;  // past the 2^-74 cut
+      case 2: d = std::pow(std::log2(3.0), static_cast<double>(rng() % 12) / 2.0); break;  // Hmax(3)^K
+      case 3: d = std::ldexp(1.0, static_cast<int>(rng() % 8)); break;                   // exact halvings
+    }
+    ASSERT_EQ(Bits(internal::TinyDividedBy(t, d)), Bits(HardwareQuotient(t, d)))
+        << "t units " << Bits(t) << ", d " << d;
+    ++compared;
+  }
+  EXPECT_EQ(compared, 1'000'000);
+}
+
+TEST(Subnormal, ExactOperationsEqualTheOperatorsOnEveryOperandTheyAccept) {
+  // Normal operands and factors of 2 or more take the FPU's path: the same values.
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> any(0.0, 4.0);
+  for (int i = 0; i < 200'000; ++i) {
+    const double t = i % 2 == 0 ? DrawTiny(rng) : any(rng) * 1e-300 * static_cast<double>(i % 7);
+    const double x = any(rng);
+    ASSERT_EQ(Bits(TimesExactly(t, x)), Bits(HardwareProduct(t, x))) << t << " * " << x;
+    const double d = 1.0 + any(rng);
+    ASSERT_EQ(Bits(DividedExactly(t, d)), Bits(HardwareQuotient(t, d))) << t << " / " << d;
+    ASSERT_EQ(Bits(DividedExactly(t, 0.5)), Bits(HardwareQuotient(t, 0.5))) << t << " / 0.5";
+  }
+}
+
+TEST(Entropy, TinyTermTableEqualsTheDirectComputation) {
+  for (std::uint64_t units = 1; units < internal::kTinyEntropyUnits + 100; ++units) {
+    volatile double x = FromBits(units);
+    const double direct = x * std::log2(x);
+    ASSERT_EQ(Bits(internal::XLog2X(FromBits(units))), Bits(direct)) << units;
+  }
+}
+
+// Eq. (7) and the renormalisation with the FPU only: the update as it was
+// written before the integer paths.
+void PlainUpdate(std::vector<double>& p, int chosen, double beta, const LinearScheme& scheme) {
+  const int r = static_cast<int>(p.size());
+  const double reward = scheme.a * (1.0 - beta);
+  std::vector<double> q(p.size());
+  double sum = 0.0;
+  for (int j = 0; j < r; ++j) {
+    double v = p[j];
+    if (scheme.b == 0.0) {
+      v += j == chosen ? reward * (1.0 - v) : -reward * v;
+    } else {
+      const double penalty = scheme.b * beta;
+      const double spread = penalty / (r - 1);
+      if (j == chosen) {
+        v += reward * (1.0 - v) - penalty * v;
+      } else {
+        v += -reward * v + spread - penalty * v;
+      }
+    }
+    q[j] = v < 0.0 ? 0.0 : (v > 1.0 ? 1.0 : v);
+    sum += q[j];
+  }
+  const double inverse = 1.0 / sum;
+  for (int j = 0; j < r; ++j) p[j] = q[j] * inverse;
+}
+
+double PlainEntropy(const std::vector<double>& p) {
+  double h = 0.0;
+  for (double v : p) {
+    volatile double x = v;
+    if (x > 0.0) h -= x * std::log2(x);
+  }
+  return h;
+}
+
+// Automata driven into the subnormal regime and kept there (a favourable
+// action chosen again and again, now and then another), for every action count
+// the grid games use and beyond, L_R-I and L_R-P: every value and every entropy
+// equal the plain arithmetic's after every update.
+TEST(SModel, UpdatesIntoAndThroughTheSubnormalsAreBitIdenticalToThePlainArithmetic) {
+  std::mt19937_64 rng(99);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int subnormal_values_seen = 0;
+  for (const LinearScheme scheme : {LinearScheme::RewardInaction(0.05), LinearScheme::RewardInaction(0.3),
+                                    LinearScheme::RewardEpsilonPenalty(0.1, 1e-6)}) {
+    for (int r = 2; r <= 6; ++r) {
+      std::vector<double> engine(r, 1.0 / r);
+      std::vector<double> plain = engine;
+      for (int step = 0; step < 40'000; ++step) {
+        const int chosen = unit(rng) < 0.9999 ? 0 : static_cast<int>(rng() % r);
+        const double beta = step % 3 == 0 ? unit(rng) : 0.0;
+        UpdateSModel(engine, chosen, beta, scheme);
+        PlainUpdate(plain, chosen, beta, scheme);
+        for (int j = 0; j < r; ++j) {
+          ASSERT_EQ(Bits(engine[j]), Bits(plain[j])) << scheme.name() << " r " << r << " step " << step;
+          if (plain[j] > 0.0 && plain[j] < std::numeric_limits<double>::min()) ++subnormal_values_seen;
+        }
+        ASSERT_EQ(Bits(EntropyBits(engine)), Bits(PlainEntropy(plain))) << "r " << r << " step " << step;
+      }
+    }
+  }
+  EXPECT_GT(subnormal_values_seen, 100'000);  // the regime the integer paths are for was reached
+}
+
+TEST(Reinforcement, SubnormalNextEntropyGivesTheHardwareSignal) {
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (const double K : {0.0, 0.5, 1.0, 2.0, 3.0}) {
+    const EntropyScale scale(K);
+    for (int i = 0; i < 20'000; ++i) {
+      ReinforcementInput in;
+      in.normalized_reward = unit(rng);
+      in.next_entropy = DrawTiny(rng);
+      in.next_num_actions = 2 + static_cast<int>(rng() % 5);
+      in.K = K;
+      const double plain = HardwareQuotient(HardwareProduct(in.normalized_reward, in.next_entropy),
+                                            std::pow(std::log2(static_cast<double>(in.next_num_actions)), K));
+      ASSERT_EQ(Bits(Reinforcement(in, scale)), Bits(plain)) << "K " << K << " r " << in.next_num_actions;
+      ASSERT_EQ(Bits(Reinforcement(in)), Bits(plain)) << "K " << K << " r " << in.next_num_actions;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace lamas
