@@ -80,7 +80,10 @@ GamePtr GameFromText(const std::string& textproto, const std::string& source_nam
 
 GamePtr LoadGameFile(const std::string& path) { return GameFromText(ReadTextFile(path), path); }
 
-proto::MarkovGameDef ToDefinition(const MarkovGame& game) {
+namespace {
+
+// The definition's fields before its states (field numbers 1 to 4).
+proto::MarkovGameDef DefinitionHead(const MarkovGame& game) {
   proto::MarkovGameDef def;
   def.set_name(game.name());
   def.set_num_agents(game.num_agents());
@@ -91,12 +94,34 @@ proto::MarkovGameDef ToDefinition(const MarkovGame& game) {
     range.set_max(bounds.max);
   }
   def.set_start_state(game.start_state());
-  for (StateId s = 0; s < game.num_states(); ++s) AddState(game, s, *def.add_states());
-  // Omitted when it is the default, which keeps exported files short.
-  if (const std::vector<StateId> starts = game.random_start_states();
-      starts != NonTerminalStates(game)) {
+  return def;
+}
+
+// The field after the states (6), omitted when it is the default, which keeps
+// exported files short.
+void AddRandomStartStates(const MarkovGame& game, proto::MarkovGameDef& def) {
+  if (const std::vector<StateId> starts = game.random_start_states(); starts != NonTerminalStates(game)) {
     def.mutable_random_start_states()->Add(starts.begin(), starts.end());
   }
+}
+
+std::string DeterministicBytes(const proto::MarkovGameDef& def) {
+  std::string bytes;
+  {
+    google::protobuf::io::StringOutputStream stream(&bytes);
+    google::protobuf::io::CodedOutputStream coded(&stream);
+    coded.SetSerializationDeterministic(true);
+    LAMAS_CHECK(def.SerializeToCodedStream(&coded), "game definition serialisation failed");
+  }
+  return bytes;
+}
+
+}  // namespace
+
+proto::MarkovGameDef ToDefinition(const MarkovGame& game) {
+  proto::MarkovGameDef def = DefinitionHead(game);
+  for (StateId s = 0; s < game.num_states(); ++s) AddState(game, s, *def.add_states());
+  AddRandomStartStates(game, def);
   return def;
 }
 
@@ -110,16 +135,24 @@ std::string ToText(const MarkovGame& game) {
          body;
 }
 
+// A message's encoding is its fields' encodings in field-number order, so the
+// head (fields 1-4), every state as a one-state definition (field 5) and the
+// tail (6) concatenate to ToDefinition(game)'s bytes: hashed a state at a time,
+// without holding the whole model (about 470 MB for the 65,536 states of a
+// 16x16 grid, which every referee and `lamas train` hashed).
 std::string GameHash(const MarkovGame& game) {
-  const proto::MarkovGameDef def = ToDefinition(game);
-  std::string bytes;
-  {
-    google::protobuf::io::StringOutputStream stream(&bytes);
-    google::protobuf::io::CodedOutputStream coded(&stream);
-    coded.SetSerializationDeterministic(true);
-    LAMAS_CHECK(def.SerializeToCodedStream(&coded), "game definition serialisation failed");
+  Sha256 sha;
+  sha.update(DeterministicBytes(DefinitionHead(game)));
+  proto::MarkovGameDef one_state;
+  for (StateId s = 0; s < game.num_states(); ++s) {
+    one_state.clear_states();
+    AddState(game, s, *one_state.add_states());
+    sha.update(DeterministicBytes(one_state));
   }
-  return Sha256Hex(bytes);
+  proto::MarkovGameDef tail;
+  AddRandomStartStates(game, tail);
+  sha.update(DeterministicBytes(tail));
+  return sha.hex_digest();
 }
 
 }  // namespace lamas

@@ -9,8 +9,13 @@
 #include <limits>
 #include <sstream>
 
+#include <google/protobuf/io/coded_stream.h>
+#include <google/protobuf/io/zero_copy_stream_impl_lite.h>
+
 #include "common/core/error.hpp"
+#include "common/core/sha256.hpp"
 #include "common/games/grid_games.hpp"
+#include "common/games/scaling_games.hpp"
 #include "common/games/matrix_games.hpp"
 #include "common/proto/markov_game.pb.h"
 #include "tests/games/conformance.hpp"
@@ -163,6 +168,34 @@ TEST(GameFile, HashIsStableAndTellsGamesApart) {
   // Pinned: the encoding of a game must not drift between builds or releases.
   EXPECT_EQ(GameHash(*MakeMatrixGame(MatrixGameSpecByName("pd"))),
             "04cf69c2e5293a9c2a3b5e4ecb9f6cc0964dabe11af2a2be5b8555f9c144a406");
+}
+
+// GameHash hashes the definition a state at a time; it must equal the hash of the
+// whole definition's deterministic encoding, for every kind of game and with
+// the optional trailing field set.
+TEST(GameFile, HashIsTheSha256OfTheWholeDefinitionsEncoding) {
+  auto whole = [](const MarkovGame& game) {
+    std::string bytes;
+    {
+      google::protobuf::io::StringOutputStream stream(&bytes);
+      google::protobuf::io::CodedOutputStream coded(&stream);
+      coded.SetSerializationDeterministic(true);
+      EXPECT_TRUE(ToDefinition(game).SerializeToCodedStream(&coded));
+    }
+    return Sha256Hex(bytes);
+  };
+  std::vector<GamePtr> games = {MakeGG1(), MakeGG2(), MakeGG2(/*two_way=*/true),
+                                LoadGameFile(kExamples + "chain.textproto"),
+                                MakeCornerGrid(4, 3)};
+  for (const std::string& name : MatrixGameNames()) games.push_back(MakeMatrixGame(MatrixGameSpecByName(name)));
+  proto::MarkovGameDef random_starts = ToDefinition(*games[3]);
+  random_starts.add_random_start_states(random_starts.start_state());
+  games.push_back(GameFromDefinition(random_starts, "chain-with-random-starts"));
+  ASSERT_EQ(ToDefinition(*games.back()).random_start_states_size(), 1);
+  for (const GamePtr& game : games) {
+    SCOPED_TRACE(game->name());
+    EXPECT_EQ(GameHash(*game), whole(*game));
+  }
 }
 
 // ---- Files and parse errors ----------------------------------------------------------
