@@ -72,7 +72,7 @@ void AppendReinforcements(const MarkovGame& game, const ProbabilityTable& table,
 
 void ApplyUpdates(std::span<const PendingUpdate> updates, const LinearScheme& scheme,
                   ProbabilityTable& table) {
-  for (const PendingUpdate& u : updates) table.update(u.automaton, u.action, u.beta, scheme);
+  for (const PendingUpdate& u : updates) table.update_lazy(u.automaton, u.action, u.beta, scheme);
 }
 
 }  // namespace lamas

@@ -62,7 +62,7 @@ class ProbabilityTable {
   // The same update, its entropy computed when first read (entropy(),
   // mean_entropy()): the same double, since the entropy is a function of the
   // values alone, and no log2 for an automaton updated again before anyone
-  // reads it. For a table read and written by one thread (the engine's run).
+  // reads it. For a table read and written by one thread (the engine's run, the store).
   void update_lazy(AutomatonId id, int action, double beta, const LinearScheme& scheme) {
     UpdateSModel({values_.data() + offsets_[id], static_cast<std::size_t>(num_actions(id))}, action,
                  beta, scheme);

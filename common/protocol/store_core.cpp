@@ -178,7 +178,7 @@ std::uint64_t ApplyBatch(const RunSpec& spec, const StoreSeat& seat, const wire:
   for (const wire::Reinforcement& update : batch.reinforcements()) {
     if (!AcceptReinforcement(table, seat.owned, update, counters)) continue;
     const auto id = static_cast<AutomatonId>(update.automaton());
-    table.update(id, update.action(), update.beta(), scheme);
+    table.update_lazy(id, update.action(), update.beta(), scheme);  // entropy computed when read
     changed[update.automaton() / spec.shard_size] = 1;
     ++applied;
   }
