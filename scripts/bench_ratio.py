@@ -7,7 +7,9 @@ ratios measured side by side mean anything):
     limit, the step's whole LA work written tight (draws, selection, signal,
     update, entropy), its automata restarted every 13,000 steps (the length
     first assumed for a run) and every 26,500 (the length `lamas train` runs
-    actually average here, which reaches subnormal probabilities); and
+    actually average here, which reaches subnormal probabilities);
+    BM_HandWrittenLaStepExactTiny/26500, the same loop with the engine's exact
+    integer arithmetic for subnormals (the fair limit at the run's length); and
     BM_HandWrittenLaLoop, the update arithmetic alone;
   * `lamas train --game gg1 --algorithm proposed --dummies max --episodes 1000
     --runs 20 --threads 1 --out TMP --json`: the CLI end to end (judging and the
@@ -49,6 +51,16 @@ def train_rate(lamas, out_dir):
     return summary["la_updates"] / cpu, summary["table_sha256"]
 
 
+# The loops `lamas train` is compared with: (benchmark, what the ratio line says).
+LOOPS = [
+    ("BM_HandWrittenLaStep/13000", "the step loop restarted every 13,000 steps"),
+    ("BM_HandWrittenLaStep/26500", "the step loop at the run's own length (26,500 steps)"),
+    ("BM_HandWrittenLaStepExactTiny/26500",
+     "the step loop at the run's own length with the engine's exact subnormal arithmetic"),
+    ("BM_HandWrittenLaLoop", "the update arithmetic alone"),
+]
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--build", default="build")
@@ -56,33 +68,31 @@ def main():
     parser.add_argument("--lamas", help="the lamas executable to time (default BUILD/bin/lamas)")
     parser.add_argument("--skip-bench-train", action="store_true", help="only the CLI against the loop")
     args = parser.parse_args()
-    ratios = {"train/step": [], "train/step26500": [], "train/loop": [], "bench/step": []}
+    ratios = {name: [] for name, _ in LOOPS}
+    bench_ratios = []
     with tempfile.TemporaryDirectory() as tmp:
         for rep in range(args.repetitions):
-            step = bench_rate(args.build, "BM_HandWrittenLaStep/13000")
-            step_long = bench_rate(args.build, "BM_HandWrittenLaStep/26500")
-            loop = bench_rate(args.build, "BM_HandWrittenLaLoop")
+            loops = {name: bench_rate(args.build, name) for name, _ in LOOPS}
             rate, sha = train_rate(args.lamas or f"{args.build}/bin/lamas", os.path.join(tmp, "out"))
-            ratios["train/step"].append(rate / step)
-            ratios["train/step26500"].append(rate / step_long)
-            ratios["train/loop"].append(rate / loop)
-            line = (f"rep {rep + 1}: step loop {step / 1e6:6.2f} M/s  step loop at 26,500 steps/run"
-                    f" {step_long / 1e6:6.2f} M/s  update loop {loop / 1e6:6.2f} M/s"
-                    f"  lamas train {rate / 1e6:6.2f} M/s")
+            for name, loop in loops.items():
+                ratios[name].append(rate / loop)
+            line = f"rep {rep + 1}: lamas train {rate / 1e6:6.2f} M/s; " + "  ".join(
+                f"{name} {loop / 1e6:6.2f}" for name, loop in loops.items())
             if not args.skip_bench_train:
                 engine = bench_rate(args.build, "BM_TrainGG1ProposedMaxDummies")
-                ratios["bench/step"].append(engine / step)
-                line += f"  BM_Train {engine / 1e6:6.2f} M/s"
-            print(line, flush=True)
+                bench_ratios.append(engine / loops[LOOPS[0][0]])
+                line += f"  BM_Train {engine / 1e6:6.2f}"
+            print(line + " (M updates/s)", flush=True)
     print(f"table_sha256 {sha}")
-    names = {"train/step": "lamas train / BM_HandWrittenLaStep/13000",
-             "train/step26500": "lamas train / BM_HandWrittenLaStep/26500 (the run's own length)",
-             "train/loop": "lamas train / BM_HandWrittenLaLoop",
-             "bench/step": "BM_TrainGG1ProposedMaxDummies / BM_HandWrittenLaStep/13000"}
-    for key, values in ratios.items():
-        if values:
-            print(f"{names[key]}: min {min(values):.3f}  median {statistics.median(values):.3f}"
-                  f"  max {max(values):.3f}  ({len(values)} repetitions)")
+
+    def summary(label, values):
+        print(f"{label}: min {min(values):.3f}  median {statistics.median(values):.3f}"
+              f"  max {max(values):.3f}  ({len(values)} repetitions)")
+
+    for name, meaning in LOOPS:
+        summary(f"lamas train / {name} ({meaning})", ratios[name])
+    if bench_ratios:
+        summary(f"BM_TrainGG1ProposedMaxDummies / {LOOPS[0][0]}", bench_ratios)
     return 0
 
 

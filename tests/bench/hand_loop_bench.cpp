@@ -15,6 +15,9 @@
 //   Eq. (13) signal from the start-of-step entropies, then the 114 updates with
 //   their entropy refresh. Its automata learn, as the engine's do, and start
 //   afresh every kStepsPerRun steps (what one run of 1000 GG1 episodes takes).
+// * BM_HandWrittenLaStepExactTiny: the same loop with the engine's integer
+//   arithmetic for subnormals (the same doubles): the limit for runs long
+//   enough to converge.
 //
 // Run: scripts/bench_ratio.py (the ratio of `lamas train` to these),
 // or build/bin/lamas_bench --benchmark_filter=HandWritten
@@ -26,6 +29,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "common/automata/entropy.hpp"
+#include "common/automata/subnormal.hpp"
 #include "common/core/counter_rng.hpp"
 #include "common/games/grid_games.hpp"
 
@@ -130,8 +135,14 @@ MoveTable BuildGG1Moves() {
 // 1000` in fact averages about 26,500 steps per run (episodes lengthen when
 // runs lock in), and from about 20,000 updates on the losing probabilities
 // fall into the subnormal range, where the FPU slows down.
-void BM_HandWrittenLaStep(benchmark::State& state) {
+// kExactTiny: the same loop with the engine's exact integer arithmetic for
+// subnormal probabilities and entropies (common/automata/subnormal.hpp): the
+// same doubles as the plain loop, at the speed the FPU has on normal numbers.
+template <bool kExactTiny>
+void HandWrittenLaStep(benchmark::State& state) {
   const auto kStepsPerRun = static_cast<std::uint64_t>(state.range(0));
+  const auto times = [](double t, double x) { return kExactTiny ? lamas::TimesExactly(t, x) : t * x; };
+  const auto xlog2x = [](double x) { return kExactTiny ? lamas::internal::XLog2X(x) : x * std::log2(x); };
   const MoveTable moves = BuildGG1Moves();
   const int automata = moves.slots * 2;
   std::vector<double> p(static_cast<std::size_t>(automata) * kActions, 1.0 / kActions);
@@ -160,7 +171,8 @@ void BM_HandWrittenLaStep(benchmark::State& state) {
       }
       const MoveTable::Move& m = moves.moves[slot * 16 + joint[0] * 4 + joint[1]];
       for (int i = 0; i < 2; ++i) {
-        double b = m.goal[i] ? 0.0 : (m.next < 0 ? m.rn[i] : m.rn[i] * entropy[m.next * 2 + i] / kMaxEntropy);
+        double b = m.goal[i] ? 0.0
+                             : (m.next < 0 ? m.rn[i] : times(times(entropy[m.next * 2 + i], m.rn[i]), 1.0 / kMaxEntropy));
         b = b > 1.0 ? 1.0 : b;
         chosen[slot * 2 + i] = joint[i];
         beta[slot * 2 + i] = b;
@@ -171,14 +183,16 @@ void BM_HandWrittenLaStep(benchmark::State& state) {
       const double reward = kA * (1.0 - beta[id]);
       double sum = 0.0;
       for (int j = 0; j < kActions; ++j) {
-        q[j] += j == chosen[id] ? reward * (1.0 - q[j]) : -reward * q[j];
+        q[j] += j == chosen[id] ? reward * (1.0 - q[j]) : -times(q[j], reward);
         sum += q[j];
       }
-      const double inverse = 1.0 / sum;
+      if (!kExactTiny || sum != 1.0) {  // q * (1 / 1) == q
+        const double inverse = 1.0 / sum;
+        for (int j = 0; j < kActions; ++j) q[j] = times(q[j], inverse);
+      }
       double h = 0.0;
       for (int j = 0; j < kActions; ++j) {
-        q[j] *= inverse;
-        if (q[j] > 0.0) h -= q[j] * std::log2(q[j]);
+        if (q[j] > 0.0) h -= xlog2x(q[j]);
       }
       entropy[id] = h;
     }
@@ -189,6 +203,9 @@ void BM_HandWrittenLaStep(benchmark::State& state) {
   state.counters["la_updates_per_second"] =
       benchmark::Counter(static_cast<double>(updates), benchmark::Counter::kIsRate);
 }
+void BM_HandWrittenLaStep(benchmark::State& state) { HandWrittenLaStep<false>(state); }
 BENCHMARK(BM_HandWrittenLaStep)->Arg(13000)->Arg(26500)->MinTime(0.5);
+void BM_HandWrittenLaStepExactTiny(benchmark::State& state) { HandWrittenLaStep<true>(state); }
+BENCHMARK(BM_HandWrittenLaStepExactTiny)->Arg(13000)->Arg(26500)->MinTime(0.5);
 
 }  // namespace
