@@ -48,6 +48,9 @@ std::string CheckAutomaton(const proto::StoreCheckpoint& checkpoint, const Proba
   return "";
 }
 
+
+}  // namespace
+
 std::string CheckState(std::int64_t state, const MarkovGame& game, const std::string& field) {
   if (state < 0 || state >= game.num_states()) {
     return field + " " + std::to_string(state) + " is not a state of the game (0.." +
@@ -58,8 +61,6 @@ std::string CheckState(std::int64_t state, const MarkovGame& game, const std::st
   }
   return "";
 }
-
-}  // namespace
 
 std::string LayoutSha256(const ProbabilityTable& table) {
   Sha256 sha;

@@ -37,6 +37,10 @@ proto::StoreCheckpoint CheckpointFromTable(const ProbabilityTable& table,
 std::string ValidateAgainst(const proto::StoreCheckpoint& checkpoint, const ProbabilityTable& table,
                             const std::string& game_hash);
 
+// "" when `state` is a non-terminal state of `game`; otherwise what is wrong,
+// naming `field` ("old_state 9 is a terminal state").
+std::string CheckState(std::int64_t state, const MarkovGame& game, const std::string& field);
+
 // "" when the run position's states (old_state, dummy group positions) are
 // non-terminal states of `game` (old_state may be -1, unknown); otherwise what
 // is wrong.

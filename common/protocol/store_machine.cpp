@@ -47,6 +47,39 @@ namespace {
 
 double Seconds(Time t) { return std::chrono::duration<double>(t).count(); }
 
+// Lockstep over several partitions: why the checkpoint's pending step cannot
+// be held again, or "". Its updates must be of this partition's automata, with
+// actions of those automata and betas in [0, 1], at the checkpoint's step and
+// a state the step can start from (a hand-made file would otherwise index past
+// the table).
+std::string RefusePending(const proto::StoreCheckpoint& c, const RunSpec& spec, int partition,
+                          const ProbabilityTable& table) {
+  if (!c.has_pending() || spec.mode != RunMode::kLockstep || spec.partitions == 1) return "";
+  const proto::PendingStep& p = c.pending();
+  const std::string step = "pending step " + std::to_string(p.step());
+  if (p.step() != c.version()) return step + " is not the checkpoint's step " + std::to_string(c.version());
+  if (std::string why = CheckState(p.old_state(), *spec.game, step + ": old_state"); !why.empty()) return why;
+  if (p.actions_size() != p.automata_size() || p.betas_size() != p.automata_size()) {
+    return step + " holds " + std::to_string(p.automata_size()) + " automata, " + std::to_string(p.actions_size()) +
+           " actions and " + std::to_string(p.betas_size()) + " betas";
+  }
+  const AutomatonRange own = PartitionMap(spec).automata(partition);
+  for (int i = 0; i < p.automata_size(); ++i) {
+    const std::uint32_t a = p.automata(i);
+    const std::string update = step + ": update " + std::to_string(i) + " names automaton " + std::to_string(a);
+    if (!own.holds(a)) {
+      return update + ", not one of partition " + PartitionText({partition, spec.partitions}) + "'s automata " +
+             std::to_string(own.first) + ".." + std::to_string(own.end - 1);
+    }
+    const int actions = table.num_actions(static_cast<AutomatonId>(a));
+    if (p.actions(i) >= static_cast<std::uint32_t>(actions)) {
+      return update + " with action " + std::to_string(p.actions(i)) + " of its " + std::to_string(actions);
+    }
+    if (!(p.betas(i) >= 0.0 && p.betas(i) <= 1.0)) return update + " with a beta outside [0, 1]";
+  }
+  return "";
+}
+
 // The checkpoint's reason to be refused for this run, or "".
 std::string RefuseForRun(const proto::StoreCheckpoint& c, const RunSpec& spec, int partition,
                          const ProbabilityTable& table) {
@@ -59,6 +92,7 @@ std::string RefuseForRun(const proto::StoreCheckpoint& c, const RunSpec& spec, i
   }
   if (std::string why = ValidateAgainst(c, table, spec.game_hash); !why.empty()) return why;
   if (std::string why = RefuseRunConfig(c, spec.config); !why.empty()) return why;
+  if (std::string why = RefusePending(c, spec, partition, table); !why.empty()) return why;
   return spec.partitions > 1 ? "" : ValidatePositions(c, *spec.game);
 }
 
@@ -506,7 +540,12 @@ class StoreMachine::Impl {
       held.push_back({static_cast<AutomatonId>(p.automata(i)), static_cast<int>(p.actions(i)), p.betas(i)});
     }
     collector_->hold_computed(held);
-    LAMAS_CHECK(collector_->complete(), "a checkpoint's pending step holds every update of its partition");
+    if (!collector_->complete()) {
+      throw UsageError("checkpoint: pending step " + std::to_string(p.step()) + " holds " +
+                       std::to_string(collector_->held_expected()) + " of the " + std::to_string(collector_->expected()) +
+                       " updates partition " + PartitionText({config_.partition, spec().partitions}) +
+                       " applies in that step; refusing to start over it");
+    }
     ready_ = p.step() + 1;
   }
 

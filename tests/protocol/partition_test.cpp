@@ -2,13 +2,15 @@
 // shards hold whole states, partitions cover the table in order, the flag
 // i/K parses or is refused by name, the locality assignment keeps a walker on
 // one partition when the walker count allows, a replica of a partitioned
-// lockstep run only ever holds one whole table version, and a partition's
-// store refuses what another partition owns.
+// lockstep run only ever holds one whole table version, a partition's store
+// refuses what another partition owns, and a resumed partition refuses a
+// checkpoint whose pending step it could not hold.
 #include <gtest/gtest.h>
 
 #include "common/core/error.hpp"
 #include "common/games/registry.hpp"
 #include "common/protocol/assignment.hpp"
+#include "common/protocol/machines.hpp"
 #include "common/protocol/partition_map.hpp"
 #include "common/protocol/store_core.hpp"
 #include "common/protocol/table_replica.hpp"
@@ -163,6 +165,75 @@ TEST(StoreChecks, APartitionRefusesBatchesOfAnotherPartitionAndAutomataItDoesNot
   EXPECT_EQ(ApplyBatch(spec, seat, BatchOf(spec, 1, mine), table, counters, changed), 1u);
   EXPECT_EQ(counters.rejected(), 2u);
   EXPECT_EQ(changed[map.shards(1).first], 1);
+}
+
+// Partition `partition` of `spec`'s first checkpoint (a fresh run's, written
+// when its GameSpec arrives).
+proto::StoreCheckpoint FirstCheckpoint(const RunSpec& spec, int partition) {
+  StoreMachine store(StoreConfig{.partition = partition, .partitions = spec.partitions, .checkpoint = true});
+  const Payload game_spec(ToGameSpec(spec));
+  Outbox out;
+  store.on_input(Time(0), Delivery{&game_spec, 1}, out);
+  for (const Effect& e : out.effects) {
+    if (const auto* write = std::get_if<CheckpointWrite>(&e)) return write->checkpoint;
+  }
+  ADD_FAILURE() << "no checkpoint";
+  return {};
+}
+
+// What a store resumed from `checkpoint` says when the GameSpec arrives ("" when it starts).
+std::string ResumeRefusalOf(const RunSpec& spec, int partition, const proto::StoreCheckpoint& checkpoint) {
+  StoreMachine store(StoreConfig{.partition = partition, .partitions = spec.partitions, .checkpoint = true,
+                                 .resume = Resumed{checkpoint}});
+  const Payload game_spec(ToGameSpec(spec));
+  Outbox out;
+  try {
+    store.on_input(Time(0), Delivery{&game_spec, 1}, out);
+  } catch (const UsageError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(StorePartition, RefusesACheckpointWhosePendingUpdateIsOutsideItsAutomata) {
+  const RunSpec spec = PartitionedGG1(2);
+  const PartitionMap map(spec);
+  const ProbabilityTable table(*spec.game);
+  const proto::StoreCheckpoint fresh = FirstCheckpoint(spec, 1);
+  ASSERT_EQ(ResumeRefusalOf(spec, 1, fresh), "");
+  const auto with_pending = [&](std::uint32_t automaton, std::uint32_t action, std::uint64_t step) {
+    proto::StoreCheckpoint c = fresh;
+    proto::PendingStep& p = *c.mutable_pending();
+    p.set_step(step);
+    p.set_old_state(static_cast<std::int32_t>(spec.game->start_state()));
+    p.set_dummies_act(true);
+    p.add_automata(automaton);
+    p.add_actions(action);
+    p.add_betas(0.5);
+    return c;
+  };
+  const std::uint32_t mine = map.automata(1).first;
+  const auto expect_refused = [&](const proto::StoreCheckpoint& c, const std::string& phrase) {
+    const std::string why = ResumeRefusalOf(spec, 1, c);
+    EXPECT_NE(why.find("checkpoint: pending step"), std::string::npos) << why;
+    EXPECT_NE(why.find(phrase), std::string::npos) << why;
+    EXPECT_NE(why.find("refusing to start over it"), std::string::npos) << why;
+  };
+  expect_refused(with_pending(static_cast<std::uint32_t>(table.num_automata()) + 1000, 0, 0),
+                 "not one of partition 1/2's automata");
+  expect_refused(with_pending(map.automata(0).first, 0, 0), "not one of partition 1/2's automata");
+  expect_refused(with_pending(mine, 7, 0), "with action 7 of its " + std::to_string(table.num_actions(mine)));
+  expect_refused(with_pending(mine, 0, 3), "is not the checkpoint's step 0");
+  proto::StoreCheckpoint bad_beta = with_pending(mine, 0, 0);
+  bad_beta.mutable_pending()->set_betas(0, 1.5);
+  expect_refused(bad_beta, "beta outside [0, 1]");
+  proto::StoreCheckpoint terminal = with_pending(mine, 0, 0);
+  for (StateId s = 0; s < spec.game->num_states(); ++s) {
+    if (spec.game->is_terminal(s)) terminal.mutable_pending()->set_old_state(static_cast<std::int32_t>(s));
+  }
+  expect_refused(terminal, "is a terminal state");
+  // In range and its own, but not every update of its step: refused too, not a crash.
+  expect_refused(with_pending(mine, 0, 0), "updates partition 1/2 applies in that step");
 }
 
 }  // namespace
