@@ -17,8 +17,9 @@
 // default) for start_grace, so that the walkers present take part from the
 // start. Lockstep dummies always act (the store computes the groups no walker
 // holds); async steps go on without dummies (entropy only) after walker_grace
-// with no walker. Configured with the store's checkpoint (`resume`),
-// a lockstep referee continues that run at its position.
+// with no walker. Configured with the store's checkpoint (`resume`; over
+// several partitions partition 0's, possibly with the step it holds and that
+// step's Transition), a lockstep referee continues that run at its position.
 #include <cstdio>
 #include <map>
 #include <optional>
@@ -91,6 +92,15 @@ std::string ResumeRefusal(const proto::StoreCheckpoint& c, const RunSpec& spec) 
   if (spec.mode != RunMode::kLockstep) return "only lockstep runs resume at the store's position";
   if (c.game_hash() != spec.game_hash) return "it holds another game (" + c.game_hash().substr(0, 12) + ")";
   if (c.seed() != spec.seed) return "it holds seed " + std::to_string(c.seed());
+  const int partitions = std::max(1, static_cast<int>(c.partitions()));
+  if (partitions != spec.partitions) {
+    return "it is of a run over " + std::to_string(partitions) + " store partition(s), not " +
+           std::to_string(spec.partitions);
+  }
+  if (c.partition() != 0) {
+    return "it is store partition " + PartitionText({static_cast<int>(c.partition()), partitions}) +
+           "'s; the run position is in partition 0's";
+  }
   return RefuseRunConfig(c, spec.config);
 }
 
@@ -127,6 +137,13 @@ class RefereeMachine::Impl {
       const std::size_t first = episodes_.size() > keep ? episodes_.size() - keep : 0;
       for (std::size_t e = first; e < episodes_.size(); ++e) out.publish(ReportOf(e, episodes_[e]));
     }
+    if (pending_) {
+      pending_->started = now;
+      step_started_ = now;
+      sent_ = now;
+      out.publish(pending_->tick);
+      out.publish(pending_->transition);
+    }
     advance(now, out);
   }
 
@@ -146,6 +163,10 @@ class RefereeMachine::Impl {
     if (phase_ == Phase::kDone) return;
     advance(now, out);
     if (phase_ == Phase::kCollecting || phase_ == Phase::kAwaitingTable) stalled(now, out);
+    if (phase_ == Phase::kStarting && pending_ && now - sent_ >= config_.retick) {
+      re_announce_pending(now, out);
+      sent_ = now;
+    }
     if ((phase_ == Phase::kStarting || phase_ == Phase::kFinalTable) && now > deadline_) {
       throw RuntimeFailure("timed out after " + SecondsText(config_.startup_timeout) + " s waiting for " +
                            waiting_for());
@@ -154,9 +175,14 @@ class RefereeMachine::Impl {
 
   Time next_timer() const {
     switch (phase_) {
-      case Phase::kStarting:
-        if (config_.wait_walkers == 0 && now_ < started_ + config_.start_grace) return started_ + config_.start_grace;
-        return deadline_ + std::chrono::milliseconds(1);
+      case Phase::kStarting: {
+        // A resumed pending step is announced again while its table is awaited.
+        const Time again = pending_ ? sent_ + config_.retick : kNever;
+        if (config_.wait_walkers == 0 && now_ < started_ + config_.start_grace) {
+          return std::min(again, started_ + config_.start_grace);
+        }
+        return std::min(again, deadline_ + std::chrono::milliseconds(1));
+      }
       case Phase::kFinalTable: return deadline_ + std::chrono::milliseconds(1);
       case Phase::kCollecting:
       case Phase::kAwaitingTable: return sent_ + config_.retick;
@@ -185,6 +211,27 @@ class RefereeMachine::Impl {
     resumed_line_ = "resuming run " + std::to_string(spec_.run_id) + " at step " + std::to_string(driver_.step()) +
                     " (episode " + std::to_string(driver_.episode()) + ", step " +
                     std::to_string(driver_.episode_step()) + " of it)";
+    if (spec_.partitions > 1 && c.has_pending() && c.pending().has_transition()) resume_pending(c.pending());
+  }
+
+  // Over several partitions, partition 0's checkpoint may hold a step whose
+  // updates it holds and whose Transition was out (checkpoint.proto,
+  // PendingStep): the referee goes on as the one that sent it, with that step
+  // played and its table awaited, announcing its Tick and Transition again
+  // until it is in (a partition may still lack some of the step's updates).
+  void resume_pending(const proto::PendingStep& p) {
+    const wire::Tick tick = PendingTick(spec_.run_id, p);
+    if (tick.step() != driver_.step() || tick.old_state() != driver_.state() ||
+        static_cast<int>(tick.episode()) != driver_.episode() ||
+        static_cast<int>(tick.episode_step()) != driver_.episode_step()) {
+      throw UsageError("the store's checkpoint holds pending step " + std::to_string(tick.step()) +
+                       " that is not where its run position stands (step " + std::to_string(driver_.step()) + ")");
+    }
+    const wire::Transition transition = PendingTransition(spec_.run_id, p);
+    driver_.record_step(FromTransition(spec_, transition), StepUpdates(spec_, layout_, tick));
+    pending_ = Pending{tick, transition, Time{}, false};
+    tick_ = tick;
+    resumed_line_ += "; its step " + std::to_string(tick.step()) + " was played, awaiting its table";
   }
 
   // --- inputs -------------------------------------------------------------
@@ -258,6 +305,8 @@ class RefereeMachine::Impl {
         if (!started_playing(now)) return;
         if (!resumed_line_.empty()) out.log(resumed_line_);
         loop_start_ = now;
+        // A resumed pending step: its table is in (started_playing).
+        if (settle_pending(now) && driver_.episode_over()) end_episode(out);
         next_step(now, out);
         return;
       case Phase::kCollecting:

@@ -23,8 +23,12 @@
 // (not_owned). Partition 0 assigns the walkers, each preferably to the
 // partition its groups' states are in. With K > 1 a store keeps a replica of
 // the other partitions' shards to compute its own dummy groups when no walker
-// is live, and does not follow the run position (a new referee cannot resume
-// a partitioned run; each store recovers its own part).
+// is live. In lockstep partition 0 follows the run position as the single
+// store does, its finished episodes' entropies taken from the referee's
+// EpisodeReports (run_position.hpp), and keeps each pending step's Transition;
+// a restarted referee continues from partition 0's checkpoint while every
+// partition recovers its own part of the table. The others, and every async
+// partition, keep only their part and their pending step.
 #include <map>
 #include <optional>
 #include <set>
@@ -46,6 +50,13 @@ namespace lamas::protocol {
 namespace {
 
 double Seconds(Time t) { return std::chrono::duration<double>(t).count(); }
+
+// Whether store `partition` follows the run position (run_position.hpp), for
+// its checkpoint: what a restarted referee continues from. The single store
+// does; over several partitions, partition 0 of a lockstep run.
+bool FollowsRun(const RunSpec& spec, int partition) {
+  return spec.partitions == 1 || (spec.mode == RunMode::kLockstep && partition == 0);
+}
 
 // Lockstep over several partitions: why the checkpoint's pending step cannot
 // be held again, or "". Its updates must be of this partition's automata, with
@@ -77,6 +88,13 @@ std::string RefusePending(const proto::StoreCheckpoint& c, const RunSpec& spec, 
     }
     if (!(p.betas(i) >= 0.0 && p.betas(i) <= 1.0)) return update + " with a beta outside [0, 1]";
   }
+  if (p.has_transition()) {
+    try {
+      FromTransition(spec, PendingTransition(spec.run_id, p));
+    } catch (const UsageError& e) {
+      return step + ": its kept " + std::string(e.what());
+    }
+  }
   return "";
 }
 
@@ -93,7 +111,7 @@ std::string RefuseForRun(const proto::StoreCheckpoint& c, const RunSpec& spec, i
   if (std::string why = ValidateAgainst(c, table, spec.game_hash); !why.empty()) return why;
   if (std::string why = RefuseRunConfig(c, spec.config); !why.empty()) return why;
   if (std::string why = RefusePending(c, spec, partition, table); !why.empty()) return why;
-  return spec.partitions > 1 ? "" : ValidatePositions(c, *spec.game);
+  return FollowsRun(spec, partition) ? ValidatePositions(c, *spec.game) : "";
 }
 
 // Building a shard costs about this much per automaton (measured: a 1024-automaton
@@ -148,6 +166,7 @@ class StoreMachine::Impl {
     } else if (const auto* gone = std::get_if<InstanceGone>(&input)) {
       if (gone->topic == Topic::kHeartbeat && roster_->lost(gone->key)) reassign(now);
     } else if (const auto* report = SampleOf<wire::EpisodeReport>(input)) {
+      if (barrier() && follows_run() && report->run_id() == spec().run_id) position_->take_report(*report);
       if (IsFinalReport(spec(), *report) && !final_seen_) {
         final_seen_ = true;
         drain_since_ = now;
@@ -185,9 +204,7 @@ class StoreMachine::Impl {
  private:
   const RunSpec& spec() const { return *gate_.spec(); }
   bool lockstep() const { return spec().mode == RunMode::kLockstep; }
-  // The single store follows the run position (for its checkpoint: what a
-  // restarted referee continues from); a partition does not.
-  bool follows_run() const { return spec().partitions == 1; }
+  bool follows_run() const { return FollowsRun(spec(), config_.partition); }
   bool follows_position() const { return schedule_ && follows_run(); }
   // The step the checkpoint schedule counts.
   std::uint64_t run_step() const {
@@ -259,7 +276,8 @@ class StoreMachine::Impl {
     if (schedule_) schedule_->mark(run_step(), AsTimePoint(now));
     resumed_ = true;
     out.log("resumed run " + std::to_string(spec().run_id) + " at version " + std::to_string(version_) +
-            (follows_run() ? " (step " + std::to_string(position_->step()) + ", episode " +
+            (follows_run() ? " (" + (barrier() ? "partition " + PartitionText({0, spec().partitions}) + ", " : std::string()) +
+                                 "step " + std::to_string(position_->step()) + ", episode " +
                                  std::to_string(position_->episode()) + ", table " + table_->sha256().substr(0, 12) + ")"
                            : " (partition " + PartitionText({config_.partition, spec().partitions}) + ")"));
   }
@@ -345,7 +363,10 @@ class StoreMachine::Impl {
       if (publish_due(now)) publish_changed(now, out);
     }
     if (now - last_stats_ >= config_.stats_period) publish_stats(now, out);
-    if (final_seen_ && (lockstep() || now >= drain_deadline())) finish(now, out);
+    // A partition restarted with the run's last step pending (the final
+    // report may be in the durable history it reads first) applies it before
+    // it finishes.
+    if (final_seen_ && (lockstep() ? ready_ <= version_ : now >= drain_deadline())) finish(now, out);
   }
 
   // Step t is applied once all its updates are in and, when checkpointing,
@@ -365,7 +386,13 @@ class StoreMachine::Impl {
     const auto transition = transitions_of_.find(step);
     if (follows_position() && transition == transitions_of_.end()) return false;
     if (barrier()) {
-      if (ready_ < step + 1) announce_ready(now, out);
+      if (ready_ < step + 1) {
+        // Partition 0's checkpoint holds no episode without the referee's
+        // figures: the report of an episode that ended at step t - 1 comes
+        // once every partition applied it, before step t can be applied.
+        if (follows_position() && !position_->all_complete()) return false;
+        announce_ready(now, out);
+      }
       if (lowest_ready() < step + 1) return false;
     }
     const wire::Tick tick = *collector_->tick();
@@ -416,7 +443,11 @@ class StoreMachine::Impl {
     } else {
       what = std::to_string(collector_->expected() - collector_->held_expected()) + " of " +
              std::to_string(collector_->expected()) + " updates";
-      if (follows_position() && collector_->complete()) what += " (all held) and the step's transition";
+      if (follows_position() && collector_->complete()) {
+        what += transitions_of_.count(collector_->step()) == 0
+                    ? " (all held) and the step's transition"
+                    : " (all held) and the referee's report of episode " + std::to_string(position_->complete());
+      }
       if (view_ && roster_->size() == 0 && !view_->at_version(collector_->step())) {
         what += ", the other partitions' table at version " + std::to_string(collector_->step()) + " (view " +
                 view_->describe() + ")";
@@ -527,14 +558,10 @@ class StoreMachine::Impl {
   }
 
   void restore_pending(const proto::PendingStep& p) {
-    wire::Tick tick;
-    tick.run_id(spec().run_id);
-    tick.step(p.step());
-    tick.episode(p.episode());
-    tick.episode_step(p.episode_step());
-    tick.old_state(p.old_state());
-    tick.dummies_act(p.dummies_act());
-    collector_->on_tick(tick);
+    collector_->on_tick(PendingTick(spec().run_id, p));
+    // Partition 0 advances its position by the kept Transition: the referee
+    // that sent it may be past that step, or gone.
+    if (follows_position() && p.has_transition()) transitions_of_[p.step()] = PendingTransition(spec().run_id, p);
     std::vector<PendingUpdate> held;
     for (int i = 0; i < p.automata_size(); ++i) {
       held.push_back({static_cast<AutomatonId>(p.automata(i)), static_cast<int>(p.actions(i)), p.betas(i)});
@@ -563,6 +590,9 @@ class StoreMachine::Impl {
       p.add_actions(static_cast<std::uint32_t>(u.action));
       p.add_betas(u.beta);
     }
+    // Partition 0 announces a step only with its transition in (apply_lockstep).
+    const auto transition = transitions_of_.find(collector_->step());
+    if (follows_position() && transition != transitions_of_.end()) KeepTransition(transition->second, p);
   }
 
   // --- outputs ------------------------------------------------------------
@@ -583,8 +613,9 @@ class StoreMachine::Impl {
     if (follows_run()) {
       position_->fill(c);
       const auto& finished = position_->finished();
-      for (std::size_t i = logged_; i < finished.size(); ++i) write.append.push_back(finished[i]);
-      logged_ = finished.size();
+      for (std::size_t i = logged_; i < position_->complete(); ++i) write.append.push_back(finished[i]);
+      logged_ = position_->complete();
+      fill_pending(c);
     } else {
       c.set_old_state(-1);
       c.set_step(run_step());

@@ -12,6 +12,7 @@
 #include "common/protocol/assignment.hpp"
 #include "common/protocol/machines.hpp"
 #include "common/protocol/partition_map.hpp"
+#include "common/protocol/run_position.hpp"
 #include "common/protocol/store_core.hpp"
 #include "common/protocol/table_replica.hpp"
 
@@ -234,6 +235,107 @@ TEST(StorePartition, RefusesACheckpointWhosePendingUpdateIsOutsideItsAutomata) {
   expect_refused(terminal, "is a terminal state");
   // In range and its own, but not every update of its step: refused too, not a crash.
   expect_refused(with_pending(mine, 0, 0), "updates partition 1/2 applies in that step");
+}
+
+// Plays `position` (partition 0's, over `spec`'s partitions) until `episodes`
+// episodes finished: every agent takes action 0.
+void PlayEpisodes(const RunSpec& spec, RunPosition& position, std::size_t episodes) {
+  DummyLayout layout(spec);
+  const ProbabilityTable table(*spec.game);  // partition 0's: the others' automata as they started
+  const std::vector<int> joint(spec.game->num_agents(), 0);
+  while (position.finished().size() < episodes) {
+    proto::StoreCheckpoint at;
+    position.fill(at);
+    wire::Tick tick;
+    tick.run_id(spec.run_id);
+    tick.step(at.step());
+    tick.episode(static_cast<std::uint32_t>(at.episode()));
+    tick.episode_step(static_cast<std::uint32_t>(at.episode_step()));
+    tick.old_state(at.old_state());
+    tick.dummies_act(true);
+    const ActorMove move = RealTransition(spec, at.step(), at.old_state(), joint);
+    position.on_applied(tick, ToTransition(spec, at.episode(), at.step(), move), layout, table);
+  }
+}
+
+wire::EpisodeReport ReportOf(const RunSpec& spec, std::uint32_t episode, double start_entropy, double general_entropy) {
+  wire::EpisodeReport report;
+  report.run_id(spec.run_id);
+  report.episode(episode);
+  report.start_entropy(start_entropy);
+  report.general_entropy(general_entropy);
+  return report;
+}
+
+TEST(RunPosition, PartitionZeroKeepsAFinishedEpisodeOutOfTheLogUntilTheRefereesReportBringsItsEntropies) {
+  RunConfig config;
+  config.algorithm = "proposed";
+  config.max_steps = 3;
+  config.episodes = 10;
+  const RunSpec spec = MakeRunSpec(LoadGame("gg1"), config, /*seed=*/1, RunMode::kLockstep, /*run_id=*/9, 2);
+  RunPosition position(spec);
+  PlayEpisodes(spec, position, 1);
+  proto::StoreCheckpoint c;
+  position.fill(c);
+  EXPECT_EQ(position.complete(), 0u) << "finished, but its entropies are of partition 0's automata only";
+  EXPECT_FALSE(position.all_complete());
+  EXPECT_EQ(c.episodes_in_log(), 0u);
+
+  position.take_report(ReportOf(spec, 0, 0.25, 0.75));
+  ASSERT_TRUE(position.all_complete());
+  EXPECT_EQ(position.finished()[0].start_entropy(), 0.25);
+  EXPECT_EQ(position.finished()[0].general_entropy(), 0.75);
+  position.fill(c);
+  EXPECT_EQ(c.episodes_in_log(), 1u);
+
+  // A report repeated (a restarted referee sends its history again) changes nothing.
+  position.take_report(ReportOf(spec, 0, 0.5, 0.5));
+  EXPECT_EQ(position.finished()[0].start_entropy(), 0.25);
+
+  // A restarted partition 0 may read reports before it finishes their
+  // episodes, in any order: each completes its episode once finished.
+  position.take_report(ReportOf(spec, 2, 0.125, 0.375));
+  position.take_report(ReportOf(spec, 1, 0.0625, 0.1875));
+  PlayEpisodes(spec, position, 2);
+  EXPECT_EQ(position.complete(), 2u);
+  EXPECT_EQ(position.finished()[1].general_entropy(), 0.1875);
+  PlayEpisodes(spec, position, 4);
+  EXPECT_EQ(position.complete(), 3u) << "episode 3 waits for its report";
+  EXPECT_EQ(position.finished()[2].start_entropy(), 0.125);
+}
+
+TEST(RunPosition, TheSingleStoreTakesItsEntropiesFromItsOwnTableAndIgnoresReports) {
+  RunConfig config;
+  config.algorithm = "proposed";
+  config.max_steps = 3;
+  const RunSpec spec = MakeRunSpec(LoadGame("gg1"), config, /*seed=*/1, RunMode::kLockstep, /*run_id=*/9, 1);
+  RunPosition position(spec);
+  PlayEpisodes(spec, position, 1);
+  EXPECT_TRUE(position.all_complete());
+  const double general = position.finished()[0].general_entropy();
+  position.take_report(ReportOf(spec, 0, 0.25, 0.75));
+  EXPECT_EQ(position.finished()[0].general_entropy(), general);
+}
+
+// A pending step's Transition survives the checkpoint unchanged.
+TEST(RunPosition, APendingStepKeepsItsTickAndTransition) {
+  const RunSpec spec = PartitionedGG1(2);
+  const std::vector<int> joint(spec.game->num_agents(), 1);
+  const StateId start = spec.game->start_state();
+  const wire::Transition sent = ToTransition(spec, 4, 17, RealTransition(spec, 17, start, joint));
+  proto::PendingStep p;
+  p.set_step(17);
+  p.set_episode(4);
+  p.set_episode_step(2);
+  p.set_old_state(start);
+  p.set_dummies_act(true);
+  KeepTransition(sent, p);
+  EXPECT_EQ(PendingTransition(spec.run_id, p), sent);
+  const wire::Tick tick = PendingTick(spec.run_id, p);
+  EXPECT_EQ(tick.step(), 17u);
+  EXPECT_EQ(tick.episode_step(), 2u);
+  EXPECT_EQ(tick.old_state(), start);
+  EXPECT_TRUE(tick.dummies_act());
 }
 
 }  // namespace
