@@ -97,9 +97,9 @@ FaultPlan MakeFaultPlan(FaultOptions faults, const Topology& topology, Time wind
         } else {
           std::tie(c.target, c.index) = AnyNode(topology, rng);
         }
-        // An async referee is not restarted; nor is the referee of a
-        // partitioned run (its stores do not follow the run position).
-      } while (c.target == Target::kReferee && (!lockstep || topology.stores > 1));
+        // An async referee is not restarted (a lockstep one continues from
+        // the store's checkpoint, partition 0's over several partitions).
+      } while (c.target == Target::kReferee && !lockstep);
       c.power_loss = c.target == Target::kStore && !lockstep && rng.chance(0.3);
       note_end(c.at + c.down_for);
       plan.crashes.push_back(c);

@@ -160,7 +160,9 @@ class Schedule : public ClusterHooks {
       // boot within 50 ms, and the plan's faults fall in the run, not before it.
       c.start_grace = Ms(200);
       c.track_nash = false;
-      if (lockstep && incarnation > 1 && stores_.size() == 1) {
+      // A restarted lockstep referee continues from the store's checkpoint
+      // (partition 0's over several partitions: it follows the run position).
+      if (lockstep && incarnation > 1) {
         if (std::optional<protocol::Resumed> r = disks_[0].resumable()) c.resume = std::move(*r);
       }
       return factory_.referee(std::move(c));

@@ -1,11 +1,14 @@
 // The partitioned store in simulated time (issue 14): K store partitions,
 // each its own node and disk. Lockstep over 1 to 4 partitions, with and
 // without walkers, ends with the in-process table; a partition crashed after
-// its checkpoint recovers bit-identically; every invariant holds under all
-// faults (partition crashes among them); the locality assignment keeps each
+// its checkpoint recovers bit-identically; a crashed referee continues from
+// partition 0's checkpoint; every invariant holds under all faults (partition
+// and referee crashes among them); the locality assignment keeps each
 // walker's updates on one partition when there are enough walkers.
 #include <gtest/gtest.h>
 
+#include "common/sim/fault_plan.hpp"
+#include "common/sim/sim_rng.hpp"
 #include "tests/sim/sim_support.hpp"
 
 namespace lamas::sim {
@@ -85,6 +88,85 @@ TEST(Partitions, APartitionKilledAfterItsCheckpointRecoversBitIdentically) {
       EXPECT_EQ(r.faults.restarts, 1u);
       EXPECT_EQ(r.table_sha256, reference.table_sha256);
       EXPECT_TRUE(Said(r, "store-" + std::to_string(index), "log: resumed run")) << r.report();
+    }
+  }
+}
+
+// The steps to crash at: mid-episode, an episode's last step (the referee
+// dies before it reports the episode), and the step after it (partition 0
+// may hold the episode without the referee's entropies).
+std::vector<std::uint64_t> CrashSteps(const Reference& reference) {
+  const auto ends = static_cast<std::uint64_t>(reference.episodes.at(0).steps + reference.episodes.at(1).steps);
+  return {25, ends - 1, ends};
+}
+
+// Issue 14: the referee of a lockstep run over 2 or 3 partitions, crashed
+// (the simulator's SIGKILL) right after a partition's checkpoint of a step,
+// comes back from partition 0's checkpoint (the run position, its pending
+// step with the Transition it had sent, and the episode log) and the run
+// ends with the uninterrupted run's table and every episode's record; the
+// run's checks compare both with the in-process run.
+TEST(Partitions, ARefereeKilledMidRunResumesFromPartitionZerosCheckpointWithTheUninterruptedTable) {
+  for (int stores : {2, 3}) {
+    for (int walkers : {0, 3}) {
+      SimConfig config = Partitioned(RunMode::kLockstep, "none", stores, walkers);
+      config.keep_trace = true;
+      const Reference reference = RunReference(config);
+      for (std::uint64_t step : CrashSteps(reference)) {
+        FaultPlan plan;
+        plan.step_crashes = {StepCrash{.step = step, .target = Target::kReferee}};
+        config.plan = plan;
+        const ScheduleResult r = RunSchedule(config, reference, 1);
+        const std::string what = std::to_string(stores) + " stores, " + std::to_string(walkers) +
+                                 " walkers, killed at step " + std::to_string(step);
+        ASSERT_TRUE(r.passed) << what << ": " << r.report();
+        EXPECT_EQ(r.faults.restarts, 1u) << what;
+        EXPECT_EQ(r.table_sha256, reference.table_sha256) << what;
+        EXPECT_EQ(r.steps, reference.steps) << what;
+        EXPECT_TRUE(Said(r, "referee", "log: resuming run")) << what << ": " << r.report();
+      }
+    }
+  }
+}
+
+// The referee and partition 0, which holds the run position, crashed at once:
+// partition 0 resumes its part and position from its checkpoint, the referee
+// from the same file, and the run is the uninterrupted one.
+TEST(Partitions, ARefereeKilledTogetherWithPartitionZeroResumesWithTheUninterruptedTable) {
+  for (int stores : {2, 3}) {
+    SimConfig config = Partitioned(RunMode::kLockstep, "none", stores, 3);
+    const Reference reference = RunReference(config);
+    for (std::uint64_t step : CrashSteps(reference)) {
+      FaultPlan plan;
+      plan.step_crashes = {StepCrash{.step = step, .target = Target::kStore, .index = 0, .down_for = Ms(500)},
+                           StepCrash{.step = step, .target = Target::kReferee}};
+      config.plan = plan;
+      const ScheduleResult r = RunSchedule(config, reference, 1);
+      ASSERT_TRUE(r.passed) << stores << " stores, killed at step " << step << ": " << r.report();
+      EXPECT_EQ(r.faults.restarts, 2u);
+      EXPECT_EQ(r.table_sha256, reference.table_sha256);
+    }
+  }
+}
+
+// The fault plans of a partitioned lockstep run crash its referee too (before
+// issue 14's recovery they left it out); an async referee still never crashes.
+TEST(Partitions, FaultPlansOfAPartitionedLockstepRunCrashItsReferee) {
+  for (int stores : {2, 3}) {
+    for (RunMode mode : {RunMode::kLockstep, RunMode::kAsync}) {
+      const Topology topology{.agents = 2, .walkers = 3, .stores = stores, .mode = mode};
+      int referee_crashes = 0;
+      for (std::uint64_t seed = 1; seed <= 50; ++seed) {
+        SimRng rng(seed);
+        for (const PlannedCrash& c : MakeFaultPlan(ParseFaults("all"), topology, Ms(5000), rng).crashes) {
+          referee_crashes += c.target == Target::kReferee ? 1 : 0;
+        }
+      }
+      if (mode == RunMode::kLockstep) {
+        EXPECT_GT(referee_crashes, 0) << stores << " stores";
+      } else {
+        EXPECT_EQ(referee_crashes, 0) << stores << " stores, async";
+      }
     }
   }
 }
