@@ -9,9 +9,9 @@
 #   scripts/compose_stores.sh 2 > deploy/out/docker-compose.stores-2.yml
 #   docker compose -f deploy/out/docker-compose.stores-2.yml up --scale walker=4
 #
-# A partitioned run cannot be resumed by a new referee (the partitions do not
-# follow the run position), so the referee is not restarted; each store
-# partition is, and recovers its part from its own checkpoint.
+# Each store partition recovers its part from its own checkpoint, and a
+# restarted referee continues the run from partition 0's (which follows the
+# run position), as with one store.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -57,12 +57,7 @@ awk -v K="$stores" -v src="$compose" '
   /^  [a-z][a-z0-9-]*:$/ { service = substr($0, 3, length($0) - 3) }
   /^[a-z]/ { service = "" }
   service == "referee" {
-    sub(/"--resume-from", "\/data\/out\/store\.ckpt"/, "\"--stores\", \"" K "\"")
-  }
-  service == "referee" && /^    <<: \*lamas$/ {
-    print
-    print "    restart: \"no\"       # a partitioned run cannot be resumed by a new referee"
-    next
+    sub(/"--resume-from", "\/data\/out\/store\.ckpt"/, "\"--stores\", \"" K "\", \"--resume-from\", \"/data/out/store-0.ckpt\"")
   }
   service != "" && service != "discovery" { $0 = shift_ports($0, K - 1) }
   { print }

@@ -86,11 +86,6 @@ std::optional<proto::StoreCheckpoint> FindResumable(const RefereeOptions& o, con
 
 RunEnd Referee::run() {
   RunSpec probe = MakeRunSpec(options_.game, options_.config, options_.seed, options_.mode, 1, options_.stores);
-  if (options_.stores > 1 && !options_.resume_from.empty()) {
-    throw UsageError("--resume-from with --stores " + std::to_string(options_.stores) +
-                     ": a run over several store partitions cannot be resumed by a new referee (the partitions "
-                     "do not follow the run position; each recovers its own part of the table)");
-  }
   std::optional<proto::StoreCheckpoint> resumable = FindResumable(options_, probe);
   if (resumable) options_.run_id = resumable->run_id();
   if (options_.run_id == 0) options_.run_id = FreshRunId();

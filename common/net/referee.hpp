@@ -3,7 +3,7 @@
 // RefereeMachine: the episode loop of `lamas train` played over the wire) on
 // a DDS participant (role_host.hpp). This file adds what is process-level:
 // flags, the store's checkpoint to resume from (--resume-from: a lockstep run
-// continues at the store's position; one it cannot continue is refused with
+// continues at the store's position, with --stores K partition 0's; one it cannot continue is refused with
 // one line and exit code 2, the file left as it is), a fresh run id, the
 // progress bar and the outputs (the same as `lamas train --runs 1`, plus the
 // DDS figures under "dds").

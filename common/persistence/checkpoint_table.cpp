@@ -137,12 +137,17 @@ std::string ValidatePositions(const proto::StoreCheckpoint& checkpoint, const Ma
 }
 
 void RestoreTable(const proto::StoreCheckpoint& checkpoint, ProbabilityTable& table) {
+  RestoreAutomata(checkpoint, 0, table.num_automata(), table);
+}
+
+void RestoreAutomata(const proto::StoreCheckpoint& checkpoint, AutomatonId first, AutomatonId end,
+                     ProbabilityTable& table) {
   LAMAS_CHECK(checkpoint.num_automata() == static_cast<std::uint32_t>(table.num_automata()) &&
                   static_cast<std::size_t>(checkpoint.probabilities_size()) ==
-                      table.num_probabilities(),
+                      table.num_probabilities() && 0 <= first && first <= end && end <= table.num_automata(),
               "RestoreTable needs a checkpoint validated against this table");
   const double* values = checkpoint.probabilities().data();
-  for (AutomatonId id = 0; id < table.num_automata(); ++id) {
+  for (AutomatonId id = first; id < end; ++id) {
     table.assign(id, {values + table.offsets()[id], static_cast<std::size_t>(table.num_actions(id))});
   }
 }

@@ -49,5 +49,8 @@ std::string ValidatePositions(const proto::StoreCheckpoint& checkpoint, const Ma
 // Overwrites every automaton of `table`. `checkpoint` must have passed
 // ValidateAgainst for this table (a contract check otherwise).
 void RestoreTable(const proto::StoreCheckpoint& checkpoint, ProbabilityTable& table);
+// Overwrites the automata [first, end) only (a store partition's own part).
+void RestoreAutomata(const proto::StoreCheckpoint& checkpoint, AutomatonId first, AutomatonId end,
+                     ProbabilityTable& table);
 
 }  // namespace lamas

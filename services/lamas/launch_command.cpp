@@ -88,11 +88,9 @@ std::vector<ChildCommand> LaunchPlan(const LaunchOptions& o, int num_agents) {
   const std::vector<std::string> run = RunConfigArgs(o.run.game, ParseSeed(o.run.seed), ConfigAsGiven(o.run));
   referee.insert(referee.end(), run.begin(), run.end());
   if (!o.out.empty()) referee.insert(referee.end(), {"--out", o.out});
-  if (o.stores > 1) {
-    referee.insert(referee.end(), {"--stores", std::to_string(o.stores), "--quiet"});
-  } else {
-    referee.insert(referee.end(), {"--resume-from", LaunchCheckpointPath(o.out), "--quiet"});
-  }
+  // Over several partitions the run position is in partition 0's checkpoint.
+  if (o.stores > 1) referee.insert(referee.end(), {"--stores", std::to_string(o.stores)});
+  referee.insert(referee.end(), {"--resume-from", LaunchCheckpointPath(o.out, 0, o.stores), "--quiet"});
   if (o.wait_walkers > 0) referee.insert(referee.end(), {"--wait-walkers", std::to_string(o.wait_walkers)});
   if (o.start_grace_s >= 0) referee.insert(referee.end(), {"--start-grace", Number(o.start_grace_s)});
   plan.push_back({"referee", "lamas-referee", with_node(referee)});
@@ -233,10 +231,6 @@ int Supervise(const LaunchOptions& o, const std::vector<ChildCommand>& plan, con
       const std::string what = e.name + " " + HowItEnded(e) + (why.empty() ? "" : ": " + why);
       switch (fate) {
         case ChildFate::kRestart: {
-          if (e.name == "referee" && o.stores > 1) {
-            throw RuntimeFailure(what + " (not restarted: a run over several store partitions cannot be "
-                                        "resumed by a new referee)");
-          }
           const auto delay = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
               std::chrono::duration<double>(o.restart_delay_s));
           pending.push_back({e, by_name.at(e.name), std::chrono::steady_clock::now() + delay});
@@ -259,10 +253,6 @@ void RunLaunch(LaunchOptions o) {
   const TrainRequest request = ToTrainRequest(o.run);
   const protocol::RunMode mode = protocol::ParseMode(o.mode, "--mode");
   protocol::MakeRunSpec(request.game, request.config, request.seed, mode, 1, o.stores);
-  if (o.resuming && o.stores > 1) {
-    throw UsageError("--resume " + o.out + ": that launch split the table over " + std::to_string(o.stores) +
-                     " store partitions, and a partitioned run cannot be resumed by a new referee");
-  }
   std::vector<std::string> warnings = IgnoredFlagWarnings(o.run, request.config);
   if (mode == protocol::RunMode::kLockstep && o.max_staleness >= 0) {
     warnings.push_back("--max-staleness has no effect with --mode lockstep");
@@ -337,11 +327,11 @@ void RunLaunch(LaunchOptions o) {
   if (!group.stop_all(milliseconds(5000)) || !clean) net::CleanZombieShm();
   if (code != 0) {
     if (code > 128) {
-      if (o.stores > 1) {
-        std::cerr << "lamas launch: interrupted; stopped every process (a run over several store partitions "
-                     "cannot be resumed, so nothing is kept for --resume)\n";
+      if (o.stores > 1 && mode == protocol::RunMode::kAsync) {
+        std::cerr << "lamas launch: interrupted; stopped every process (an async run over several store "
+                     "partitions follows no run position, so nothing is kept for --resume)\n";
       } else if (temp.path.empty()) {
-        std::cerr << KeepInterruptedWork(o.out, request, mode, code - 128,
+        std::cerr << KeepInterruptedWork(o.out, o.stores, request, mode, code - 128,
                                          std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
       } else {
         std::cerr << "lamas launch: interrupted; stopped every process (nothing kept: no --out)\n";
@@ -442,7 +432,7 @@ LaunchOptions ResumedLaunch(const LaunchOptions& given) {
     throw UsageError("--resume " + given.resume + ": " + LaunchArgsPath(given.resume) + " does not parse: " + e.what());
   }
   o->secure = secure->count() > 0;
-  RefuseFinishedRun(given.resume, ToTrainRequest(o->run).config.episodes);
+  RefuseFinishedRun(given.resume, o->stores, ToTrainRequest(o->run).config.episodes);
   o->out = given.resume;
   o->resuming = true;
   o->quiet = o->quiet || given.quiet;

@@ -9,6 +9,9 @@
 //                  --quiet [--wait-walkers N]   (step 0: whichever walkers are there, or N)
 //   lamas-agent    --domain D --agent i [--max-staleness S]   (one per real agent)
 //   lamas-walker   --domain D [--sweeps-per-step R] (W of them; R only when not 1)
+// With --stores K > 1 the stores are `--checkpoint DIR/store-P.ckpt --partition P/K`
+// and the referee `--stores K --resume-from DIR/store-0.ckpt` (partition 0
+// follows the run position).
 // plus `--run NAME` on each (the run's DDS partition; a launch refuses a name
 // already in use on the domain, exit 2), `--dds-profile FILE` on each when a
 // profile is given, and `--security DIR` with --secure (deploy/security/).

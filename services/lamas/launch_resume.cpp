@@ -12,6 +12,7 @@
 #include "common/net/process_group.hpp"
 #include "common/persistence/checkpoint.hpp"
 #include "common/persistence/checkpoint_table.hpp"
+#include "common/protocol/partition_map.hpp"
 #include "common/protocol/referee_report.hpp"
 #include "common/protocol/run_position.hpp"
 #include "services/lamas/launch_command.hpp"
@@ -41,6 +42,22 @@ std::string InterruptedJson(const proto::StoreCheckpoint& c, const TrainRequest&
       .field("resume_command", ResumeCommand(out))
       .end_object();
   return json.str();  // "interruption":{...}, a member for SummaryJson's extra_json
+}
+
+// Over several partitions each partition's own automata come from its own
+// checkpoint (partition 0's file holds only its part as it is now). A
+// partition without a checkpoint leaves its part as partition 0 knew it.
+void RestorePartitions(const std::string& out, const protocol::RunSpec& spec, ProbabilityTable& table) {
+  const protocol::PartitionMap map(spec);
+  for (int p = 1; p < spec.partitions; ++p) {
+    std::string why;
+    const std::optional<proto::StoreCheckpoint> c = LoadLatestCheckpoint(
+        LaunchCheckpointPath(out, p, spec.partitions), &why,
+        [&](const proto::StoreCheckpoint& k) { return ValidateAgainst(k, table, spec.game_hash); });
+    if (!c) continue;
+    const protocol::AutomatonRange own = map.automata(p);
+    RestoreAutomata(*c, static_cast<AutomatonId>(own.first), static_cast<AutomatonId>(own.end), table);
+  }
 }
 
 }  // namespace
@@ -80,9 +97,9 @@ std::vector<std::string> LoadLaunchArgs(const std::string& out) {
   return args;
 }
 
-void RefuseFinishedRun(const std::string& out, std::int64_t episodes) {
+void RefuseFinishedRun(const std::string& out, int stores, std::int64_t episodes) {
   std::string why;
-  const std::optional<proto::StoreCheckpoint> c = LoadLatestCheckpoint(LaunchCheckpointPath(out), &why);
+  const std::optional<proto::StoreCheckpoint> c = LoadLatestCheckpoint(LaunchCheckpointPath(out, 0, stores), &why);
   if (c && c->episodes_size() >= episodes) {
     throw UsageError("--resume " + out + ": the run there has finished (" + std::to_string(c->episodes_size()) + " of " +
                      std::to_string(episodes) + " episodes); nothing to resume");
@@ -93,18 +110,20 @@ std::string ResumeCommand(const std::string& out) {
   return ShellWord(net::ExecutableDir() + "/lamas") + " launch --resume " + ShellWord(out);
 }
 
-std::string KeepInterruptedWork(const std::string& out, const TrainRequest& request, protocol::RunMode mode,
-                                int signal, double wall_seconds) {
+std::string KeepInterruptedWork(const std::string& out, int stores, const TrainRequest& request,
+                                protocol::RunMode mode, int signal, double wall_seconds) {
   const std::string by = signal == SIGINT ? "SIGINT" : signal == SIGTERM ? "SIGTERM" : "signal " + std::to_string(signal);
   std::string why;
-  std::optional<proto::StoreCheckpoint> c = LoadLatestCheckpoint(LaunchCheckpointPath(out), &why);
+  std::optional<proto::StoreCheckpoint> c = LoadLatestCheckpoint(LaunchCheckpointPath(out, 0, stores), &why);
   if (!c) {
     return "lamas launch: interrupted by " + by + " before the store's first checkpoint; nothing to keep in " + out +
            "\n";
   }
-  const protocol::RunSpec spec = protocol::MakeRunSpec(request.game, request.config, request.seed, mode, c->run_id());
+  const protocol::RunSpec spec =
+      protocol::MakeRunSpec(request.game, request.config, request.seed, mode, c->run_id(), stores);
   ProbabilityTable table(*spec.game);
   RestoreTable(*c, table);
+  RestorePartitions(out, spec, table);
   std::vector<EpisodeMetrics> episodes;
   for (const proto::EpisodeRecord& r : c->episodes()) episodes.push_back(protocol::FromRecord(r, spec.game->num_agents()));
   RunOutcome outcome = protocol::FinishOutcome(*spec.game, std::move(episodes), {}, table);

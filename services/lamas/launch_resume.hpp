@@ -10,7 +10,7 @@
 // checkpoint's step (lockstep; an async run cannot be resumed, protocol.md).
 //
 //   SaveLaunchArgs(out, GivenLaunchArgs(*launch_subcommand));
-//   std::cerr << KeepInterruptedWork(out, request, mode);
+//   std::cerr << KeepInterruptedWork(out, /*stores=*/1, request, mode, signal, seconds);
 //   LaunchOptions again = ...parse(LoadLaunchArgs(out));
 #pragma once
 
@@ -34,10 +34,10 @@ void SaveLaunchArgs(const std::string& out, const std::vector<std::string>& args
 // Throws UsageError (--resume) when OUT holds no launch to resume.
 std::vector<std::string> LoadLaunchArgs(const std::string& out);
 
-// Throws UsageError (--resume) when the store's checkpoint in OUT holds every
-// one of the run's `episodes`: the run there has finished, nothing is left to
-// resume (and its outputs are not to be overwritten).
-void RefuseFinishedRun(const std::string& out, std::int64_t episodes);
+// Throws UsageError (--resume) when the store's checkpoint in OUT (partition
+// 0's of `stores`) holds every one of the run's `episodes`: the run there has
+// finished, nothing is left to resume (and its outputs are not to be overwritten).
+void RefuseFinishedRun(const std::string& out, int stores, std::int64_t episodes);
 
 // "<dir of lamas>/lamas launch --resume OUT".
 std::string ResumeCommand(const std::string& out);
@@ -45,9 +45,10 @@ std::string ResumeCommand(const std::string& out);
 // Writes the interrupted run's outputs into `out` from the store's checkpoint
 // there and returns what to tell the user (lines ending in "\n"): what was
 // kept, and the command that resumes. Never throws for a missing checkpoint
-// (nothing had been checkpointed yet: it says so).
-// `wall_seconds`: how long the launch ran.
-std::string KeepInterruptedWork(const std::string& out, const TrainRequest& request, protocol::RunMode mode,
-                                int signal, double wall_seconds);
+// (nothing had been checkpointed yet: it says so). Over `stores` partitions
+// the episodes are partition 0's and the table is each partition's own part
+// of its checkpoint. `wall_seconds`: how long the launch ran.
+std::string KeepInterruptedWork(const std::string& out, int stores, const TrainRequest& request,
+                                protocol::RunMode mode, int signal, double wall_seconds);
 
 }  // namespace lamas

@@ -133,7 +133,7 @@ TEST(LaunchCli, StartGraceReachesTheRefereeOnlyWhenGiven) {
 }
 
 // Issue 14: one store process per partition, each with its own checkpoint,
-// and the referee told how many (it is not given a checkpoint to resume).
+// and the referee told how many; it resumes from partition 0's checkpoint.
 TEST(LaunchCli, StoresKStartsAStoreProcessPerPartition) {
   const auto r = RunCommand(kLamas + " launch --dry-run --stores 3 --out /o");
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -144,7 +144,7 @@ TEST(LaunchCli, StoresKStartsAStoreProcessPerPartition) {
   }
   const std::string referee = DryRunReferee("--stores 3 --out /o").first;
   EXPECT_NE(referee.find(" --stores 3"), std::string::npos) << referee;
-  EXPECT_EQ(referee.find("--resume-from"), std::string::npos) << referee;
+  EXPECT_NE(referee.find(" --stores 3 --resume-from /o/store-0.ckpt --quiet"), std::string::npos) << referee;
 }
 
 TEST(LaunchCli, WaitWalkersAboveTheLaunchedWalkersWarnsThatStepZeroWaitsForOthers) {

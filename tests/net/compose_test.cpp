@@ -143,7 +143,8 @@ TEST(Compose, GeneratedPartitionedFileRunsExactlyTheCommandsOfLamasLaunchWithSto
     for (int p = 0; p < stores; ++p) EXPECT_EQ(names.count("store-" + std::to_string(p)), 1u) << p;
     EXPECT_EQ(names.count("store"), 0u);
     EXPECT_EQ(compose, LaunchCommands(stores)) << stores << " partitions";
-    EXPECT_EQ(services.at("referee").restart, "\"no\"");
+    EXPECT_EQ(services.at("referee").restart, services.at("store-1").restart)
+        << "a partitioned run's referee is restarted as the one of a single store is";
     EXPECT_EQ(services.at("store-1").restart, "on-failure");
   }
   EXPECT_NE(RunCommand(std::string(LAMAS_SOURCE_DIR) + "/scripts/compose_stores.sh 0").exit_code, 0);

@@ -3,8 +3,9 @@
 // far in OUT (summary.json marked interrupted) and prints the command that
 // resumes; `lamas launch --resume OUT` continues from the checkpoint and a
 // lockstep run ends with the uninterrupted in-process table, episodes.csv and
-// Nash-path figures. The signal is sent
-// once the checkpoint on disk has passed a step (no sleeps).
+// Nash-path figures, with one store and with the table over two store
+// partitions (issue 14: the referee resumes from partition 0's checkpoint).
+// The signal is sent once the checkpoint on disk has passed a step (no sleeps).
 #include <gtest/gtest.h>
 #include <signal.h>
 
@@ -28,28 +29,30 @@ int CsvRows(const std::string& path) {
 std::string Logs(const RunUnderTest& run) {
   std::string text;
   for (const char* name : {"launch", "resume"}) text += std::string("--- ") + name + ": " + ReadText(run.log(name));
-  for (const char* role : {"store", "referee", "agent-0", "agent-1", "walker-0", "walker-1"}) {
+  for (const char* role : {"store", "store-0", "store-1", "referee", "agent-0", "agent-1", "walker-0", "walker-1"}) {
     text += std::string("\n--- ") + role + ": " + ReadText(run.out() + "/logs/" + role + ".log");
   }
   return text;
 }
 
-// Interrupts a lockstep launch with `signal` past step 300, checks what it
-// kept, resumes it and checks the end.
-void ExpectInterruptedLaunchResumesToTheUninterruptedTable(int signal) {
+// Interrupts a lockstep launch over `stores` store processes with `signal`
+// past step 300, checks what it kept, resumes it and checks the end.
+void ExpectInterruptedLaunchResumesToTheUninterruptedTable(int signal, int stores = 1) {
   constexpr int kEpisodes = 300;
   RunUnderTest run;
   std::vector<std::string> args = {"launch", "--domain", run.domain(), "--out", run.out(), "--walkers", "2", "--quiet"};
   for (const std::string& flag : RunFlags(kEpisodes)) args.push_back(flag);
+  if (stores > 1) args.insert(args.end(), {"--stores", std::to_string(stores)});
+  const std::string checkpoint = stores == 1 ? run.checkpoint() : run.out() + "/store-0.ckpt";
   const pid_t launch = run.group.start("launch", kLamas, args, run.log("launch"));
-  ASSERT_TRUE(WaitUntil([&] { return CheckpointVersion(run.checkpoint()) >= 300; }, seconds(120))) << Logs(run);
+  ASSERT_TRUE(WaitUntil([&] { return CheckpointVersion(checkpoint) >= 300; }, seconds(120))) << Logs(run);
   ASSERT_EQ(::kill(launch, signal), 0);
   ASSERT_TRUE(run.group.wait_for("launch", seconds(60))) << Logs(run);
   EXPECT_EQ(run.group.exits().at("launch").code, 128 + signal) << Logs(run);
 
   // What was kept: the checkpoint, the finished episodes, a summary marked
   // interrupted, and the exact command that resumes.
-  const std::optional<proto::StoreCheckpoint> kept = ReadCheckpoint(run.checkpoint());
+  const std::optional<proto::StoreCheckpoint> kept = ReadCheckpoint(checkpoint);
   ASSERT_TRUE(kept.has_value()) << Logs(run);
   const std::string launch_log = ReadText(run.log("launch"));
   const std::string resume = kLamas + " launch --resume " + run.out();
@@ -87,6 +90,10 @@ TEST(LaunchResume, SigintKeepsTheWorkAndResumeEndsWithTheUninterruptedTable) {
 
 TEST(LaunchResume, SigtermKeepsTheWorkAndResumeEndsWithTheUninterruptedTable) {
   ExpectInterruptedLaunchResumesToTheUninterruptedTable(SIGTERM);
+}
+
+TEST(LaunchResume, SigintOfALaunchOverTwoStorePartitionsKeepsTheWorkAndResumeEndsWithTheUninterruptedTable) {
+  ExpectInterruptedLaunchResumesToTheUninterruptedTable(SIGINT, /*stores=*/2);
 }
 
 }  // namespace

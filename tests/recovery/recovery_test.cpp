@@ -1,6 +1,7 @@
 // Recovery of the networked system with the real executables (issue 5,
 // "Recovery"): the supervisor restarts what dies, the store resumes from its
-// checkpoint, the referee resumes at the store's position, a missing agent is
+// checkpoint, the referee resumes at the store's position (partition 0's over
+// several store partitions), a missing agent is
 // reported and waited for, and nothing is lost or applied twice (the final
 // table equals the uninterrupted in-process run's). Each test runs on its own
 // DDS domain (its process's pid) and cleans up its processes on failure too.
@@ -119,6 +120,38 @@ TEST(Recovery, LockstepRunWithAKilledStorePartitionEndsWithTheUninterruptedTable
   EXPECT_NE(ReadText(run.out() + "/logs/store-1.log").find("resumed run"), std::string::npos);
   EXPECT_EQ(EpisodeRows(run), kEpisodes);
   EXPECT_EQ(JsonField(Summary(run), "table_sha256"), UninterruptedTableSha(kEpisodes)) << Diagnostics(run);
+}
+
+// Issue 14: the referee of a lockstep run over two store partitions,
+// SIGKILLed mid-run, is restarted by the launcher as the single store's is
+// and continues from partition 0's checkpoint (the run position, the step it
+// holds with its Transition, the episode log); the run ends with the
+// uninterrupted in-process table and episodes.csv.
+TEST(Recovery, LockstepRunOverTwoStorePartitionsWithAKilledRefereeEndsWithTheUninterruptedTable) {
+  constexpr int kEpisodes = 200;
+  RunUnderTest run;
+  const pid_t launch = Launch(run, kEpisodes, {"--stores", "2"});
+  const std::string checkpoint = run.out() + "/store-0.ckpt";
+  ASSERT_TRUE(WaitUntil([&] { return CheckpointVersion(checkpoint) >= 80; }, seconds(60))) << Diagnostics(run);
+  const pid_t referee = ChildOf(launch, "lamas-referee");
+  ASSERT_GT(referee, 0);
+  ASSERT_EQ(::kill(referee, SIGKILL), 0);
+  const Clock::time_point killed = Clock::now();
+  const std::int64_t at_kill = CheckpointVersion(checkpoint);
+  ASSERT_TRUE(WaitUntil([&] { return CheckpointVersion(checkpoint) > at_kill + 1; }, seconds(60))) << Diagnostics(run);
+  std::cout << "figure: referee SIGKILL (2 store partitions) -> the restarted referee's run past step " << at_kill + 1
+            << ": " << std::chrono::duration<double>(Clock::now() - killed).count() << " s" << std::endl;
+
+  ASSERT_EQ(LaunchExit(run), 0) << Diagnostics(run);
+  const std::string log = ReadText(run.log("launch"));
+  EXPECT_NE(log.find("referee (pid " + std::to_string(referee) + ") killed by signal 9; restarted as pid"),
+            std::string::npos) << log;
+  EXPECT_NE(ReadText(run.out() + "/logs/referee.log").find("resuming run"), std::string::npos) << Diagnostics(run);
+  EXPECT_EQ(EpisodeRows(run), kEpisodes);
+  TempDir in_process;
+  EXPECT_EQ(JsonField(Summary(run), "table_sha256"), UninterruptedTableSha(kEpisodes, in_process.path()))
+      << Diagnostics(run);
+  EXPECT_EQ(ReadText(run.out() + "/episodes.csv"), ReadText(in_process.path() + "/episodes.csv"));
 }
 
 // A checkpoint of GG1's uniform table for run 77, seed 3, with `game_hash`.
