@@ -9,6 +9,7 @@
 #include <signal.h>
 
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <thread>
 
@@ -98,18 +99,34 @@ TEST(Recovery, LockstepRunWithKilledStoreAndWalkerEndsWithTheUninterruptedTable)
   EXPECT_EQ(JsonField(Summary(run), "table_sha256"), UninterruptedTableSha(kEpisodes)) << Diagnostics(run);
 }
 
+// Starts a lockstep launch of `episodes` over two store partitions and, once
+// the checkpoint `checkpoint` has passed version 80, SIGKILLs the child that
+// `victim(launch pid)` finds; returns its pid (-1, the test failed, when not).
+pid_t KillMidPartitionedRun(RunUnderTest& run, int episodes, const std::string& checkpoint,
+                            const std::function<pid_t(pid_t)>& victim) {
+  const pid_t launch = Launch(run, episodes, {"--stores", "2"});
+  if (!WaitUntil([&] { return CheckpointVersion(checkpoint) >= 80; }, seconds(60))) {
+    ADD_FAILURE() << checkpoint << " never passed version 80: " << Diagnostics(run);
+    return -1;
+  }
+  const pid_t pid = victim(launch);
+  if (pid <= 0 || ::kill(pid, SIGKILL) != 0) {
+    ADD_FAILURE() << "no child to kill: " << Diagnostics(run);
+    return -1;
+  }
+  return pid;
+}
+
 // Issue 14: one store partition of two SIGKILLed mid-run comes back from its
 // own checkpoint (the table at its version and the step it had announced)
 // while the other goes on, and the run ends with the uninterrupted table.
 TEST(Recovery, LockstepRunWithAKilledStorePartitionEndsWithTheUninterruptedTable) {
   constexpr int kEpisodes = 200;
   RunUnderTest run;
-  const pid_t launch = Launch(run, kEpisodes, {"--stores", "2"});
   const std::string checkpoint = run.out() + "/store-1.ckpt";
-  ASSERT_TRUE(WaitUntil([&] { return CheckpointVersion(checkpoint) >= 80; }, seconds(60))) << Diagnostics(run);
-  const pid_t store = ChildOfWithArg(launch, "lamas-store", "1/2");
+  const pid_t store = KillMidPartitionedRun(run, kEpisodes, checkpoint,
+                                            [](pid_t launch) { return ChildOfWithArg(launch, "lamas-store", "1/2"); });
   ASSERT_GT(store, 0);
-  ASSERT_EQ(::kill(store, SIGKILL), 0);
   const std::int64_t at_kill = CheckpointVersion(checkpoint);
   ASSERT_TRUE(WaitUntil([&] { return CheckpointVersion(checkpoint) > at_kill; }, seconds(30))) << Diagnostics(run);
 
@@ -130,12 +147,10 @@ TEST(Recovery, LockstepRunWithAKilledStorePartitionEndsWithTheUninterruptedTable
 TEST(Recovery, LockstepRunOverTwoStorePartitionsWithAKilledRefereeEndsWithTheUninterruptedTable) {
   constexpr int kEpisodes = 200;
   RunUnderTest run;
-  const pid_t launch = Launch(run, kEpisodes, {"--stores", "2"});
   const std::string checkpoint = run.out() + "/store-0.ckpt";
-  ASSERT_TRUE(WaitUntil([&] { return CheckpointVersion(checkpoint) >= 80; }, seconds(60))) << Diagnostics(run);
-  const pid_t referee = ChildOf(launch, "lamas-referee");
+  const pid_t referee = KillMidPartitionedRun(run, kEpisodes, checkpoint,
+                                              [](pid_t launch) { return ChildOf(launch, "lamas-referee"); });
   ASSERT_GT(referee, 0);
-  ASSERT_EQ(::kill(referee, SIGKILL), 0);
   const Clock::time_point killed = Clock::now();
   const std::int64_t at_kill = CheckpointVersion(checkpoint);
   ASSERT_TRUE(WaitUntil([&] { return CheckpointVersion(checkpoint) > at_kill + 1; }, seconds(60))) << Diagnostics(run);
