@@ -237,6 +237,24 @@ TEST(StorePartition, RefusesACheckpointWhosePendingUpdateIsOutsideItsAutomata) {
   expect_refused(with_pending(mine, 0, 0), "updates partition 1/2 applies in that step");
 }
 
+// A restarted referee continues from partition 0's checkpoint of a run over
+// as many partitions as its own, and from nothing else.
+TEST(StorePartition, ARefereeResumesOnlyFromPartitionZerosCheckpointOfItsPartitionCount) {
+  const RunSpec spec = PartitionedGG1(2);
+  EXPECT_EQ(ResumeRefusal(FirstCheckpoint(spec, 0), spec), "");
+  EXPECT_EQ(ResumeRefusal(FirstCheckpoint(spec, 1), spec),
+            "it is store partition 1/2's; the run position is in partition 0's");
+  EXPECT_EQ(ResumeRefusal(FirstCheckpoint(spec, 0), PartitionedGG1(3)),
+            "it is of a run over 2 store partition(s), not 3");
+  proto::StoreCheckpoint unfollowed = FirstCheckpoint(spec, 0);
+  unfollowed.set_old_state(-1);
+  unfollowed.set_step(40);
+  EXPECT_EQ(ResumeRefusal(unfollowed, spec),
+            "it holds no run position (written by a store partition that did not follow it)");
+  const RunSpec single = PartitionedGG1(1);
+  EXPECT_EQ(ResumeRefusal(FirstCheckpoint(single, 0), single), "");
+}
+
 // Plays `position` (partition 0's, over `spec`'s partitions) until `episodes`
 // episodes finished: every agent takes action 0.
 void PlayEpisodes(const RunSpec& spec, RunPosition& position, std::size_t episodes) {
