@@ -48,6 +48,9 @@ std::string CheckAutomaton(const proto::StoreCheckpoint& checkpoint, const Proba
   return "";
 }
 
+
+}  // namespace
+
 std::string CheckState(std::int64_t state, const MarkovGame& game, const std::string& field) {
   if (state < 0 || state >= game.num_states()) {
     return field + " " + std::to_string(state) + " is not a state of the game (0.." +
@@ -58,8 +61,6 @@ std::string CheckState(std::int64_t state, const MarkovGame& game, const std::st
   }
   return "";
 }
-
-}  // namespace
 
 std::string LayoutSha256(const ProbabilityTable& table) {
   Sha256 sha;
@@ -136,12 +137,17 @@ std::string ValidatePositions(const proto::StoreCheckpoint& checkpoint, const Ma
 }
 
 void RestoreTable(const proto::StoreCheckpoint& checkpoint, ProbabilityTable& table) {
+  RestoreAutomata(checkpoint, 0, table.num_automata(), table);
+}
+
+void RestoreAutomata(const proto::StoreCheckpoint& checkpoint, AutomatonId first, AutomatonId end,
+                     ProbabilityTable& table) {
   LAMAS_CHECK(checkpoint.num_automata() == static_cast<std::uint32_t>(table.num_automata()) &&
                   static_cast<std::size_t>(checkpoint.probabilities_size()) ==
-                      table.num_probabilities(),
+                      table.num_probabilities() && 0 <= first && first <= end && end <= table.num_automata(),
               "RestoreTable needs a checkpoint validated against this table");
   const double* values = checkpoint.probabilities().data();
-  for (AutomatonId id = 0; id < table.num_automata(); ++id) {
+  for (AutomatonId id = first; id < end; ++id) {
     table.assign(id, {values + table.offsets()[id], static_cast<std::size_t>(table.num_actions(id))});
   }
 }

@@ -1,6 +1,7 @@
 // Recovery of the networked system with the real executables (issue 5,
 // "Recovery"): the supervisor restarts what dies, the store resumes from its
-// checkpoint, the referee resumes at the store's position, a missing agent is
+// checkpoint, the referee resumes at the store's position (partition 0's over
+// several store partitions), a missing agent is
 // reported and waited for, and nothing is lost or applied twice (the final
 // table equals the uninterrupted in-process run's). Each test runs on its own
 // DDS domain (its process's pid) and cleans up its processes on failure too.
@@ -8,6 +9,7 @@
 #include <signal.h>
 
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <thread>
 
@@ -97,18 +99,34 @@ TEST(Recovery, LockstepRunWithKilledStoreAndWalkerEndsWithTheUninterruptedTable)
   EXPECT_EQ(JsonField(Summary(run), "table_sha256"), UninterruptedTableSha(kEpisodes)) << Diagnostics(run);
 }
 
+// Starts a lockstep launch of `episodes` over two store partitions and, once
+// the checkpoint `checkpoint` has passed version 80, SIGKILLs the child that
+// `victim(launch pid)` finds; returns its pid (-1, the test failed, when not).
+pid_t KillMidPartitionedRun(RunUnderTest& run, int episodes, const std::string& checkpoint,
+                            const std::function<pid_t(pid_t)>& victim) {
+  const pid_t launch = Launch(run, episodes, {"--stores", "2"});
+  if (!WaitUntil([&] { return CheckpointVersion(checkpoint) >= 80; }, seconds(60))) {
+    ADD_FAILURE() << checkpoint << " never passed version 80: " << Diagnostics(run);
+    return -1;
+  }
+  const pid_t pid = victim(launch);
+  if (pid <= 0 || ::kill(pid, SIGKILL) != 0) {
+    ADD_FAILURE() << "no child to kill: " << Diagnostics(run);
+    return -1;
+  }
+  return pid;
+}
+
 // Issue 14: one store partition of two SIGKILLed mid-run comes back from its
 // own checkpoint (the table at its version and the step it had announced)
 // while the other goes on, and the run ends with the uninterrupted table.
 TEST(Recovery, LockstepRunWithAKilledStorePartitionEndsWithTheUninterruptedTable) {
   constexpr int kEpisodes = 200;
   RunUnderTest run;
-  const pid_t launch = Launch(run, kEpisodes, {"--stores", "2"});
   const std::string checkpoint = run.out() + "/store-1.ckpt";
-  ASSERT_TRUE(WaitUntil([&] { return CheckpointVersion(checkpoint) >= 80; }, seconds(60))) << Diagnostics(run);
-  const pid_t store = ChildOfWithArg(launch, "lamas-store", "1/2");
+  const pid_t store = KillMidPartitionedRun(run, kEpisodes, checkpoint,
+                                            [](pid_t launch) { return ChildOfWithArg(launch, "lamas-store", "1/2"); });
   ASSERT_GT(store, 0);
-  ASSERT_EQ(::kill(store, SIGKILL), 0);
   const std::int64_t at_kill = CheckpointVersion(checkpoint);
   ASSERT_TRUE(WaitUntil([&] { return CheckpointVersion(checkpoint) > at_kill; }, seconds(30))) << Diagnostics(run);
 
@@ -119,6 +137,36 @@ TEST(Recovery, LockstepRunWithAKilledStorePartitionEndsWithTheUninterruptedTable
   EXPECT_NE(ReadText(run.out() + "/logs/store-1.log").find("resumed run"), std::string::npos);
   EXPECT_EQ(EpisodeRows(run), kEpisodes);
   EXPECT_EQ(JsonField(Summary(run), "table_sha256"), UninterruptedTableSha(kEpisodes)) << Diagnostics(run);
+}
+
+// Issue 14: the referee of a lockstep run over two store partitions,
+// SIGKILLed mid-run, is restarted by the launcher as the single store's is
+// and continues from partition 0's checkpoint (the run position, the step it
+// holds with its Transition, the episode log); the run ends with the
+// uninterrupted in-process table and episodes.csv.
+TEST(Recovery, LockstepRunOverTwoStorePartitionsWithAKilledRefereeEndsWithTheUninterruptedTable) {
+  constexpr int kEpisodes = 200;
+  RunUnderTest run;
+  const std::string checkpoint = run.out() + "/store-0.ckpt";
+  const pid_t referee = KillMidPartitionedRun(run, kEpisodes, checkpoint,
+                                              [](pid_t launch) { return ChildOf(launch, "lamas-referee"); });
+  ASSERT_GT(referee, 0);
+  const Clock::time_point killed = Clock::now();
+  const std::int64_t at_kill = CheckpointVersion(checkpoint);
+  ASSERT_TRUE(WaitUntil([&] { return CheckpointVersion(checkpoint) > at_kill + 1; }, seconds(60))) << Diagnostics(run);
+  std::cout << "figure: referee SIGKILL (2 store partitions) -> the restarted referee's run past step " << at_kill + 1
+            << ": " << std::chrono::duration<double>(Clock::now() - killed).count() << " s" << std::endl;
+
+  ASSERT_EQ(LaunchExit(run), 0) << Diagnostics(run);
+  const std::string log = ReadText(run.log("launch"));
+  EXPECT_NE(log.find("referee (pid " + std::to_string(referee) + ") killed by signal 9; restarted as pid"),
+            std::string::npos) << log;
+  EXPECT_NE(ReadText(run.out() + "/logs/referee.log").find("resuming run"), std::string::npos) << Diagnostics(run);
+  EXPECT_EQ(EpisodeRows(run), kEpisodes);
+  TempDir in_process;
+  EXPECT_EQ(JsonField(Summary(run), "table_sha256"), UninterruptedTableSha(kEpisodes, in_process.path()))
+      << Diagnostics(run);
+  EXPECT_EQ(ReadText(run.out() + "/episodes.csv"), ReadText(in_process.path() + "/episodes.csv"));
 }
 
 // A checkpoint of GG1's uniform table for run 77, seed 3, with `game_hash`.
