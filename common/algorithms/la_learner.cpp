@@ -1,5 +1,7 @@
 #include "common/algorithms/la_learner.hpp"
 
+#include <algorithm>
+
 #include "common/core/error.hpp"
 
 namespace lamas {
@@ -32,11 +34,33 @@ LaLearner::LaLearner(GamePtr game, const RunConfig& config, LaVariant variant, s
       driver_(*game_, config_, rng_),
       outcomes_(OutcomeCache::Build(*game_)) {
   if (config.normalization == Normalization::kCumulative) history_.emplace(table_.num_automata());
-  pending_.reserve(static_cast<std::size_t>(dummies_.num_groups() + 1) * game_->num_agents());
+  lanes_.resize(1);
+  lanes_[0].pending.reserve(static_cast<std::size_t>(dummies_.num_groups() + 1) * game_->num_agents());
+}
+
+void LaLearner::set_step_threads(int threads, int min_groups_per_thread) {
+  LAMAS_CHECK(threads >= 1 && min_groups_per_thread >= 1, "step threads");
+  const int size = std::max(1, std::min(threads, dummies_.num_groups() / min_groups_per_thread));
+  if (size == step_threads()) return;
+  team_.reset();
+  // The threads read entropies without writing them (step_on_team), so none may be stale.
+  if (size > 1) {
+    table_.refresh_entropies();
+    team_ = std::make_unique<ThreadTeam>(size);
+  }
+  lanes_.resize(static_cast<std::size_t>(size));
+  anchored_by_state_.clear();
+  if (size > 1 && dummies_.mode() == DummyMode::kAnchored) {
+    for (int g = 0; g < dummies_.num_groups(); ++g) anchored_by_state_.push_back(g);
+    std::sort(anchored_by_state_.begin(), anchored_by_state_.end(),
+              [this](int x, int y) { return dummies_.positions()[x] < dummies_.positions()[y]; });
+  }
+  const std::size_t share = (static_cast<std::size_t>(dummies_.num_groups()) / size + 2) * game_->num_agents();
+  for (Lane& lane : lanes_) lane.pending.reserve(share);
 }
 
 int LaLearner::play_cached(const StepDraws& draws, int actor, StateId from, RewardHistory* history,
-                           std::array<int, kMaxAgents>& joint) {
+                           std::array<int, kMaxAgents>& joint, std::vector<PendingUpdate>& pending) {
   const int n = table_.num_agents();
   const AutomatonId first = table_.automaton(from, 0);
   for (int i = 0; i < n; ++i) {
@@ -62,7 +86,7 @@ int LaLearner::play_cached(const StepDraws& draws, int actor, StateId from, Rewa
       in.next_entropy = table_.entropy(next_first + i);
       in.next_num_actions = table_.num_actions(next_first + i);
     }
-    pending_.push_back({id, joint[i], Reinforcement(in, params_.entropy)});
+    pending.push_back({id, joint[i], Reinforcement(in, params_.entropy)});
   }
   return k;
 }
@@ -72,39 +96,85 @@ ActorMove LaLearner::step(std::int64_t& updates, Play play) {
   const StateId state = driver_.state();
   const std::uint64_t t = driver_.step();  // the randomness key
   params_.entropy.set_K(driver_.K());
-  pending_.clear();
+  Lane& lane = lanes_[0];
+  lane.pending.clear();
   RewardHistory* history = history_ ? &*history_ : nullptr;
   const StepDraws draws(rng_, t, table_.num_agents());
   ActorMove real;
   real.from = state;
-  real.outcome = play(draws, /*actor=*/0, state, history, real.joint);
+  real.outcome = play(draws, /*actor=*/0, state, history, real.joint, lane);
   dummies_.acting_groups(state, acting_);
-  std::array<int, kMaxAgents> joint{};
   const bool walking = dummies_.mode() == DummyMode::kWalking;  // anchored groups stay
   for (int g : acting_) {
-    const StateId next = play(draws, g + 1, dummies_.positions()[g], history, joint).next;
+    const StateId next = play(draws, g + 1, dummies_.positions()[g], history, lane.joint, lane).next;
     if (walking) dummies_.advance(g, next, table_.automaton(next, 0) == kNoAutomaton, t);
   }
   dummies_.restart_blocked(t);
-  for (const PendingUpdate& u : pending_) table_.update_lazy(u.automaton, u.action, u.beta, params_.scheme);
-  updates = static_cast<std::int64_t>(pending_.size());
+  for (const PendingUpdate& u : lane.pending) table_.update_lazy(u.automaton, u.action, u.beta, params_.scheme);
+  updates = static_cast<std::int64_t>(lane.pending.size());
+  return real;
+}
+
+// The same step in shares. Race-free by design S5 and DummyAgents: the acting
+// groups stand on distinct states, none on the real agents', so every
+// automaton is updated (and its reward history written) by at most one actor,
+// and so by one thread; between the two phases every thread only reads the
+// table, whose entropies step_on_team never leaves stale. A group's advance
+// writes only its own position. The doubles do not depend on the order in
+// which the updates are applied, since no automaton has two in one step.
+template <class Play>
+ActorMove LaLearner::step_on_team(std::int64_t& updates, Play play) {
+  const StateId state = driver_.state();
+  const std::uint64_t t = driver_.step();  // the randomness key
+  params_.entropy.set_K(driver_.K());
+  RewardHistory* history = history_ ? &*history_ : nullptr;
+  const StepDraws draws(rng_, t, table_.num_agents());
+  ActorMove real;
+  real.from = state;
+  const bool walking = dummies_.mode() == DummyMode::kWalking;
+  if (walking) dummies_.acting_groups(state, acting_);
+  // Anchored groups never move, and every one but the group on the real
+  // agents' state acts: the shares follow the states' order, so that each
+  // thread's automata lie together and two threads seldom write one cache line.
+  const std::vector<int>& order = walking ? acting_ : anchored_by_state_;
+  const std::size_t groups = order.size();
+  const auto shares = static_cast<std::size_t>(team_->size());
+  team_->run([&](int member) {
+    Lane& lane = lanes_[member];
+    lane.pending.clear();
+    if (member == 0) real.outcome = play(draws, /*actor=*/0, state, history, real.joint, lane);
+    const auto k = static_cast<std::size_t>(member);
+    for (std::size_t j = groups * k / shares; j < groups * (k + 1) / shares; ++j) {
+      const int g = order[j];
+      const StateId from = dummies_.positions()[g];
+      if (from == state) continue;  // anchored on OldState: skips the step
+      const StateId next = play(draws, g + 1, from, history, lane.joint, lane).next;
+      if (walking) dummies_.advance(g, next, table_.automaton(next, 0) == kNoAutomaton, t);
+    }
+  });
+  dummies_.restart_blocked(t);
+  team_->run([&](int member) {
+    for (const PendingUpdate& u : lanes_[member].pending) table_.update(u.automaton, u.action, u.beta, params_.scheme);
+  });
+  updates = 0;
+  for (const Lane& lane : lanes_) updates += static_cast<std::int64_t>(lane.pending.size());
   return real;
 }
 
 ActorMove LaLearner::step(std::int64_t& updates) {
-  if (outcomes_) {
-    return step(updates, [this](const StepDraws& draws, int actor, StateId from, RewardHistory* history,
-                                std::array<int, kMaxAgents>& joint) -> const Outcome& {
-      return outcomes_->outcome(play_cached(draws, actor, from, history, joint));
-    });
-  }
-  return step(updates, [this](const StepDraws& draws, int actor, StateId from, RewardHistory* history,
-                              std::array<int, kMaxAgents>& joint) -> const Outcome& {
-    move_ = PlayActor(*game_, table_, draws, actor, from);
-    AppendReinforcements(*game_, table_, move_, params_, history, pending_);
-    joint = move_.joint;
-    return move_.outcome;
-  });
+  const auto cached = [this](const StepDraws& draws, int actor, StateId from, RewardHistory* history,
+                             std::array<int, kMaxAgents>& joint, Lane& lane) -> const Outcome& {
+    return outcomes_->outcome(play_cached(draws, actor, from, history, joint, lane.pending));
+  };
+  const auto sampled = [this](const StepDraws& draws, int actor, StateId from, RewardHistory* history,
+                              std::array<int, kMaxAgents>& joint, Lane& lane) -> const Outcome& {
+    lane.move = PlayActor(*game_, table_, draws, actor, from);
+    AppendReinforcements(*game_, table_, lane.move, params_, history, lane.pending);
+    joint = lane.move.joint;
+    return lane.move.outcome;
+  };
+  if (team_) return outcomes_ ? step_on_team(updates, cached) : step_on_team(updates, sampled);
+  return outcomes_ ? step(updates, cached) : step(updates, sampled);
 }
 
 EpisodeMetrics LaLearner::run_episode(int episode) {

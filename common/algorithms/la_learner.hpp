@@ -9,6 +9,13 @@
 // Experiment 9), dummy_states and dummy_mode (S6), normalization (S2), start (S8),
 // max_steps.
 //
+// One run's steps can be split over threads (set_step_threads, `lamas train
+// --threads-per-run T`): within a step every actor reads the table as it was at
+// the start of the step and updates only its own state's automata (design S5),
+// so T threads play shares of the dummy groups into their own update buffers,
+// wait for each other, and then apply their buffers at once, each to automata
+// no other thread touches. Every output is the same to the last bit for every T.
+//
 // Example:
 //   RunConfig config;  // proposed, a = 0.05, b = 0, K = 1, maximum dummies
 //   LaLearner learner(LoadGame("gg1"), config, LaVariantByName("proposed"), /*seed=*/1, /*run=*/0);
@@ -26,8 +33,14 @@
 #include "common/algorithms/la_step.hpp"
 #include "common/algorithms/outcome_cache.hpp"
 #include "common/algorithms/learner.hpp"
+#include "common/core/thread_team.hpp"
 
 namespace lamas {
+
+// The least acting dummy groups per thread for a step to be split: below it
+// handing the step to the threads costs more than the work (GG1's 56 groups
+// stay on one thread; the open 8x8 grid's 4,031 take two).
+inline constexpr int kMinGroupsPerThread = 256;
 
 // nullopt for a name that is not one of the four.
 std::optional<LaVariant> LaVariantByName(const std::string& name);
@@ -41,6 +54,14 @@ class LaLearner : public Learner {
   EpisodeMetrics run_episode(int episode) override;
   JointPolicy greedy_policy() const override;
   void hash_table(Sha256& sha) const override { table_.hash_into(sha); }
+  void set_threads_per_run(int threads) override { set_step_threads(threads); }
+
+  // Splits each step over at most `threads` threads (the caller's and
+  // threads - 1 of the learner's own), as many as give every thread at least
+  // min_groups_per_thread dummy groups; 1 is the one-thread path. Any time
+  // between episodes.
+  void set_step_threads(int threads, int min_groups_per_thread = kMinGroupsPerThread);
+  int step_threads() const { return team_ ? team_->size() : 1; }
 
   const ProbabilityTable& table() const { return table_; }
   const DummyAgents& dummies() const { return dummies_; }
@@ -52,14 +73,26 @@ class LaLearner : public Learner {
   // move and counts its updates in `updates`. Each entropy is computed when
   // read (ProbabilityTable::update_lazy).
   ActorMove step(std::int64_t& updates);
-  // The step with play(draws, actor, from, history, joint): one actor's move
-  // (its joint action into `joint`, its updates appended), returning its outcome.
+  // What one thread of a step writes: its actors' updates, and scratch.
+  struct Lane {
+    std::vector<PendingUpdate> pending;
+    ActorMove move;  // the last move, for games without an OutcomeCache
+    std::array<int, kMaxAgents> joint{};
+  };
+  // The step with play(draws, actor, from, history, joint, lane): one actor's
+  // move (its joint action into `joint`, its updates appended to lane.pending),
+  // returning its outcome. On one thread:
   template <class Play>
   ActorMove step(std::int64_t& updates, Play play);
+  // On team_: the dummy groups in size() shares, then every lane's updates at
+  // once (each entropy refreshed as it is written, so the next step's threads
+  // read the table without writing to it).
+  template <class Play>
+  ActorMove step_on_team(std::int64_t& updates, Play play);
   // play for a game with an OutcomeCache: PlayActor and AppendReinforcements
   // over the cache, the same draws, outcome and signals; returns the outcome index.
   int play_cached(const StepDraws& draws, int actor, StateId from, RewardHistory* history,
-                  std::array<int, kMaxAgents>& joint);
+                  std::array<int, kMaxAgents>& joint, std::vector<PendingUpdate>& pending);
 
   GamePtr game_;
   RunConfig config_;
@@ -70,9 +103,10 @@ class LaLearner : public Learner {
   std::optional<RewardHistory> history_;
   EpisodeDriver driver_;  // the episode loop, shared with the networked referee
   std::optional<OutcomeCache> outcomes_;  // nullopt: a game too large to cache
-  std::vector<PendingUpdate> pending_;
   std::vector<int> acting_;
-  ActorMove move_;  // the last move, for games without an OutcomeCache
+  std::vector<Lane> lanes_;  // one per thread of a step; lanes_[0] on one thread
+  std::vector<int> anchored_by_state_;  // on a team, anchored groups in order of their states
+  std::unique_ptr<ThreadTeam> team_;  // null: steps on one thread
 };
 
 JointPolicy GreedyPolicy(const MarkovGame& game, const ProbabilityTable& table);

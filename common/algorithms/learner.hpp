@@ -39,6 +39,10 @@ class Learner {
   // Feeds the learner's table to `sha` (for LA: every automaton in order of state
   // then agent, each probability an IEEE-754 little-endian double).
   virtual void hash_table(Sha256& sha) const = 0;
+  // Spreads each of the run's steps over at most `threads` threads where the
+  // learner can do so without changing any output (LaLearner); the others
+  // ignore it. Called between episodes.
+  virtual void set_threads_per_run(int /*threads*/) {}
 };
 
 using LearnerFactory = std::function<std::unique_ptr<Learner>(

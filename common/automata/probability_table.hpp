@@ -52,6 +52,14 @@ class ProbabilityTable {
     return entropy_[id];
   }
   double mean_entropy() const;
+  // Computes every entropy that update_lazy or assign left stale, so that
+  // entropy() then only reads: what threads reading one table at once need
+  // (its probabilities unchanged meanwhile).
+  void refresh_entropies() const {
+    for (AutomatonId id = 0; id < num_automata(); ++id) {
+      if (stale_[id]) refresh_entropy(id);
+    }
+  }
 
   // Applies one S-model update and refreshes the entropy cache (inline: the hot path).
   void update(AutomatonId id, int action, double beta, const LinearScheme& scheme) {
