@@ -98,6 +98,7 @@ std::string SummaryJson(const TrainReport& report, const std::string& extra_json
       .field("runs", f.runs)
       .raw_field("seed", std::to_string(request.seed))
       .field("threads", request.threads)
+      .field("threads_per_run", request.threads_per_run)
       .raw_field("config", ConfigJson(request.config));
   if (report.interrupted) json.field("interrupted", true).field("runs_requested", request.runs);
   json.field("nash_path_rate", f.nash_runs / runs, kMeasured)

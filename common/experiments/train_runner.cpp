@@ -23,10 +23,19 @@ int EpisodesToNash(const std::vector<std::uint8_t>& nash_after_episode) {
 
 }  // namespace
 
+void CheckTotalThreads(int threads, int threads_per_run) {
+  if (static_cast<long long>(threads) * threads_per_run > kMaxTrainThreads) {
+    throw UsageError("--threads x --threads-per-run must be at most " + std::to_string(kMaxTrainThreads) +
+                     ", got " + std::to_string(threads) + " x " + std::to_string(threads_per_run));
+  }
+}
+
 void ValidateRequest(const TrainRequest& request) {
   LAMAS_CHECK(request.game != nullptr, "a request needs a game");
   if (request.runs < 1) throw UsageError("--runs must be >= 1");
   if (request.threads < 1) throw UsageError("--threads must be >= 1");
+  if (request.threads_per_run < 1) throw UsageError("--threads-per-run must be >= 1");
+  CheckTotalThreads(request.threads, request.threads_per_run);
   if (request.config.episodes < 1) throw ParameterError("episodes", "must be >= 1, got " + std::to_string(request.config.episodes));
   if (request.config.max_steps < 1) throw ParameterError("max_steps", "must be >= 1, got " + std::to_string(request.config.max_steps));
 }
@@ -39,6 +48,7 @@ void JudgeFinalPolicy(const MarkovGame& game, RunOutcome& outcome) {
 RunOutcome RunOne(const TrainRequest& request, int run) {
   const AlgorithmEntry& algorithm = FindAlgorithm(request.config.algorithm);
   std::unique_ptr<Learner> learner = algorithm.make(request.game, request.config, request.seed, run);
+  learner->set_threads_per_run(request.threads_per_run);
   RunOutcome outcome;
   outcome.episodes.reserve(request.config.episodes);
   NashPathJudge judge(*request.game);

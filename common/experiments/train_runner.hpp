@@ -1,7 +1,8 @@
 // File: train_runner.hpp
-// Runs R independent runs of one algorithm on one game, on T threads. Run r is a
-// pure function of (game, config, seed, r) (design S7), and results are stored by
-// run index, so every output is byte-identical for any thread count.
+// Runs R independent runs of one algorithm on one game, on T threads, each run's
+// steps split over threads_per_run more (so T x threads_per_run threads in all).
+// Run r is a pure function of (game, config, seed, r) (design S7), and results
+// are stored by run index, so every output is byte-identical for any thread count.
 //
 // After every episode the runner judges the learner's greedy policy with
 // FollowsNashPath, which gives `episodes_to_nash`: the number of episodes after
@@ -23,12 +24,16 @@
 
 namespace lamas {
 
+// The most threads a request may use: threads x threads_per_run.
+inline constexpr int kMaxTrainThreads = 256;
+
 struct TrainRequest {
   GamePtr game;
   RunConfig config;
   std::uint64_t seed = 1;
   int runs = 1;
-  int threads = 1;
+  int threads = 1;           // runs at once
+  int threads_per_run = 1;   // threads splitting each run's steps (Learner::set_threads_per_run)
   bool track_nash = true;  // judge the greedy policy after every episode
   bool progress = false;   // draw a progress bar on stderr
   // When set and true, runs stop between episodes; the report keeps the runs
@@ -55,6 +60,8 @@ struct TrainReport {
   bool interrupted = false;  // request.stop ended it: runs holds the finished prefix
 };
 
+// Throws UsageError naming both flags when threads x threads_per_run exceeds kMaxTrainThreads.
+void CheckTotalThreads(int threads, int threads_per_run);
 // Throws UsageError for out-of-range request parameters.
 void ValidateRequest(const TrainRequest& request);
 TrainReport RunTraining(const TrainRequest& request);

@@ -48,7 +48,11 @@ void AddRunFlags(CLI::App& command, RunFlags& f, bool with_runs) {
   command.add_option("--epsilon", f.epsilon, "L_R-eP factor: b = epsilon a")->capture_default_str();
   if (with_runs) {
     command.add_option("--runs", f.runs, "independent runs, >= 1")->capture_default_str();
-    command.add_option("--threads", f.threads, "worker threads (0: every core)")->capture_default_str();
+    command.add_option("--threads", f.threads, "runs at once (0: every core, divided by --threads-per-run)")
+        ->capture_default_str();
+    command.add_option("--threads-per-run", f.threads_per_run,
+                       "threads splitting each run's steps (large games; outputs are the same for any count)")
+        ->capture_default_str();
   }
 }
 
@@ -84,10 +88,12 @@ TrainRequest ToTrainRequest(const RunFlags& f) {
   request.seed = ParseSeed(f.seed);
   request.runs = ParseCount("--runs", f.runs, 1);
   const int threads = ParseCount("--threads", f.threads, 0);
+  request.threads_per_run = ParseCount("--threads-per-run", f.threads_per_run, 1);
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  request.threads = threads == 0 ? std::max(1, cores / request.threads_per_run) : threads;
+  CheckTotalThreads(request.threads, request.threads_per_run);
   request.game = LoadGame(f.game);
   request.config = ToRunConfig(f, *request.game);
-  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  request.threads = threads == 0 ? cores : threads;
   return request;
 }
 

@@ -3,7 +3,8 @@
 // and the networked services so that the same words mean the same run everywhere.
 // The RunConfig flags come from its field table (common/algorithms/run_config.hpp):
 // one flag per ConfigField, named after it, checked by it. RunFlags adds only
-// what is not a RunConfig field: the game, the runs and threads, the seed, and
+// what is not a RunConfig field: the game, the runs and threads (how many runs
+// at once, and how many threads split each run's steps), the seed, and
 // --scheme/--epsilon, which set b from a.
 #pragma once
 
@@ -22,12 +23,13 @@ struct RunFlags {
   std::map<std::string, std::string> given;
   std::string runs = "1";
   std::string threads = "0";  // 0: every core
+  std::string threads_per_run = "1";
   std::string seed = "1";
   std::string scheme;  // lri | lrp | lrep: sets b from a
   double epsilon = 0.1;
 };
 
-// Adds the flags to `command`; `with_runs` adds --runs and --threads.
+// Adds the flags to `command`; `with_runs` adds --runs, --threads and --threads-per-run.
 void AddRunFlags(CLI::App& command, RunFlags& flags, bool with_runs);
 
 // Resolves names and ranges; throws UsageError naming the flag (ParameterErrors

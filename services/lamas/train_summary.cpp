@@ -76,7 +76,8 @@ std::string HumanSummary(const TrainReport& report, const std::string& out) {
   SummaryFigures figures;
   figures.figures = ComputeFigures(report);
   figures.wall_seconds = report.wall_seconds;
-  figures.speed_context = "on " + std::to_string(request.threads) + " threads";
+  figures.speed_context = "on " + std::to_string(request.threads) + " threads" +
+                          (request.threads_per_run > 1 ? " x " + std::to_string(request.threads_per_run) + " per run" : "");
   figures.peak_rss_bytes = report.peak_rss_bytes;
   std::ostringstream text;
   text << SummaryHeadline(request, figures.figures.runs) << "\n" << SummaryFigureLines(figures);

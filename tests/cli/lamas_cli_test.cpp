@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <sstream>
 
 #include "tests/support/command_runner.hpp"
 
@@ -17,6 +18,7 @@ using testing::TempDir;
 
 const std::string kLamas = LAMAS_BIN;
 const std::string kExamples = LAMAS_EXAMPLES_DIR;
+const std::string kDeploy = LAMAS_DEPLOY_DIR;
 
 std::string WithoutWhitespace(std::string text) {
   text.erase(std::remove_if(text.begin(), text.end(), [](char c) { return c == ' ' || c == '\n'; }), text.end());
@@ -236,6 +238,50 @@ TEST(LamasCli, OutputsAreByteIdenticalForOneAndTwoThreads) {
   EXPECT_EQ(ReadText(one.path() + "/policy.tsv"), ReadText(two.path() + "/policy.tsv"));
   EXPECT_EQ(JsonField(ReadText(one.path() + "/summary.json"), "table_sha256"),
             JsonField(ReadText(two.path() + "/summary.json"), "table_sha256"));
+}
+
+// summary.json without the fields that measure the machine or say how many
+// threads ran: every other line (figures, table_sha256, config) must be equal.
+std::string SummaryWithoutTimings(const std::string& json) {
+  std::istringstream lines(json);
+  std::string kept;
+  for (std::string line; std::getline(lines, line);) {
+    bool timing = false;
+    for (const char* key : {"\"threads\"", "\"threads_per_run\"", "\"wall_seconds\"", "\"la_updates_per_second\"",
+                            "\"peak_rss_bytes\""}) {
+      timing = timing || line.find(key) != std::string::npos;
+    }
+    if (!timing) kept += line + "\n";
+  }
+  return kept;
+}
+
+// The open 8x8 grid's 4,031 dummy groups are enough for the default threshold
+// to split every step over the threads asked.
+TEST(LamasCli, OutputsAreByteIdenticalForOneTwoAndThreeThreadsPerRunAloneAndWithThreads) {
+  TempDir one;
+  TempDir two;
+  TempDir three_by_two;
+  const std::string common = kLamas + " train --game " + kDeploy +
+                             "/open8x8.grid --episodes 2 --max-steps 30 --runs 3 --seed 4 --quiet --out ";
+  ASSERT_EQ(RunCommand(common + one.path() + " --threads 1").exit_code, 0);
+  ASSERT_EQ(RunCommand(common + two.path() + " --threads 1 --threads-per-run 2").exit_code, 0);
+  ASSERT_EQ(RunCommand(common + three_by_two.path() + " --threads 2 --threads-per-run 3").exit_code, 0);
+  for (const TempDir* other : {&two, &three_by_two}) {
+    for (const char* file : {"/episodes.csv", "/policy.tsv", "/policy.txt"}) {
+      EXPECT_EQ(ReadText(one.path() + file), ReadText(other->path() + file)) << file;
+    }
+    const std::string summary = ReadText(one.path() + "/summary.json");
+    EXPECT_EQ(SummaryWithoutTimings(summary), SummaryWithoutTimings(ReadText(other->path() + "/summary.json")));
+    EXPECT_EQ(JsonField(summary, "table_sha256").size(), 64u);
+  }
+  EXPECT_EQ(JsonField(ReadText(two.path() + "/summary.json"), "threads_per_run"), "2");
+}
+
+TEST(LamasCli, ThreadsTimesThreadsPerRunAboveTheLimitIsAUsageErrorNamingBothFlags) {
+  ExpectRefusal("train --threads 200 --threads-per-run 2", "lamas: --threads x --threads-per-run must be at most 256, got 200 x 2");
+  ExpectRefusal("train --threads 1 --threads-per-run 257", "lamas: --threads x --threads-per-run must be at most 256, got 1 x 257");
+  ExpectRefusal("train --threads-per-run 0", "lamas: --threads-per-run must be an integer >= 1, got 0");
 }
 
 TEST(LamasCli, Gg1FileAndBuiltInGiveIdenticalRuns) {
