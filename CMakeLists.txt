@@ -22,9 +22,12 @@ option(LAMAS_WITH_CYCLONE "Build the Cyclone DDS interop tests (needs LAMAS_WITH
 if(LAMAS_WITH_CYCLONE AND NOT (CycloneDDS_FOUND AND LAMAS_IDLC))
   message(FATAL_ERROR "LAMAS_WITH_CYCLONE needs Cyclone DDS: apt-get install cyclonedds-dev cyclonedds-tools")
 endif()
-option(LAMAS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
-
-if(LAMAS_SANITIZE)
+# ON: AddressSanitizer and UndefinedBehaviorSanitizer; thread: ThreadSanitizer.
+set(LAMAS_SANITIZE OFF CACHE STRING "Sanitizers: OFF, ON (address and undefined) or thread")
+if(LAMAS_SANITIZE STREQUAL "thread")
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
+elseif(LAMAS_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
