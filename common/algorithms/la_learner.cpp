@@ -104,9 +104,10 @@ ActorMove LaLearner::step(std::int64_t& updates, Play play) {
   real.from = state;
   real.outcome = play(draws, /*actor=*/0, state, history, real.joint, lane);
   dummies_.acting_groups(state, acting_);
+  std::array<int, kMaxAgents> joint{};
   const bool walking = dummies_.mode() == DummyMode::kWalking;  // anchored groups stay
   for (int g : acting_) {
-    const StateId next = play(draws, g + 1, dummies_.positions()[g], history, lane.joint, lane).next;
+    const StateId next = play(draws, g + 1, dummies_.positions()[g], history, joint, lane).next;
     if (walking) dummies_.advance(g, next, table_.automaton(next, 0) == kNoAutomaton, t);
   }
   dummies_.restart_blocked(t);
@@ -143,12 +144,13 @@ ActorMove LaLearner::step_on_team(std::int64_t& updates, Play play) {
     Lane& lane = lanes_[member];
     lane.pending.clear();
     if (member == 0) real.outcome = play(draws, /*actor=*/0, state, history, real.joint, lane);
+    std::array<int, kMaxAgents> joint{};
     const auto k = static_cast<std::size_t>(member);
     for (std::size_t j = groups * k / shares; j < groups * (k + 1) / shares; ++j) {
       const int g = order[j];
       const StateId from = dummies_.positions()[g];
       if (from == state) continue;  // anchored on OldState: skips the step
-      const StateId next = play(draws, g + 1, from, history, lane.joint, lane).next;
+      const StateId next = play(draws, g + 1, from, history, joint, lane).next;
       if (walking) dummies_.advance(g, next, table_.automaton(next, 0) == kNoAutomaton, t);
     }
   });

@@ -77,7 +77,6 @@ class LaLearner : public Learner {
   struct Lane {
     std::vector<PendingUpdate> pending;
     ActorMove move;  // the last move, for games without an OutcomeCache
-    std::array<int, kMaxAgents> joint{};
   };
   // The step with play(draws, actor, from, history, joint, lane): one actor's
   // move (its joint action into `joint`, its updates appended to lane.pending),
