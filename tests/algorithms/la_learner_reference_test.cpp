@@ -8,6 +8,7 @@
 #include "common/algorithms/la_learner.hpp"
 #include "common/games/grid_games.hpp"
 #include "common/games/scaling_games.hpp"
+#include "tests/algorithms/same_episode.hpp"
 
 namespace lamas {
 namespace {
@@ -66,12 +67,7 @@ void ExpectSameRun(GamePtr game, const RunConfig& config, const std::string& alg
   for (int e = 0; e < episodes; ++e) {
     const EpisodeMetrics a = learner.run_episode(e);
     const EpisodeMetrics b = reference.run_episode();
-    ASSERT_EQ(a.steps, b.steps) << algorithm << " episode " << e;
-    ASSERT_EQ(a.reward, b.reward) << algorithm << " episode " << e;
-    ASSERT_EQ(a.collisions, b.collisions) << algorithm << " episode " << e;
-    ASSERT_EQ(a.la_updates, b.la_updates) << algorithm << " episode " << e;
-    ASSERT_EQ(a.start_entropy, b.start_entropy) << algorithm << " episode " << e;
-    ASSERT_EQ(a.general_entropy, b.general_entropy) << algorithm << " episode " << e;
+    ASSERT_TRUE(SameEpisode(a, b)) << algorithm << " episode " << e;
     ASSERT_EQ(learner.table().sha256(), reference.table().sha256()) << algorithm << " episode " << e;
   }
 }

@@ -12,6 +12,7 @@
 #include "common/games/grid_games.hpp"
 #include "common/games/registry.hpp"
 #include "common/games/scaling_games.hpp"
+#include "tests/algorithms/same_episode.hpp"
 
 namespace lamas {
 namespace {
@@ -34,12 +35,7 @@ void ExpectSameRunOnTwoAndThreeThreads(const GamePtr& game, const RunConfig& con
     for (const auto& learner : split) {
       const int t = learner->step_threads();
       const EpisodeMetrics b = learner->run_episode(e);
-      ASSERT_EQ(a.steps, b.steps) << t << " threads, episode " << e;
-      ASSERT_EQ(a.reward, b.reward) << t << " threads, episode " << e;
-      ASSERT_EQ(a.collisions, b.collisions) << t << " threads, episode " << e;
-      ASSERT_EQ(a.la_updates, b.la_updates) << t << " threads, episode " << e;
-      ASSERT_EQ(a.start_entropy, b.start_entropy) << t << " threads, episode " << e;
-      ASSERT_EQ(a.general_entropy, b.general_entropy) << t << " threads, episode " << e;
+      ASSERT_TRUE(SameEpisode(a, b)) << t << " threads, episode " << e;
       ASSERT_EQ(one.current_K(), learner->current_K()) << t << " threads, episode " << e;
       ASSERT_EQ(one.table().sha256(), learner->table().sha256()) << t << " threads, episode " << e;
     }
