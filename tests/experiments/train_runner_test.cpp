@@ -5,6 +5,7 @@
 #include "common/core/error.hpp"
 #include "common/experiments/train_outputs.hpp"
 #include "common/games/grid_games.hpp"
+#include "common/games/registry.hpp"
 
 namespace lamas {
 namespace {
@@ -37,6 +38,35 @@ TEST(TrainRunner, OutputIsByteIdenticalForEveryThreadCount) {
   const TrainReport three = RunTraining(Gg1Request("proposed", 4, 30, 3));
   EXPECT_EQ(Deterministic(one), Deterministic(two));
   EXPECT_EQ(Deterministic(one), Deterministic(three));
+}
+
+// The open 8x8 grid has enough dummy groups for the default threshold to split
+// every step; judging (nash_after_episode, final policy) included.
+TEST(TrainRunner, OutputIsByteIdenticalForEveryThreadsPerRunAloneAndCombinedWithThreads) {
+  TrainRequest request = Gg1Request("proposed", 3, 2, 1);
+  request.game = LoadGame(LAMAS_DEPLOY_DIR "/open8x8.grid");
+  request.config.max_steps = 25;
+  const TrainReport one = RunTraining(request);
+  for (const auto& [threads, per_run] : {std::pair{1, 2}, std::pair{2, 2}, std::pair{3, 3}}) {
+    request.threads = threads;
+    request.threads_per_run = per_run;
+    const TrainReport split = RunTraining(request);
+    EXPECT_EQ(Deterministic(one), Deterministic(split)) << threads << " x " << per_run;
+    for (std::size_t r = 0; r < one.runs.size(); ++r) {
+      EXPECT_EQ(one.runs[r].nash_after_episode, split.runs[r].nash_after_episode);
+      EXPECT_EQ(one.runs[r].nash_conv, split.runs[r].nash_conv);
+    }
+  }
+}
+
+TEST(TrainRunner, ThreadsTimesThreadsPerRunAboveTheLimitIsRefused) {
+  TrainRequest request = Gg1Request("proposed", 1, 1, 16);
+  request.threads_per_run = kMaxTrainThreads / 16 + 1;
+  EXPECT_THROW(ValidateRequest(request), UsageError);
+  request.threads_per_run = kMaxTrainThreads / 16;
+  EXPECT_NO_THROW(ValidateRequest(request));
+  request.threads_per_run = 0;
+  EXPECT_THROW(ValidateRequest(request), UsageError);
 }
 
 TEST(TrainRunner, RunsDifferFromEachOther) {
