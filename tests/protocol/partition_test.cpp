@@ -171,7 +171,11 @@ TEST(StoreChecks, APartitionRefusesBatchesOfAnotherPartitionAndAutomataItDoesNot
 // Partition `partition` of `spec`'s first checkpoint (a fresh run's, written
 // when its GameSpec arrives).
 proto::StoreCheckpoint FirstCheckpoint(const RunSpec& spec, int partition) {
-  StoreMachine store(StoreConfig{.partition = partition, .partitions = spec.partitions, .checkpoint = true});
+  StoreConfig config;
+  config.partition = partition;
+  config.partitions = spec.partitions;
+  config.checkpoint = true;
+  StoreMachine store(config);
   const Payload game_spec(ToGameSpec(spec));
   Outbox out;
   store.on_input(Time(0), Delivery{&game_spec, 1}, out);
@@ -184,8 +188,12 @@ proto::StoreCheckpoint FirstCheckpoint(const RunSpec& spec, int partition) {
 
 // What a store resumed from `checkpoint` says when the GameSpec arrives ("" when it starts).
 std::string ResumeRefusalOf(const RunSpec& spec, int partition, const proto::StoreCheckpoint& checkpoint) {
-  StoreMachine store(StoreConfig{.partition = partition, .partitions = spec.partitions, .checkpoint = true,
-                                 .resume = Resumed{checkpoint}});
+  StoreConfig config;
+  config.partition = partition;
+  config.partitions = spec.partitions;
+  config.checkpoint = true;
+  config.resume = Resumed{checkpoint};
+  StoreMachine store(config);
   const Payload game_spec(ToGameSpec(spec));
   Outbox out;
   try {

@@ -39,7 +39,9 @@ TEST(Partitions, FaultFreeLockstepOverOneToFourPartitionsEndsWithTheInProcessTab
       ASSERT_TRUE(r.passed) << stores << " stores, " << walkers << " walkers: " << r.report();
       EXPECT_EQ(r.table_sha256, reference.table_sha256) << stores << " stores, " << walkers << " walkers";
       EXPECT_EQ(r.steps, reference.steps);
-      if (walkers == 0) EXPECT_GT(r.store_own_dummy_updates, 0u);
+      if (walkers == 0) {
+        EXPECT_GT(r.store_own_dummy_updates, 0u);
+      }
     }
   }
 }
