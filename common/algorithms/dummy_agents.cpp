@@ -1,5 +1,6 @@
 #include "common/algorithms/dummy_agents.hpp"
 
+#include <algorithm>
 #include <string>
 
 #include "common/core/error.hpp"
@@ -34,13 +35,15 @@ DummyAgents::DummyAgents(const MarkovGame& game, int num_groups, DummyMode mode,
     std::swap(pool[g], pool[pick]);
     position_.push_back(pool[g]);
   }
+  for (int g = 0; g < num_groups; ++g) by_state_.push_back(g);
+  std::sort(by_state_.begin(), by_state_.end(), [this](int x, int y) { return position_[x] < position_[y]; });
 }
 
 void DummyAgents::acting_groups(StateId real_state, std::vector<int>& out) {
   out.clear();
   blocked_.clear();
   if (mode_ == DummyMode::kAnchored) {
-    for (int g = 0; g < num_groups(); ++g) {
+    for (int g : by_state_) {
       if (position_[g] != real_state) out.push_back(g);
     }
     return;

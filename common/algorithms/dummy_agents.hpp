@@ -36,7 +36,10 @@ class DummyAgents {
   DummyMode mode() const { return mode_; }
   std::span<const StateId> positions() const { return position_; }
 
-  // Which groups act in `step` given the real agents' state (S5, S6).
+  // Which groups act in `step` given the real agents' state (S5, S6). Anchored
+  // groups come in the order of their states, which is the table's order (on
+  // a large grid the step then walks the table instead of jumping about it);
+  // the order changes no result, as every automaton has at most one update a step.
   void acting_groups(StateId real_state, std::vector<int>& out);
   // After group g's move to `next` (walking mode only; anchored groups stay).
   void advance(int group, StateId next, bool next_terminal, std::uint64_t step);
@@ -49,6 +52,7 @@ class DummyAgents {
   const CounterRng& rng_;
   std::vector<StateId> non_terminal_;
   std::vector<StateId> position_;
+  std::vector<int> by_state_;  // the groups in the order of their (start) states
   std::vector<int> blocked_;
   std::vector<std::uint8_t> occupied_;  // per state, scratch for acting_groups
   DummyMode mode_;

@@ -49,12 +49,6 @@ void LaLearner::set_step_threads(int threads, int min_groups_per_thread) {
     team_ = std::make_unique<ThreadTeam>(size);
   }
   lanes_.resize(static_cast<std::size_t>(size));
-  anchored_by_state_.clear();
-  if (size > 1 && dummies_.mode() == DummyMode::kAnchored) {
-    for (int g = 0; g < dummies_.num_groups(); ++g) anchored_by_state_.push_back(g);
-    std::sort(anchored_by_state_.begin(), anchored_by_state_.end(),
-              [this](int x, int y) { return dummies_.positions()[x] < dummies_.positions()[y]; });
-  }
   const std::size_t share = (static_cast<std::size_t>(dummies_.num_groups()) / size + 2) * game_->num_agents();
   for (Lane& lane : lanes_) lane.pending.reserve(share);
 }
@@ -133,11 +127,11 @@ ActorMove LaLearner::step_on_team(std::int64_t& updates, Play play) {
   ActorMove real;
   real.from = state;
   const bool walking = dummies_.mode() == DummyMode::kWalking;
-  if (walking) dummies_.acting_groups(state, acting_);
-  // Anchored groups never move, and every one but the group on the real
-  // agents' state acts: the shares follow the states' order, so that each
-  // thread's automata lie together and two threads seldom write one cache line.
-  const std::vector<int>& order = walking ? acting_ : anchored_by_state_;
+  // Anchored groups come in their states' order (DummyAgents::acting_groups),
+  // so each thread's share of the automata lies together and two threads
+  // seldom write one cache line.
+  dummies_.acting_groups(state, acting_);
+  const std::vector<int>& order = acting_;
   const std::size_t groups = order.size();
   const auto shares = static_cast<std::size_t>(team_->size());
   team_->run([&](int member) {
@@ -149,7 +143,6 @@ ActorMove LaLearner::step_on_team(std::int64_t& updates, Play play) {
     for (std::size_t j = groups * k / shares; j < groups * (k + 1) / shares; ++j) {
       const int g = order[j];
       const StateId from = dummies_.positions()[g];
-      if (from == state) continue;  // anchored on OldState: skips the step
       const StateId next = play(draws, g + 1, from, history, joint, lane).next;
       if (walking) dummies_.advance(g, next, table_.automaton(next, 0) == kNoAutomaton, t);
     }

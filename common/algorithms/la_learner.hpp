@@ -104,7 +104,6 @@ class LaLearner : public Learner {
   std::optional<OutcomeCache> outcomes_;  // nullopt: a game too large to cache
   std::vector<int> acting_;
   std::vector<Lane> lanes_;  // one per thread of a step; lanes_[0] on one thread
-  std::vector<int> anchored_by_state_;  // on a team, anchored groups in order of their states
   std::unique_ptr<ThreadTeam> team_;  // null: steps on one thread
 };
 
