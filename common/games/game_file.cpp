@@ -105,6 +105,8 @@ void AddRandomStartStates(const MarkovGame& game, proto::MarkovGameDef& def) {
   }
 }
 
+}  // namespace
+
 std::string DeterministicBytes(const proto::MarkovGameDef& def) {
   std::string bytes;
   {
@@ -115,8 +117,6 @@ std::string DeterministicBytes(const proto::MarkovGameDef& def) {
   }
   return bytes;
 }
-
-}  // namespace
 
 proto::MarkovGameDef ToDefinition(const MarkovGame& game) {
   proto::MarkovGameDef def = DefinitionHead(game);

@@ -27,6 +27,10 @@ GamePtr GameFromDefinition(const proto::MarkovGameDef& def, const std::string& s
 proto::MarkovGameDef ToDefinition(const MarkovGame& game);
 std::string ToText(const MarkovGame& game);
 
+// The deterministic binary encoding of a definition (what GameHash hashes and
+// a GameSpec carries for a tabular game).
+std::string DeterministicBytes(const proto::MarkovGameDef& def);
+
 // SHA-256 (hex) of the deterministic binary encoding of ToDefinition(game).
 std::string GameHash(const MarkovGame& game);
 

@@ -1,7 +1,5 @@
 #include "common/protocol/run_spec.hpp"
 
-#include <google/protobuf/io/coded_stream.h>
-#include <google/protobuf/io/zero_copy_stream_impl_lite.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -23,17 +21,6 @@
 
 namespace lamas::protocol {
 namespace {
-
-std::string ProtoBytes(const proto::MarkovGameDef& def) {
-  std::string bytes;
-  {
-    google::protobuf::io::StringOutputStream stream(&bytes);
-    google::protobuf::io::CodedOutputStream coded(&stream);
-    coded.SetSerializationDeterministic(true);
-    LAMAS_CHECK(def.SerializeToCodedStream(&coded), "game definition serialisation failed");
-  }
-  return bytes;
-}
 
 std::vector<std::uint8_t> Bytes(const std::string& text) { return {text.begin(), text.end()}; }
 
@@ -60,7 +47,7 @@ std::vector<std::uint8_t> EncodeGame(const MarkovGame& game) {
   if (grid != nullptr && CountStateActionTuples(game) > kMaxTabularTuples) {
     return Bytes(kGridPayloadMagic + FormatGridLayout(grid->spec()));
   }
-  return Bytes(ProtoBytes(ToDefinition(game)));
+  return Bytes(DeterministicBytes(ToDefinition(game)));
 }
 
 namespace {

@@ -9,9 +9,6 @@
 #include <limits>
 #include <sstream>
 
-#include <google/protobuf/io/coded_stream.h>
-#include <google/protobuf/io/zero_copy_stream_impl_lite.h>
-
 #include "common/core/error.hpp"
 #include "common/core/sha256.hpp"
 #include "common/games/grid_games.hpp"
@@ -174,16 +171,7 @@ TEST(GameFile, HashIsStableAndTellsGamesApart) {
 // whole definition's deterministic encoding, for every kind of game and with
 // the optional trailing field set.
 TEST(GameFile, HashIsTheSha256OfTheWholeDefinitionsEncoding) {
-  auto whole = [](const MarkovGame& game) {
-    std::string bytes;
-    {
-      google::protobuf::io::StringOutputStream stream(&bytes);
-      google::protobuf::io::CodedOutputStream coded(&stream);
-      coded.SetSerializationDeterministic(true);
-      EXPECT_TRUE(ToDefinition(game).SerializeToCodedStream(&coded));
-    }
-    return Sha256Hex(bytes);
-  };
+  auto whole = [](const MarkovGame& game) { return Sha256Hex(DeterministicBytes(ToDefinition(game))); };
   std::vector<GamePtr> games = {MakeGG1(), MakeGG2(), MakeGG2(/*two_way=*/true),
                                 LoadGameFile(kExamples + "chain.textproto"),
                                 MakeCornerGrid(4, 3)};
