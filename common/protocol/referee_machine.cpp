@@ -101,11 +101,7 @@ std::string ResumeRefusal(const proto::StoreCheckpoint& c, const RunSpec& spec) 
     return "it is store partition " + PartitionText({static_cast<int>(c.partition()), partitions}) +
            "'s; the run position is in partition 0's";
   }
-  // Before partition 0 followed the run position its file held none (old_state
-  // -1 with episodes left to play).
-  if (partitions > 1 && c.old_state() < 0 && c.episode() < static_cast<std::uint64_t>(spec.config.episodes)) {
-    return "it holds no run position (written by a store partition that did not follow it)";
-  }
+  if (std::string why = MissingRunPosition(c, spec); !why.empty()) return why;
   return RefuseRunConfig(c, spec.config);
 }
 

@@ -38,6 +38,14 @@ EpisodePosition PositionOf(const proto::StoreCheckpoint& c, int num_agents) {
   return p;
 }
 
+std::string MissingRunPosition(const proto::StoreCheckpoint& checkpoint, const RunSpec& spec) {
+  if (spec.partitions > 1 && checkpoint.old_state() < 0 &&
+      checkpoint.episode() < static_cast<std::uint64_t>(spec.config.episodes)) {
+    return "it holds no run position (written by a store partition that did not follow it)";
+  }
+  return "";
+}
+
 std::int64_t StepUpdates(const RunSpec& spec, DummyLayout& layout, const wire::Tick& tick) {
   const auto n = static_cast<std::int64_t>(spec.game->num_agents());
   return n * static_cast<std::int64_t>(1 + layout.acting(tick.old_state(), tick.dummies_act()).size());

@@ -20,6 +20,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 #include <map>
 #include <utility>
 #include <vector>
@@ -38,6 +39,11 @@ EpisodeMetrics FromRecord(const proto::EpisodeRecord& record, int num_agents);
 
 // The driver position a checkpoint holds (its finished episodes aside).
 EpisodePosition PositionOf(const proto::StoreCheckpoint& checkpoint, int num_agents);
+
+// Why partition 0's checkpoint of a run over several store partitions holds
+// no run position, or "" (also "" for the single store's). Before partition 0
+// followed the position its file held none: old_state -1 with episodes left.
+std::string MissingRunPosition(const proto::StoreCheckpoint& checkpoint, const RunSpec& spec);
 
 // The updates a step counts (design S9): n for the real agents plus n per acting group.
 std::int64_t StepUpdates(const RunSpec& spec, DummyLayout& layout, const wire::Tick& tick);

@@ -111,7 +111,11 @@ std::string RefuseForRun(const proto::StoreCheckpoint& c, const RunSpec& spec, i
   if (std::string why = ValidateAgainst(c, table, spec.game_hash); !why.empty()) return why;
   if (std::string why = RefuseRunConfig(c, spec.config); !why.empty()) return why;
   if (std::string why = RefusePending(c, spec, partition, table); !why.empty()) return why;
-  return FollowsRun(spec, partition) ? ValidatePositions(c, *spec.game) : "";
+  if (!FollowsRun(spec, partition)) return "";
+  // Partition 0 would otherwise rebuild a wrong position from a file of the
+  // code before it followed one.
+  if (std::string why = MissingRunPosition(c, spec); !why.empty()) return why;
+  return ValidatePositions(c, *spec.game);
 }
 
 // Building a shard costs about this much per automaton (measured: a 1024-automaton

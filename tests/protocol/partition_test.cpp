@@ -247,6 +247,23 @@ TEST(StorePartition, RefusesACheckpointWhosePendingUpdateIsOutsideItsAutomata) {
 
 // A restarted referee continues from partition 0's checkpoint of a run over
 // as many partitions as its own, and from nothing else.
+// The store's side of the referee's check below: partition 0 of a lockstep run
+// refuses a file of its own that holds no run position instead of rebuilding a
+// wrong one from it.
+TEST(StorePartition, PartitionZeroRefusesItsCheckpointWithoutARunPosition) {
+  const RunSpec spec = PartitionedGG1(2);
+  const proto::StoreCheckpoint fresh = FirstCheckpoint(spec, 0);
+  ASSERT_EQ(ResumeRefusalOf(spec, 0, fresh), "");
+  proto::StoreCheckpoint unfollowed = fresh;
+  unfollowed.set_old_state(-1);
+  const std::string why = ResumeRefusalOf(spec, 0, unfollowed);
+  EXPECT_NE(why.find("it holds no run position"), std::string::npos) << why;
+  // Partition 1 never follows the position: the same field is no reason to refuse its file.
+  proto::StoreCheckpoint other = FirstCheckpoint(spec, 1);
+  other.set_old_state(-1);
+  EXPECT_EQ(ResumeRefusalOf(spec, 1, other), "");
+}
+
 TEST(StorePartition, ARefereeResumesOnlyFromPartitionZerosCheckpointOfItsPartitionCount) {
   const RunSpec spec = PartitionedGG1(2);
   EXPECT_EQ(ResumeRefusal(FirstCheckpoint(spec, 0), spec), "");
