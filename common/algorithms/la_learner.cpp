@@ -131,8 +131,7 @@ ActorMove LaLearner::step_on_team(std::int64_t& updates, Play play) {
   // so each thread's share of the automata lies together and two threads
   // seldom write one cache line.
   dummies_.acting_groups(state, acting_);
-  const std::vector<int>& order = acting_;
-  const std::size_t groups = order.size();
+  const std::size_t groups = acting_.size();
   const auto shares = static_cast<std::size_t>(team_->size());
   team_->run([&](int member) {
     Lane& lane = lanes_[member];
@@ -141,7 +140,7 @@ ActorMove LaLearner::step_on_team(std::int64_t& updates, Play play) {
     std::array<int, kMaxAgents> joint{};
     const auto k = static_cast<std::size_t>(member);
     for (std::size_t j = groups * k / shares; j < groups * (k + 1) / shares; ++j) {
-      const int g = order[j];
+      const int g = acting_[j];
       const StateId from = dummies_.positions()[g];
       const StateId next = play(draws, g + 1, from, history, joint, lane).next;
       if (walking) dummies_.advance(g, next, table_.automaton(next, 0) == kNoAutomaton, t);
