@@ -48,9 +48,11 @@ if(LAMAS_WITH_DDS)
   find_package(prometheus-cpp CONFIG REQUIRED)
 endif()
 
-# Warnings are a per-target property, never a global flag.
+# Warnings are a per-target property, never a global flag. -ffp-contract=off: no fused
+# multiply-add where the source has a product and a sum, on any target, so every host computes
+# the same doubles (common/automata/portable_math.hpp).
 function(lamas_target_defaults target)
-  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -ffp-contract=off)
   target_include_directories(${target} PUBLIC ${PROJECT_SOURCE_DIR})
 endfunction()
 

@@ -8,9 +8,9 @@ const double* TinyEntropyTerms() {
   static const std::array<double, kTinyEntropyUnits> terms = [] {
     std::array<double, kTinyEntropyUnits> t{};
     for (std::uint64_t units = 1; units < kTinyEntropyUnits; ++units) {
-      // volatile: the very multiplication and log2 call of XLog2X's other branch, at run time.
+      // volatile: the very multiplication of XLog2X's other branch, at run time.
       volatile double x = std::bit_cast<double>(units);
-      t[units] = x * std::log2(x);
+      t[units] = x * Log2(x);
     }
     return t;
   }();

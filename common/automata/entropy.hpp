@@ -6,10 +6,11 @@
 #pragma once
 
 #include <bit>
-#include <cmath>
 #include <cstdint>
 #include <span>
 #include <type_traits>
+
+#include "common/automata/portable_math.hpp"
 
 namespace lamas {
 
@@ -24,7 +25,7 @@ const double* TinyEntropyTerms();
 // x * log2(x) for x > 0, bit for bit.
 inline double XLog2X(double x) {
   const std::uint64_t units = std::bit_cast<std::uint64_t>(x);
-  return units < kTinyEntropyUnits ? TinyEntropyTerms()[units] : x * std::log2(x);
+  return units < kTinyEntropyUnits ? TinyEntropyTerms()[units] : x * Log2(x);
 }
 
 // r an int or a std::integral_constant (unrolled); the same operations either way.
@@ -47,6 +48,6 @@ inline double EntropyBits(std::span<const double> p) {
   }
 }
 
-inline double MaxEntropyBits(int num_actions) { return std::log2(static_cast<double>(num_actions)); }
+inline double MaxEntropyBits(int num_actions) { return Log2(static_cast<double>(num_actions)); }
 
 }  // namespace lamas

@@ -3,11 +3,12 @@
 #include <cmath>
 
 #include "common/automata/entropy.hpp"
+#include "common/automata/portable_math.hpp"
 
 namespace lamas {
 
 double EntropyScaleOf(int num_actions, double K) {
-  return std::pow(MaxEntropyBits(num_actions), K);
+  return Pow(MaxEntropyBits(num_actions), K);
 }
 
 void EntropyScale::recompute(double K) {

@@ -10,7 +10,7 @@
 //   rn = (r_max - r) / (r_max - r_min).
 //
 // EntropyScale holds the denominators Hmax(r)^K for one K, each computed once
-// with the same std::pow call as Reinforcement makes, so a signal computed
+// with the same Pow call as Reinforcement makes (portable_math.hpp), so a signal computed
 // with it is bit-identical to Reinforcement's, without a pow per signal. Where
 // a denominator is a power of two (r = 2 for every K; r = 4 for integer K) it
 // also keeps the reciprocal, exact then, and multiplies by it: x * (1/d) and
@@ -44,7 +44,7 @@ struct ReinforcementInput {
   double K = 1.0;                  // read by Reinforcement(in) only
 };
 
-// Hmax(r)^K = log2(r)^K, the denominator of Eq. (13).
+// Hmax(r)^K = log2(r)^K, the denominator of Eq. (13): Pow(Log2(r), K), the same bits on every host.
 double EntropyScaleOf(int num_actions, double K);
 
 // EntropyScaleOf for one K, cached for r < kCachedActions (larger r call it).

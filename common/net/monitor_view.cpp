@@ -212,12 +212,12 @@ std::string MonitorView::render(double now_s) const {
   out << "Nash path    " << nash_status() << "\n";
   if (!stats_.empty()) {
     // The store partitions' figures, added up.
-    double rate = 0;
-    for (const auto& [partition, stats] : stats_) rate += stats.updates_per_second();
+    double store_rate = 0;
+    for (const auto& [partition, stats] : stats_) store_rate += stats.updates_per_second();
     const protocol::StoreCounters sum = protocol::CountersOfPartitions(stats_);
     out << (stats_.size() == 1 ? std::string("store        ")
                                : "stores (" + std::to_string(stats_.size()) + ")   ")
-        << Fixed(rate, 0) << " updates/s, " << sum.applied << " applied, " << sum.rejected() << " rejected\n";
+        << Fixed(store_rate, 0) << " updates/s, " << sum.applied << " applied, " << sum.rejected() << " rejected\n";
     // Each kind of bad input the stores refused (design section 4), when any.
     std::string kinds;
     for (const protocol::CounterField& f : protocol::CounterFields()) {

@@ -16,7 +16,8 @@ TEST(Entropy, UniformVectorHasLog2REntropyAndUnitVectorZero) {
   EXPECT_DOUBLE_EQ(EntropyBits(std::vector<double>{0.25, 0.25, 0.25, 0.25}), 2.0);
   EXPECT_DOUBLE_EQ(EntropyBits(std::vector<double>{0.5, 0.5}), 1.0);
   EXPECT_DOUBLE_EQ(EntropyBits(std::vector<double>{0.0, 1.0, 0.0}), 0.0);
-  EXPECT_DOUBLE_EQ(MaxEntropyBits(3), std::log2(3.0));
+  EXPECT_EQ(MaxEntropyBits(3), Log2(3.0));
+  EXPECT_DOUBLE_EQ(MaxEntropyBits(3), 1.584962500721156);
 }
 
 TEST(Entropy, MatchesHandComputation) {
@@ -94,7 +95,7 @@ TEST(EntropyScale, CachedSignalIsBitIdenticalToOnePowPerSignal) {
       in.next_entropy = r > 1 ? 0.7 * MaxEntropyBits(r) : 0.0;
       ASSERT_EQ(Reinforcement(in, scale), Reinforcement(in)) << "K " << K << " r " << r;
       if (r > 1) {
-        ASSERT_EQ(scale.of(r), std::pow(MaxEntropyBits(r), K));
+        ASSERT_EQ(scale.of(r), Pow(MaxEntropyBits(r), K));
       }
     }
   }
@@ -112,7 +113,7 @@ TEST(EntropyScale, DivisionByAnExactReciprocalIsBitIdenticalToTheDivision) {
         for (int k = 0; k < 200; ++k) {
           const double y = x * (1.0 + k * 0x1p-40);
           ASSERT_EQ(std::bit_cast<std::uint64_t>(scale.divide(y, r)),
-                    std::bit_cast<std::uint64_t>(y / std::pow(MaxEntropyBits(r), K)))
+                    std::bit_cast<std::uint64_t>(y / Pow(MaxEntropyBits(r), K)))
               << "K " << K << " r " << r << " x " << y;
         }
       }
@@ -125,7 +126,7 @@ TEST(EntropyScale, SetKRecomputesTheDenominators) {
   EXPECT_EQ(scale.of(4), 2.0);
   scale.set_K(2.0);
   EXPECT_EQ(scale.K(), 2.0);
-  EXPECT_EQ(scale.of(4), std::pow(2.0, 2.0));
+  EXPECT_EQ(scale.of(4), 4.0);
 }
 
 }  // namespace

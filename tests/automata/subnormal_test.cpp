@@ -94,7 +94,7 @@ TEST(Subnormal, IntegerQuotientIsTheHardwareQuotientBitForBit) {
     switch (i % 4) {
       case 0: d = mantissa(rng); break;
       case 1: d = std::ldexp(mantissa(rng), static_cast<int>(rng() % 140)); break;  // past the 2^-74 cut
-      case 2: d = std::pow(std::log2(3.0), static_cast<double>(rng() % 12) / 2.0); break;  // Hmax(3)^K
+      case 2: d = Pow(Log2(3.0), static_cast<double>(rng() % 12) / 2.0); break;  // Hmax(3)^K
       case 3: d = std::ldexp(1.0, static_cast<int>(rng() % 8)); break;                   // exact halvings
     }
     ASSERT_EQ(Bits(internal::TinyDividedBy(t, d)), Bits(HardwareQuotient(t, d)))
@@ -121,7 +121,7 @@ TEST(Subnormal, ExactOperationsEqualTheOperatorsOnEveryOperandTheyAccept) {
 TEST(Entropy, TinyTermTableEqualsTheDirectComputation) {
   for (std::uint64_t units = 1; units < internal::kTinyEntropyUnits + 100; ++units) {
     volatile double x = FromBits(units);
-    const double direct = x * std::log2(x);
+    const double direct = x * Log2(x);
     ASSERT_EQ(Bits(internal::XLog2X(FromBits(units))), Bits(direct)) << units;
   }
 }
@@ -157,7 +157,7 @@ double PlainEntropy(const std::vector<double>& p) {
   double h = 0.0;
   for (double v : p) {
     volatile double x = v;
-    if (x > 0.0) h -= x * std::log2(x);
+    if (x > 0.0) h -= x * Log2(x);
   }
   return h;
 }
@@ -203,7 +203,7 @@ TEST(Reinforcement, SubnormalNextEntropyGivesTheHardwareSignal) {
       in.next_num_actions = 2 + static_cast<int>(rng() % 5);
       in.K = K;
       const double plain = HardwareQuotient(HardwareProduct(in.normalized_reward, in.next_entropy),
-                                            std::pow(std::log2(static_cast<double>(in.next_num_actions)), K));
+                                            Pow(Log2(static_cast<double>(in.next_num_actions)), K));
       ASSERT_EQ(Bits(Reinforcement(in, scale)), Bits(plain)) << "K " << K << " r " << in.next_num_actions;
       ASSERT_EQ(Bits(Reinforcement(in)), Bits(plain)) << "K " << K << " r " << in.next_num_actions;
     }

@@ -15,9 +15,11 @@
 //   Eq. (13) signal from the start-of-step entropies, then the 114 updates with
 //   their entropy refresh. Its automata learn, as the engine's do, and start
 //   afresh every kStepsPerRun steps (what one run of 1000 GG1 episodes takes).
-// * BM_HandWrittenLaStepExactTiny: the same loop with the engine's integer
-//   arithmetic for subnormals (the same doubles): the limit for runs long
-//   enough to converge.
+// * BM_HandWrittenLaStepExactTiny: the same loop with the engine's own
+//   arithmetic -- the integer products for subnormals (subnormal.hpp) and the
+//   portable Log2 (portable_math.hpp) in XLog2X -- so the engine's doubles:
+//   the limit for runs long enough to converge, under the rule that results
+//   do not depend on the CPU (glibc's std::log2 does).
 //
 // Run: scripts/bench_ratio.py (the ratio of `lamas train` to these),
 // or build/bin/lamas_bench --benchmark_filter=HandWritten
@@ -136,8 +138,8 @@ MoveTable BuildGG1Moves() {
 // runs lock in), and from about 20,000 updates on the losing probabilities
 // fall into the subnormal range, where the FPU slows down.
 // kExactTiny: the same loop with the engine's exact integer arithmetic for
-// subnormal probabilities and entropies (common/automata/subnormal.hpp): the
-// same doubles as the plain loop, at the speed the FPU has on normal numbers.
+// subnormal probabilities and entropies (common/automata/subnormal.hpp), at
+// the speed the FPU has on normal numbers, and the engine's portable Log2.
 template <bool kExactTiny>
 void HandWrittenLaStep(benchmark::State& state) {
   const auto kStepsPerRun = static_cast<std::uint64_t>(state.range(0));

@@ -1,6 +1,12 @@
 lamas_add_test(NAME lamas_cli_test SRCS lamas_cli_test.cpp DEPS lamas::test_support LABELS cli)
+# glibc's own log2 and pow, hashed: shows whether GLIBC_TUNABLES changes glibc's choice here.
+add_executable(lamas_libm_probe libm_probe.cpp)
+lamas_target_defaults(lamas_libm_probe)
+target_link_libraries(lamas_libm_probe PRIVATE lamas::core)
+add_dependencies(lamas_cli_test lamas_libm_probe)
 target_compile_definitions(lamas_cli_test PRIVATE
   LAMAS_BIN="$<TARGET_FILE:lamas>"
+  LAMAS_LIBM_PROBE="$<TARGET_FILE:lamas_libm_probe>"
   LAMAS_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/common/games/examples"
   LAMAS_DEPLOY_DIR="${PROJECT_SOURCE_DIR}/deploy")
 add_dependencies(lamas_cli_test lamas)

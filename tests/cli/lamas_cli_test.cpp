@@ -228,6 +228,30 @@ TEST(LamasCli, TrainWritesEpisodesSummaryAndPolicy) {
   EXPECT_FALSE(JsonField(evaluate.out, "nashconv").empty());
 }
 
+// glibc picks log2 and pow by the CPU at load time (FMA or not); GLIBC_TUNABLES
+// hides FMA and AVX2 from it, as on an older CPU. The results go through
+// portable_math.hpp, so the table must not change.
+TEST(LamasCli, TableHashIsTheSameWhenGlibcMayNotUseFmaOrAvx2) {
+  const std::string hide = "GLIBC_TUNABLES=glibc.cpu.hwcaps=-FMA,-AVX2 ";
+  const auto probe = RunCommand(std::string(LAMAS_LIBM_PROBE));
+  const auto probe_hidden = RunCommand(hide + LAMAS_LIBM_PROBE);
+  ASSERT_EQ(probe.exit_code, 0) << probe.err;
+  ASSERT_EQ(probe_hidden.exit_code, 0) << probe_hidden.err;
+  if (probe.out == probe_hidden.out) {
+    GTEST_SKIP() << "glibc computes the same log2 and pow with FMA and AVX2 hidden: no FMA on this CPU";
+  }
+  TempDir plain;
+  TempDir hidden;
+  const std::string train = kLamas + " train --game gg1 --algorithm proposed --dummies max --episodes 300 --runs 3 "
+                                     "--threads 1 --seed 3 --K 1.5 --quiet --out ";
+  ASSERT_EQ(RunCommand(train + plain.path()).exit_code, 0);
+  ASSERT_EQ(RunCommand(hide + train + hidden.path()).exit_code, 0);
+  const std::string hash = JsonField(ReadText(plain.path() + "/summary.json"), "table_sha256");
+  ASSERT_EQ(hash.size(), 64u);
+  EXPECT_EQ(JsonField(ReadText(hidden.path() + "/summary.json"), "table_sha256"), hash);
+  EXPECT_EQ(ReadText(hidden.path() + "/episodes.csv"), ReadText(plain.path() + "/episodes.csv"));
+}
+
 TEST(LamasCli, OutputsAreByteIdenticalForOneAndTwoThreads) {
   TempDir one;
   TempDir two;

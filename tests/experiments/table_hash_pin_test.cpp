@@ -3,9 +3,12 @@
 // K = 2, a growing non-integer K, walking dummies, the cumulative normalisation,
 // GG2's stochastic barrier). The values were taken from the portable -O3 build
 // before the speed work of issue 12 (the hoisted draws, the cached Eq. 13
-// denominators, the inline S-model update, the Nash-path memo); any change to
-// the engine's arithmetic or to the order of its draws fails here. The same
-// figures are `lamas train ... --episodes 100 --runs 1 --seed 7 --json`'s.
+// denominators, the inline S-model update, the Nash-path memo), and taken
+// again when log2 and pow became the portable Log2 and Pow (portable_math.hpp,
+// 20 Dec 2026: every entropy configuration changed; gg1_proposed_K2 and the
+// entropy-free stigmergy run kept theirs); any change to the engine's
+// arithmetic or to the order of its draws fails here. The same figures are
+// `lamas train ... --episodes 100 --runs 1 --seed 7 --json`'s.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -30,15 +33,15 @@ struct Pin {
 
 constexpr Pin kPins[] = {
     {"gg1_proposed", false, "proposed", 1.0, 0.0, DummyMode::kAnchored, -1, Normalization::kImmediate,
-     "2df443dbb3dedda0e0efd17987a0ec76346e81356206cd76936eb057226b04b9"},
+     "1c3500a44d72cafc7228d6876d783da403023bf97ea0dd4b88c3fb0cb9ebc6e3"},
     {"gg2_proposed", true, "proposed", 1.0, 0.0, DummyMode::kAnchored, -1, Normalization::kImmediate,
-     "dff3a3f5ac09428e3d83be260c947ec66c8f12667c5cf18dea1e97bbb6ceab9b"},
+     "62fe881cee4f9e0e67628e4122a1adb582bf123cdb74c6545aa6945eb4f22536"},
     {"gg1_proposed_K2", false, "proposed", 2.0, 0.0, DummyMode::kAnchored, -1, Normalization::kImmediate,
      "d342aaba780f4f5959e5bd7218914569a5846cafd5e74c57e54884cd48897119"},
     {"gg2_entropy_K1.5_growing", true, "entropy", 1.5, 0.01, DummyMode::kAnchored, -1,
-     Normalization::kImmediate, "9aa0e02b7796072de38ef054297ec0ba15e7ef9f8230d0965c9aa067c3ad420f"},
+     Normalization::kImmediate, "c7fd6c86f242139ff9957b0551b40d88a49e8142936c4bad6acb0eb5f88ddf43"},
     {"gg1_proposed_walking8", false, "proposed", 1.0, 0.0, DummyMode::kWalking, 8, Normalization::kImmediate,
-     "cbe512542d9d72916cf658f0d0a66a799eadc595d6dde8632ea41b0c2cf14467"},
+     "285b092feb419ba40621452368b14091af790e2f0067828c8bd08c3e859b192c"},
     {"gg2_stigmergy_cumulative", true, "stigmergy", 1.0, 0.0, DummyMode::kAnchored, -1,
      Normalization::kCumulative, "6833003058efcec90d47a5963c987863597159e62f0514ff0f56a17fb324b416"},
 };

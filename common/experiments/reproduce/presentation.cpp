@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "common/automata/entropy.hpp"
+
 namespace lamas {
 namespace {
 
@@ -36,8 +38,8 @@ MetricRange PossibleRange(Metric metric, const MarkovGame& game, int max_steps) 
       return {steps * std::min(r.min, 0.0), std::max(r.max, 0.0)};
     }
     case Metric::kCollisions: return {0.0, steps};
-    case Metric::kStartEntropy: return {0.0, std::log2(game.num_actions(game.start_state(), 0))};
-    case Metric::kGeneralEntropy: return {0.0, std::log2(most_actions)};
+    case Metric::kStartEntropy: return {0.0, MaxEntropyBits(game.num_actions(game.start_state(), 0))};
+    case Metric::kGeneralEntropy: return {0.0, MaxEntropyBits(most_actions)};
     case Metric::kNashRate: return {0.0, 1.0};
     default: return {0.0, steps};
   }
