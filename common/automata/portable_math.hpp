@@ -18,7 +18,9 @@
 //   log2 x = E + log2 c + log2(1 + r),
 // with log2 c a double-double from the table, log2(1 + r) = r/ln2 (an exact
 // product pair) plus a degree-7 series, and the parts added with error-free
-// sums; one rounding at the end. The error is below 0.52 ulp (tests:
+// sums; one rounding at the end. Where E != 0 the result is at least 1/2 in
+// magnitude and r's own rounding is a hundredth of its ulp, so that branch
+// (the common one: an automaton's losing probabilities) skips the pairs. The error is below 0.52 ulp (tests:
 // Log2.IsWithinHalfAnUlpAndABitOfTheExtendedPrecisionLog2). Powers of two
 // give their exponent exactly; subnormals are normalised in integers.
 //
@@ -177,8 +179,16 @@ inline double Log2(double x) {
   const double z = std::bit_cast<double>(z_bits);
   const double c = std::bit_cast<double>(c_bits);
   const double d = z - c;  // exact: |d| <= 1/512 and c/2 <= z <= 2c
+  const double rhi = d * point.inverse;  // r = d / c within 2^-52 relative
+  const double r2 = rhi * rhi;
+  const double series =
+      r2 * ((-0.5 + rhi * (1.0 / 3)) + r2 * (-0.25 + rhi * 0.2) + (r2 * r2) * (-1.0 / 6 + rhi * (1.0 / 7)));
+  const dd::Pair head = dd::FastTwoSum(static_cast<double>(exponent), point.log2_hi);
+  if (exponent != 0) {
+    // |log2 x| >= 1/2: r's error and r/ln2's rounding stay under 2^-60, a hundredth of an ulp.
+    return head.hi + ((head.lo + point.log2_lo) + dd::kInverseLn2.hi * (rhi + series));
+  }
   // r = d / c as rhi + rlo; d - rhi c is exact: split rhi into 44 + 9 bits, each product exact.
-  const double rhi = d * point.inverse;
   const double r_top = std::bit_cast<double>(std::bit_cast<std::uint64_t>(rhi) & ~std::uint64_t{0x1ff});
   const double rlo = ((d - r_top * c) - (rhi - r_top) * c) * point.inverse;
   // log2(1 + r) = r/ln2 + (-r^2/2 + r^3/3 - ... + r^7/7)/ln2. r/ln2 as an exact pair: the top
@@ -186,15 +196,11 @@ inline double Log2(double x) {
   const double r_head = std::bit_cast<double>(std::bit_cast<std::uint64_t>(rhi) & ~std::uint64_t{0xffffffff});
   const double p = r_head * internal::kInverseLn2Head;
   const double p_lo = (rhi - r_head) * internal::kInverseLn2Head + rhi * internal::kInverseLn2Rest;
-  const double r2 = rhi * rhi;
-  const double series =
-      r2 * ((-0.5 + rhi * (1.0 / 3)) + r2 * (-0.25 + rhi * 0.2) + (r2 * r2) * (-1.0 / 6 + rhi * (1.0 / 7)));
   const double tail = point.log2_lo + p_lo + dd::kInverseLn2.hi * (rlo + series);
-  // E + log2_hi + p, each sum's error kept: |E| >= |log2_hi| unless E = 0, and |p| < |log2_hi|
-  // unless log2_hi = 0 (c = 1), so the fast two-sum is exact.
-  const dd::Pair head = dd::FastTwoSum(static_cast<double>(exponent), point.log2_hi);
-  const dd::Pair sum = dd::FastTwoSum(head.hi, p);
-  return sum.hi + ((head.lo + sum.lo) + tail);
+  // log2_hi + p with its error kept: |p| < |log2_hi| unless log2_hi = 0 (c = 1), so the fast
+  // two-sum is exact.
+  const dd::Pair sum = dd::FastTwoSum(point.log2_hi, p);
+  return sum.hi + (sum.lo + tail);
 }
 
 // base^exponent for base > 0 and a finite exponent, the same bits on every host.

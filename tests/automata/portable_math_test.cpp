@@ -132,7 +132,7 @@ std::string HashOfBits(const std::vector<double>& values) {
 TEST(Log2, ComputesThePinnedBitsOnEveryHost) {
   std::vector<double> out;
   for (double x : Log2Inputs()) out.push_back(Log2(x));
-  EXPECT_EQ(HashOfBits(out), "6cc870726a3444fe0e3c49ac6e3ce7e9cdba2c864a8ab360b31ac1d06872625b");
+  EXPECT_EQ(HashOfBits(out), "4c5fa8b494a733a6cbcd2b97d5459c89a8f52144c7161270f97a85fc05f4c151");
 }
 
 // Pow's arguments in the engine: Hmax = log2(r) for r = 2..256, K from 0 to 20

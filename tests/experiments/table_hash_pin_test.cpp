@@ -33,7 +33,7 @@ struct Pin {
 
 constexpr Pin kPins[] = {
     {"gg1_proposed", false, "proposed", 1.0, 0.0, DummyMode::kAnchored, -1, Normalization::kImmediate,
-     "1c3500a44d72cafc7228d6876d783da403023bf97ea0dd4b88c3fb0cb9ebc6e3"},
+     "bb865e3bdfa1f04b900275fb97a8ad7657cab3c6d362edc146354efffabd474c"},
     {"gg2_proposed", true, "proposed", 1.0, 0.0, DummyMode::kAnchored, -1, Normalization::kImmediate,
      "62fe881cee4f9e0e67628e4122a1adb582bf123cdb74c6545aa6945eb4f22536"},
     {"gg1_proposed_K2", false, "proposed", 2.0, 0.0, DummyMode::kAnchored, -1, Normalization::kImmediate,
