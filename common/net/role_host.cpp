@@ -2,14 +2,18 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cstring>
 #include <iostream>
 #include <map>
 #include <optional>
 #include <tuple>
 
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+
 #include "common/core/error.hpp"
 #include "common/dds/waitset_loop.hpp"
+#include "common/net/hop_trace.hpp"
 
 namespace lamas::net {
 namespace {
@@ -49,30 +53,60 @@ class Channel {
   // Hands what is available to the role (each sample first to `observe`);
   // true when more may be waiting.
   virtual bool pump(Role& role, Time now, Outbox& out) = 0;
+  // Records the channel's samples into `trace` (when it is enabled, also when
+  // DDS's receive thread saw them arrive).
+  virtual void trace_into(HopTrace& trace) = 0;
   std::function<void(const Payload&)> observe;
+};
+
+// The receive thread's time of the first sample since the last take (hop
+// traces only: the hand-off from that thread to the service's).
+class ArrivalProbe : public eprosima::fastdds::dds::DataReaderListener {
+ public:
+  void on_data_available(eprosima::fastdds::dds::DataReader*) override {
+    std::int64_t none = 0;
+    first_.compare_exchange_strong(none, HopTrace::Now());
+  }
+  std::int64_t take() { return first_.exchange(0); }
+
+ private:
+  std::atomic<std::int64_t> first_{0};
 };
 
 template <class T>
 class ReaderChannel : public Channel {
  public:
   explicit ReaderChannel(const dds::Topic<T>& topic) : reader_(topic) {}
+  ~ReaderChannel() override {
+    if (trace_ != nullptr && trace_->enabled()) reader_.native().set_listener(nullptr);
+  }
   const dds::ReaderBase& reader() const override { return reader_; }
   Topic topic() const override { return TopicOfType<T>(); }
 
   bool pump(Role& role, Time now, Outbox& out) override {
+    const std::int64_t arrived = trace_->enabled() ? probe_.take() : 0;
     auto samples = reader_.take_samples(kSamplesPerPass);
+    if (arrived != 0 && !samples.empty() && samples.front().valid) {
+      trace_->note(HopTrace::Event::kArrive, Payload(std::in_place_type<T>, samples.front().data), arrived);
+    }
     const bool more = samples.size() == kSamplesPerPass;
     for (auto& sample : samples) {
       if (sample.valid) {
         payload_.template emplace<T>(std::move(sample.data));
         if constexpr (requires { sample.data.walker(); }) remember(sample, std::get<T>(payload_).walker().to_string());
         if (observe) observe(payload_);
+        trace_->note(HopTrace::Event::kTake, payload_);
         role.on_input(now, Delivery{&payload_, IdOf(sample.publication)}, out);
       } else if (!sample.alive) {
         gone(role, now, sample, out);
       }
     }
     return more;
+  }
+
+  void trace_into(HopTrace& trace) override {
+    trace_ = &trace;
+    if (trace.enabled()) reader_.native().set_listener(&probe_, eprosima::fastdds::dds::StatusMask::data_available());
   }
 
  private:
@@ -92,6 +126,8 @@ class ReaderChannel : public Channel {
   }
 
   dds::Reader<T> reader_;
+  ArrivalProbe probe_;
+  HopTrace* trace_ = nullptr;
   Payload payload_;
   std::map<protocol::WriterId, std::string> key_of_;
 };
@@ -190,10 +226,11 @@ Time SteadyNow() { return std::chrono::steady_clock::now().time_since_epoch(); }
 class RoleHost::Impl {
  public:
   Impl(NetNode& node, protocol::RoleKind kind, std::string prefix, protocol::PartitionId seat)
-      : prefix_(std::move(prefix)) {
+      : prefix_(std::move(prefix)), trace_(HopTrace::FromEnvironment(prefix_)) {
     writers_.open(node, protocol::TopicsWrittenBy(kind));
     ChannelMaker<Payload>::open(node, protocol::TopicsReadBy(kind, seat.count), seat.index, channels_);
     for (const auto& c : channels_) {
+      c->trace_into(trace_);
       loop_.attach(c->reader());
       if (c->topic() == Topic::kAction) actions_ = &c->reader();
       if (c->topic() == Topic::kGameSpec) {
@@ -219,7 +256,10 @@ class RoleHost::Impl {
       Time wait = next == protocol::kNever ? std::chrono::milliseconds(200) : std::max(Time(0), next - now);
       wait = std::min<Time>(wait, std::chrono::milliseconds(200));
       if (more) wait = Time(0);
-      if (loop_.wait(std::chrono::duration_cast<std::chrono::milliseconds>(wait)).stopped) return RunEnd::kStopped;
+      // In nanoseconds: cast to whole milliseconds, a timer less than 1 ms
+      // ahead became a 0 ms wait, i.e. a spin until it was due.
+      if (loop_.wait(wait).stopped) return RunEnd::kStopped;
+      trace_.mark(HopTrace::Event::kWake);
       more = false;
       for (const auto& channel : channels_) {
         more |= channel->pump(role, SteadyNow(), out);
@@ -250,14 +290,18 @@ class RoleHost::Impl {
       if (const auto* payload = std::get_if<Payload>(&effect)) {
         const bool shard = protocol::TopicOf(*payload) == Topic::kShard;  // only shard writes are timed
         const Time before = shard ? SteadyNow() : Time{};
+        trace_.note(HopTrace::Event::kSend, *payload);
         writers_.write(*payload);
+        trace_.note(HopTrace::Event::kWrite, *payload);
         if (shard) shard_writes += SteadyNow() - before;
         if (handlers.published) handlers.published(*payload);
       } else if (const auto* line = std::get_if<protocol::LogLine>(&effect)) {
         std::cerr << prefix_ << ": " << line->text << std::endl;
       } else if (const auto* write = std::get_if<protocol::CheckpointWrite>(&effect)) {
         LAMAS_CHECK(handlers.checkpoint != nullptr, "a role that checkpoints has a checkpoint handler");
+        trace_.mark(HopTrace::Event::kCheckpoint);
         handlers.checkpoint(*write);
+        trace_.mark(HopTrace::Event::kCheckpointDone);
       } else if (const auto* finished = std::get_if<protocol::RunFinished>(&effect)) {
         if (handlers.finished) handlers.finished(*finished);
       }
@@ -270,6 +314,7 @@ class RoleHost::Impl {
   }
 
   std::string prefix_;
+  HopTrace trace_;
   WriterSet<Payload> writers_;
   std::vector<std::unique_ptr<Channel>> channels_;
   const dds::ReaderBase* actions_ = nullptr;

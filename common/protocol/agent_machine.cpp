@@ -2,7 +2,12 @@
 // drawn from the table as it was at the start of the step (lockstep: exactly
 // version `step`; async: a table holding the agents' own updates up to
 // max_staleness steps back, or whatever it has after staleness_wait), and the
-// Transition with its reinforcement.
+// Transition with its reinforcement. Lockstep: Tick(t + 1) comes with
+// Transition(t); the agent answers it from version t and its reinforcement of
+// step t (RealActionAhead: the one automaton it reads as step t leaves it),
+// without waiting for the store's version t + 1, when it has answered Tick(t)
+// and reinforced step t on version t.
+#include <map>
 #include <optional>
 
 #include "common/algorithms/episode_driver.hpp"
@@ -34,7 +39,9 @@ class AgentMachine::Impl {
       tick_ = *tick;
       tick_seen_ = now;
     } else if (const auto* transition = SampleOf<wire::Transition>(input)) {
-      if (transition->run_id() == spec().run_id) transition_ = *transition;
+      if (transition->run_id() != spec().run_id) return;
+      if (spec().mode == RunMode::kAsync) transitions_.clear();  // async: the newest only
+      transitions_[transition->step()] = *transition;
     } else if (const auto* report = SampleOf<wire::EpisodeReport>(input)) {
       finished_ = IsFinalReport(spec(), *report);
       return;
@@ -73,6 +80,7 @@ class AgentMachine::Impl {
     replica_.emplace(spec);
     K_.emplace(spec.config);
     map_.emplace(spec);
+    layout_.emplace(spec);
   }
 
   // The table this step reads: lockstep needs exactly version `step`.
@@ -96,29 +104,65 @@ class AgentMachine::Impl {
     }
   }
 
+  // The transition first: its reinforcement is what a Tick of the next step
+  // is answered ahead with.
   void answer(Time now, Outbox& out) {
-    answer_tick(now, out);
     answer_transition(now, out);
+    answer_tick(now, out);
   }
 
   void answer_tick(Time now, Outbox& out) {
-    if (!tick_ || !ready_for(tick_->step()) || !fresh_enough(*tick_, now)) return;
+    if (!tick_ || !fresh_enough(*tick_, now)) return;
+    int chosen = 0;
+    if (ready_for(tick_->step())) {
+      chosen = RealAction(spec(), replica_->table(), tick_->step(), tick_->old_state(), config_.agent);
+    } else if (answers_ahead()) {
+      chosen = RealActionAhead(spec(), replica_->table(), *layout_, K_->at(reinforced_->tick.episode()),
+                               reinforced_->tick, reinforced_->update, *tick_, config_.agent);
+    } else {
+      return;
+    }
     wire::AgentAction action;
     action.agent(static_cast<std::uint32_t>(config_.agent));
     action.run_id(spec().run_id);
     action.step(tick_->step());
-    action.action(static_cast<std::uint8_t>(
-        RealAction(spec(), replica_->table(), tick_->step(), tick_->old_state(), config_.agent)));
+    action.action(static_cast<std::uint8_t>(chosen));
     out.publish(std::move(action));
     sent_at_ = now;
     sent_step_ = tick_->step();
+    answered_ = *tick_;
     tick_.reset();
   }
 
+  // Lockstep, the replica still at version t: Tick(t + 1) is answered from it
+  // and the agent's reinforcement of step t, made on that version.
+  bool answers_ahead() const {
+    return spec().mode == RunMode::kLockstep && reinforced_ && reinforced_->tick.step() + 1 == tick_->step() &&
+           replica_->at_version(reinforced_->tick.step());
+  }
+
+  // Lockstep: the held Transition of the replica's version, if any, is
+  // reinforced; older ones are dropped (their step is applied). Two steps may
+  // be out unapplied (referee_machine.cpp), so a restarted agent may hold both.
   void answer_transition(Time now, Outbox& out) {
-    if (!transition_ || !ready_for(transition_->step())) return;
-    const ActorMove move = FromTransition(spec(), *transition_);
-    if (sent_step_ == transition_->step()) {
+    if (transitions_.empty() || !replica_->complete()) return;
+    if (spec().mode == RunMode::kAsync) {
+      reinforce(now, transitions_.begin()->second, out);
+      transitions_.clear();
+      return;
+    }
+    const std::uint64_t version = replica_->min_version();
+    transitions_.erase(transitions_.begin(), transitions_.lower_bound(version));
+    const auto held = transitions_.find(version);
+    if (held == transitions_.end() || !ready_for(version)) return;
+    const wire::Transition transition = held->second;
+    transitions_.erase(held);
+    reinforce(now, transition, out);
+  }
+
+  void reinforce(Time now, const wire::Transition& t, Outbox& out) {
+    const ActorMove move = FromTransition(spec(), t);
+    if (sent_step_ == t.step()) {
       round_trips_us_.push_back(std::chrono::duration<double, std::micro>(now - sent_at_).count());
     }
     wire::ReinforcementBatch batch;
@@ -128,13 +172,13 @@ class AgentMachine::Impl {
     batch.incarnation(config_.incarnation);
     batch.run_id(spec().run_id);
     batch.game_hash(spec().game_hash);
-    batch.step(transition_->step());
+    batch.step(t.step());
     batch.batch(batches_++);
-    const PendingUpdate update = RealUpdate(spec(), replica_->table(), K_->at(transition_->episode()), move, config_.agent);
+    const PendingUpdate update = RealUpdate(spec(), replica_->table(), K_->at(t.episode()), move, config_.agent);
+    if (answered_ && answered_->step() == t.step()) reinforced_ = Reinforced{*answered_, update};
     batch.partition(static_cast<std::uint32_t>(map_->owner(static_cast<std::uint32_t>(update.automaton))));
     batch.reinforcements().push_back(ToWire(update));
     out.publish(std::move(batch));
-    transition_.reset();
   }
 
   AgentConfig config_;
@@ -142,8 +186,17 @@ class AgentMachine::Impl {
   std::optional<TableReplica> replica_;
   std::optional<KByEpisode> K_;
   std::optional<PartitionMap> map_;
+  std::optional<DummyLayout> layout_;
   std::optional<wire::Tick> tick_;
-  std::optional<wire::Transition> transition_;
+  std::optional<wire::Tick> answered_;  // the last Tick answered
+  // The agent's reinforcement of the step of the last Tick it answered, made
+  // on that step's version: what the next Tick is answered ahead with.
+  struct Reinforced {
+    wire::Tick tick;
+    PendingUpdate update;
+  };
+  std::optional<Reinforced> reinforced_;
+  std::map<std::uint64_t, wire::Transition> transitions_;  // by step, not yet reinforced
   Time tick_seen_{};
   Time sent_at_{};
   std::uint64_t sent_step_ = ~0ull;

@@ -115,8 +115,8 @@ class RefereeMachine : public Role {
   const ProbabilityTable& table() const;
 
  protected:
-  // Lockstep: every update of `step` is applied (the table at version step + 1
-  // is in). A seam for the simulator's planted-defect tests.
+  // Lockstep: every update of `step` is applied (the whole table is in at a
+  // version past `step`). A seam for the simulator's planted-defect tests.
   virtual bool step_applied(std::uint64_t step) const;
 
  private:

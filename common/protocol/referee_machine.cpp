@@ -20,7 +20,9 @@
 // with no walker. Configured with the store's checkpoint (`resume`; over
 // several partitions partition 0's, possibly with the step it holds and that
 // step's Transition), a lockstep referee continues that run at its position.
+#include <algorithm>
 #include <cstdio>
+#include <deque>
 #include <map>
 #include <optional>
 #include <set>
@@ -138,12 +140,12 @@ class RefereeMachine::Impl {
       const std::size_t first = episodes_.size() > keep ? episodes_.size() - keep : 0;
       for (std::size_t e = first; e < episodes_.size(); ++e) out.publish(ReportOf(e, episodes_[e]));
     }
-    if (pending_) {
-      pending_->started = now;
+    if (!pending_.empty()) {
+      pending_.front().started = now;
       step_started_ = now;
       sent_ = now;
-      out.publish(pending_->tick);
-      out.publish(pending_->transition);
+      out.publish(pending_.front().tick);
+      out.publish(pending_.front().transition);
     }
     advance(now, out);
   }
@@ -164,7 +166,7 @@ class RefereeMachine::Impl {
     if (phase_ == Phase::kDone) return;
     advance(now, out);
     if (phase_ == Phase::kCollecting || phase_ == Phase::kAwaitingTable) stalled(now, out);
-    if (phase_ == Phase::kStarting && pending_ && now - sent_ >= config_.retick) {
+    if (phase_ == Phase::kStarting && !pending_.empty() && now - sent_ >= config_.retick) {
       re_announce_pending(now, out);
       sent_ = now;
     }
@@ -178,7 +180,7 @@ class RefereeMachine::Impl {
     switch (phase_) {
       case Phase::kStarting: {
         // A resumed pending step is announced again while its table is awaited.
-        const Time again = pending_ ? sent_ + config_.retick : kNever;
+        const Time again = !pending_.empty() ? sent_ + config_.retick : kNever;
         if (config_.wait_walkers == 0 && now_ < started_ + config_.start_grace) {
           return std::min(again, started_ + config_.start_grace);
         }
@@ -196,7 +198,8 @@ class RefereeMachine::Impl {
   bool finished() const { return phase_ == Phase::kDone; }
   const RunSpec& spec() const { return spec_; }
   const ProbabilityTable& table() const { return replica_.table(); }
-  bool table_at(std::uint64_t version) const { return replica_.at_version(version); }
+  // The whole table at a version past `step` (its updates applied).
+  bool table_past(std::uint64_t step) const { return replica_.complete() && replica_.min_version() > step; }
 
  private:
   void resume(const proto::StoreCheckpoint& c) {
@@ -230,7 +233,7 @@ class RefereeMachine::Impl {
     }
     const wire::Transition transition = PendingTransition(spec_.run_id, p);
     driver_.record_step(FromTransition(spec_, transition), StepUpdates(spec_, layout_, tick));
-    pending_ = Pending{tick, transition, Time{}, false};
+    pending_.push_back(Pending{tick, transition, Time{}, false});
     tick_ = tick;
     resumed_line_ += "; its step " + std::to_string(tick.step()) + " was played, awaiting its table";
   }
@@ -275,7 +278,8 @@ class RefereeMachine::Impl {
   }
 
   bool answers_announced(const wire::AgentAction& a) const {
-    return (phase_ == Phase::kCollecting && a.step() == tick_.step()) || (pending_ && a.step() == pending_->tick.step());
+    if (phase_ == Phase::kCollecting && a.step() == tick_.step()) return true;
+    return std::any_of(pending_.begin(), pending_.end(), [&](const Pending& p) { return a.step() == p.tick.step(); });
   }
 
   void take_action(Time now, const wire::AgentAction& a) {
@@ -286,7 +290,7 @@ class RefereeMachine::Impl {
     if (phase_ != Phase::kCollecting || a.step() != tick_.step()) return;  // an answer to the re-announced pending step
     if (joint_[agent] >= 0 || a.action() >= spec_.game->num_actions(tick_.old_state(), agent)) return;
     joint_[agent] = a.action();
-    --missing_;
+    if (--missing_ == 0) figures_.round_trip_us.push_back(Micros(now - step_started_));
   }
 
   // --- the run ------------------------------------------------------------
@@ -312,11 +316,12 @@ class RefereeMachine::Impl {
         return;
       case Phase::kCollecting:
         refuse_store_ahead();
-        if (settle_pending(now)) table_ready_ = now;
-        if (missing_ == 0) complete_step(now, out);
+        if (settle_pending(now) && !table_ready_) table_ready_ = now;
+        if (missing_ == 0 && pending_.size() < kMaxPending) complete_step(now, out);
         return;
       case Phase::kAwaitingTable:
-        if (!settle_pending(now)) return;
+        settle_pending(now);
+        if (!pending_.empty()) return;
         if (reported_) out.log("step " + std::to_string(tick_.step()) + " applied after " +
                                std::to_string(Secs(now - step_started_)) + " s; going on");
         end_episode(out);
@@ -396,7 +401,7 @@ class RefereeMachine::Impl {
     missing_ = spec_.game->num_agents();
     step_started_ = now;
     sent_ = now;
-    table_ready_ = pending_ ? std::optional<Time>() : std::optional<Time>(now);
+    table_ready_ = pending_.size() < kMaxPending ? std::optional<Time>(now) : std::optional<Time>();
     first_retick_.reset();
     reported_ = false;
     phase_ = Phase::kCollecting;
@@ -409,7 +414,6 @@ class RefereeMachine::Impl {
       out.log("step " + std::to_string(tick_.step()) + ": every agent answered after " +
               std::to_string(Secs(now - step_started_)) + " s; going on");
     }
-    figures_.round_trip_us.push_back(Micros(now - step_started_));
     const ActorMove move = RealTransition(spec_, tick_.step(), tick_.old_state(), joint_);
     const wire::Transition transition = ToTransition(spec_, tick_.episode(), tick_.step(), move);
     out.publish(transition);
@@ -420,7 +424,7 @@ class RefereeMachine::Impl {
       next_step(now, out);
       return;
     }
-    pending_ = Pending{tick_, transition, now, false};
+    pending_.push_back(Pending{tick_, transition, now, false});
     if (!driver_.episode_over()) return next_step(now, out);
     // The episode is judged on its last step's table.
     step_started_ = now;
@@ -430,12 +434,15 @@ class RefereeMachine::Impl {
     phase_ = Phase::kAwaitingTable;
   }
 
-  // The pending step's table is out: true (and the step is settled) once.
+  // The pending steps whose table is out are settled, oldest first: true when any was.
   bool settle_pending(Time now) {
-    if (!pending_ || !self_.step_applied(pending_->tick.step())) return false;
-    figures_.step_us.push_back(Micros(now - pending_->started));
-    pending_.reset();
-    return true;
+    bool settled = false;
+    while (!pending_.empty() && self_.step_applied(pending_.front().tick.step())) {
+      figures_.step_us.push_back(Micros(now - pending_.front().started));
+      pending_.pop_front();
+      settled = true;
+    }
+    return settled;
   }
 
   void end_episode(Outbox& out) {
@@ -503,20 +510,23 @@ class RefereeMachine::Impl {
                      "no answer to the re-announced step", out);
     }
     if (!first_retick_) first_retick_ = now;
-    if (pending_) re_announce_pending(now, out);
+    if (!pending_.empty()) re_announce_pending(now, out);
     if (phase_ == Phase::kCollecting) out.publish(tick_);
     sent_ = now;
   }
 
   void re_announce_pending(Time now, Outbox& out) {
-    if (!pending_->reported && now - pending_->started >= kStallNotice) {
-      pending_->reported = true;
-      out.log("step " + std::to_string(pending_->tick.step()) + ": waiting for the store's table at version " +
-              std::to_string(pending_->tick.step() + 1) + " (replica " + replica_.describe() + ", " +
+    Pending& oldest = pending_.front();
+    if (!oldest.reported && now - oldest.started >= kStallNotice) {
+      oldest.reported = true;
+      out.log("step " + std::to_string(oldest.tick.step()) + ": waiting for the store's table at version " +
+              std::to_string(oldest.tick.step() + 1) + " (replica " + replica_.describe() + ", " +
               std::to_string(walkers_.count()) + " walker(s) assigned)");
     }
-    out.publish(pending_->tick);
-    out.publish(pending_->transition);
+    for (const Pending& p : pending_) {
+      out.publish(p.tick);
+      out.publish(p.transition);
+    }
   }
 
   // After agent_timeout names the agents `missing` selects (once per step);
@@ -530,7 +540,8 @@ class RefereeMachine::Impl {
       if (missing(i)) names += (names.empty() ? "agent " : ", agent ") + std::to_string(i);
     }
     if (names.empty()) return;
-    const std::string step = std::to_string(pending_ && phase_ == Phase::kAwaitingTable ? pending_->tick.step() : tick_.step());
+    const std::string step =
+        std::to_string(!pending_.empty() && phase_ == Phase::kAwaitingTable ? pending_.back().tick.step() : tick_.step());
     if (waited >= config_.agent_give_up) {
       throw RuntimeFailure("step " + step + ": no action from " + names + " for " + SecondsText(waited) +
                            " s; giving up");
@@ -562,7 +573,11 @@ class RefereeMachine::Impl {
   bool ever_walkers_ = false;
   Time last_walkers_{};
   wire::Tick tick_;
-  std::optional<Pending> pending_;  // lockstep: the step whose transition is out, its table not yet seen
+  // Lockstep: the steps whose transition is out, their table not yet seen,
+  // oldest first. Agents answer Tick(t + 1) from version t (agent_machine.cpp),
+  // so step t + 1 may be played before step t is applied, never further ahead.
+  static constexpr std::size_t kMaxPending = 2;
+  std::deque<Pending> pending_;
   std::vector<int> joint_;
   std::vector<Time> heard_;         // per agent: its last answer to an announced step
   int missing_ = 0;
@@ -590,6 +605,6 @@ Time RefereeMachine::next_timer() const { return impl_->next_timer(); }
 bool RefereeMachine::finished() const { return impl_->finished(); }
 const RunSpec& RefereeMachine::spec() const { return impl_->spec(); }
 const ProbabilityTable& RefereeMachine::table() const { return impl_->table(); }
-bool RefereeMachine::step_applied(std::uint64_t step) const { return impl_->table_at(step + 1); }
+bool RefereeMachine::step_applied(std::uint64_t step) const { return impl_->table_past(step); }
 
 }  // namespace lamas::protocol

@@ -1,5 +1,7 @@
 #include "common/protocol/step_rules.hpp"
 
+#include <optional>
+
 #include "common/core/error.hpp"
 
 namespace lamas::protocol {
@@ -9,6 +11,10 @@ LaParams ParamsWithK(const RunSpec& spec, double K) {
   LaParams params = spec.params();
   params.entropy.set_K(K);
   return params;
+}
+
+int RealActionOn(const RunSpec& spec, std::span<const double> probabilities, std::uint64_t step, int agent) {
+  return SelectAction(probabilities, spec.rng().uniform(step, Stream::kActionSelection, /*actor=*/0, agent));
 }
 
 }  // namespace
@@ -43,8 +49,29 @@ int RealAction(const RunSpec& spec, const ProbabilityTable& table, std::uint64_t
                StateId state, int agent) {
   const AutomatonId id = table.automaton(state, agent);
   LAMAS_CHECK(id != kNoAutomaton, "a real action in a non-terminal state");
-  return SelectAction(table.probabilities(id),
-                      spec.rng().uniform(step, Stream::kActionSelection, /*actor=*/0, agent));
+  return RealActionOn(spec, table.probabilities(id), step, agent);
+}
+
+int RealActionAhead(const RunSpec& spec, const ProbabilityTable& table, const DummyLayout& layout, double K,
+                    const wire::Tick& tick, const PendingUpdate& own, const wire::Tick& next, int agent) {
+  LAMAS_CHECK(next.step() == tick.step() + 1, "an action one step ahead of the table");
+  const StateId state = next.old_state();
+  const AutomatonId id = table.automaton(state, agent);
+  LAMAS_CHECK(id != kNoAutomaton, "a real action in a non-terminal state");
+  const std::span<const double> before = table.probabilities(id);
+  std::vector<double> p(before.begin(), before.end());
+  std::optional<PendingUpdate> update;
+  if (own.automaton == id) {
+    update = own;
+  } else if (const int g = layout.group_at(state); g >= 0 && layout.acts(g, tick.old_state(), tick.dummies_act())) {
+    std::vector<PendingUpdate> dummies;
+    const int groups[] = {g};
+    DummyUpdates(spec, table, layout, K, tick.step(), groups, dummies);
+    update = dummies.at(static_cast<std::size_t>(agent));
+    LAMAS_CHECK(update->automaton == id, "a dummy group updates its state's automata agent by agent");
+  }
+  if (update) UpdateSModel(p, update->action, update->beta, spec.params().scheme);
+  return RealActionOn(spec, p, next.step(), agent);
 }
 
 ActorMove RealTransition(const RunSpec& spec, std::uint64_t step, StateId state,

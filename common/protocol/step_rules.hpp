@@ -39,6 +39,10 @@ class DummyLayout {
   // The groups acting in a step whose real agents stand on `old_state`, in
   // LaLearner's order; empty when the step's Tick says dummies do not act.
   const std::vector<int>& acting(StateId old_state, bool dummies_act);
+  // Whether `group` is among them (anchored groups: all but the one on `old_state`).
+  bool acts(int group, StateId old_state, bool dummies_act) const {
+    return dummies_act && position(group) != old_state;
+  }
 
  private:
   CounterRng rng_;
@@ -55,6 +59,18 @@ StateId EpisodeStart(const RunSpec& spec, std::uint64_t step);
 // start of the step (PlayActor, actor 0).
 int RealAction(const RunSpec& spec, const ProbabilityTable& table, std::uint64_t step,
                StateId state, int agent);
+
+// Agent `agent`'s action at step `next` from the table at version `tick`'s
+// step t, i.e. before the store has published version t + 1 (a lockstep agent
+// answers Tick(t + 1) as soon as it has Transition(t)): its automaton in
+// next.old_state() as step t leaves it. Step t updates each automaton at most
+// once (S5): that automaton is the agent's own in tick.old_state() (`own`, its
+// reinforcement of step t) when it stayed there, else the one of the dummy
+// group on that state when the group acted (computed here, S7), else not
+// updated. The same arithmetic as the store's (UpdateSModel), so the same
+// action as RealAction on version t + 1. `K`: K of tick's episode.
+int RealActionAhead(const RunSpec& spec, const ProbabilityTable& table, const DummyLayout& layout, double K,
+                    const wire::Tick& tick, const PendingUpdate& own, const wire::Tick& next, int agent);
 
 // The real agents' transition (PlayActor's draw with u(step, kTransition, 0)).
 ActorMove RealTransition(const RunSpec& spec, std::uint64_t step, StateId state,

@@ -10,6 +10,7 @@
 #include "common/experiments/train_runner.hpp"
 #include "common/games/registry.hpp"
 #include "common/protocol/machines.hpp"
+#include "common/protocol/step_rules.hpp"
 #include "common/protocol/table_replica.hpp"
 
 namespace lamas::protocol {
@@ -170,6 +171,62 @@ TEST(RoleMachines, LockstepRunWithThreeWalkersEndsWithTheSameTable) { ExpectLock
 
 // The store computes every dummy group while no walker is live (issue 10, item 4).
 TEST(RoleMachines, LockstepRunWithNoWalkerEndsWithTheSameTable) { ExpectLockstepRunMatchesTrain(0); }
+
+// Lockstep: Tick(t + 1) comes with Transition(t); the agent answers it from
+// version t and its reinforcement of step t, before the store publishes
+// version t + 1, with the action version t + 1 gives.
+TEST(RoleMachines, ALockstepAgentAnswersTheNextTickBeforeTheStorePublishesItsTable) {
+  const RunSpec spec = MakeRunSpec(LoadGame("gg1"), Proposed(5), /*seed=*/2, RunMode::kLockstep, /*run_id=*/7);
+  const MarkovGame& game = *spec.game;
+  AgentMachine agent(AgentConfig{});
+  std::vector<Effect> effects;
+  const auto feed = [&](const Payload& p) {
+    Outbox out;
+    agent.on_input(Time(0), Delivery{&p, 1}, out);
+    for (Effect& e : out.effects) effects.push_back(std::move(e));
+  };
+  const auto actions = [&] {
+    std::vector<wire::AgentAction> found;
+    for (const Effect& e : effects) {
+      const auto* p = std::get_if<Payload>(&e);
+      if (p != nullptr && std::holds_alternative<wire::AgentAction>(*p)) found.push_back(std::get<wire::AgentAction>(*p));
+    }
+    return found;
+  };
+  ProbabilityTable table(game);
+  feed(Payload(ToGameSpec(spec)));
+  for (std::uint32_t s = 0; s < NumShards(spec); ++s) feed(Payload(MakeShard(spec, table, s, 0, 0)));
+  wire::Tick tick;
+  tick.run_id(spec.run_id);
+  tick.step(0);
+  tick.old_state(game.start_state());
+  tick.dummies_act(true);
+  feed(Payload(tick));
+  ASSERT_EQ(actions().size(), 1u);
+
+  // Step 0 as the referee plays it and as the store would apply it.
+  std::vector<int> joint;
+  for (int i = 0; i < game.num_agents(); ++i) joint.push_back(RealAction(spec, table, 0, tick.old_state(), i));
+  const ActorMove move = RealTransition(spec, 0, tick.old_state(), joint);
+  ASSERT_FALSE(game.is_terminal(move.outcome.next));
+  DummyLayout layout(spec);
+  std::vector<PendingUpdate> updates;
+  for (int i = 0; i < game.num_agents(); ++i) updates.push_back(RealUpdate(spec, table, spec.config.K, move, i));
+  DummyUpdates(spec, table, layout, spec.config.K, 0, layout.acting(tick.old_state(), true), updates);
+  ProbabilityTable next_table = table;
+  ApplyUpdates(updates, spec.params().scheme, next_table);
+
+  wire::Tick next = tick;
+  next.step(1);
+  next.episode_step(1);
+  next.old_state(move.outcome.next);
+  feed(Payload(ToTransition(spec, 0, 0, move)));
+  feed(Payload(next));
+  const std::vector<wire::AgentAction> answered = actions();
+  ASSERT_EQ(answered.size(), 2u) << "no answer to Tick(1) on version 0";
+  EXPECT_EQ(answered[1].step(), 1u);
+  EXPECT_EQ(static_cast<int>(answered[1].action()), RealAction(spec, next_table, 1, next.old_state(), 0));
+}
 
 // --- the store, one input at a time ------------------------------------------
 

@@ -175,14 +175,20 @@ TEST(Partitions, FaultPlansOfAPartitionedLockstepRunCrashItsReferee) {
 
 // Only the first steps, before every walker's first heartbeat reached
 // partition 0 (the assignment then still gives one walker both partitions),
-// leave a walker's home: under 2% of 200 episodes' walker updates (measured:
-// 1.2%, all of them in the first 30 steps).
+// leave a walker's home: 200 episodes send no more updates off home than the
+// first 20 do, and under 5% of their walker updates (measured: 3,154 updates
+// in the first steps, 2.7%; 1.2% before the agents answered a step ahead of
+// the store, when fewer steps were played before those heartbeats).
 TEST(Partitions, LocalityAssignmentKeepsEachWalkersUpdatesOnOnePartitionWhenWalkersSuffice) {
   const SimConfig enough = Partitioned(RunMode::kLockstep, "none", 2, 4, /*episodes=*/200);
   const ScheduleResult a = RunSchedule(enough, RunReference(enough), 1);
   ASSERT_TRUE(a.passed) << a.report();
-  EXPECT_GT(a.walker_updates, 0u);
-  EXPECT_LT(static_cast<double>(a.walker_updates_off_home), 0.02 * static_cast<double>(a.walker_updates));
+  const SimConfig first = Partitioned(RunMode::kLockstep, "none", 2, 4, /*episodes=*/20);
+  const ScheduleResult f = RunSchedule(first, RunReference(first), 1);
+  ASSERT_TRUE(f.passed) << f.report();
+  EXPECT_GT(a.walker_updates, 5 * f.walker_updates);
+  EXPECT_LE(a.walker_updates_off_home, f.walker_updates_off_home);
+  EXPECT_LT(static_cast<double>(a.walker_updates_off_home), 0.05 * static_cast<double>(a.walker_updates));
   // Two walkers for four partitions: each serves two, so some updates leave its home.
   const SimConfig few = Partitioned(RunMode::kLockstep, "none", 4, 2);
   const ScheduleResult b = RunSchedule(few, RunReference(few), 1);

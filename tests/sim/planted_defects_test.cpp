@@ -13,7 +13,7 @@ using protocol::RunMode;
 using testing::FirstFailure;
 using testing::SmallRun;
 
-constexpr int kBudget = 200;
+constexpr int kBudget = 250;
 
 // The store applies a duplicated batch twice: every batch looks fresh.
 class StoreWithoutDeduplication : public protocol::StoreMachine {
@@ -102,9 +102,10 @@ TEST(PlantedDefects, RestartedStoreForgettingTheEpisodeLogIsFound) {
   const StoreFactory<ForgetfulStore> factory;
   // A store crash, then a referee crash that resumes from the store's
   // checkpoint: the referee finishes, the store and every other role never do.
+  // (Seed 81 before the agents answered a step ahead of the store.)
   SimConfig config = SmallRun(RunMode::kLockstep, ParseFaults("crash"), /*episodes=*/50);
   config.factory = &factory;
-  ExpectFound(config, "liveness", /*expected_seed=*/81);
+  ExpectFound(config, "liveness", /*expected_seed=*/204);
 }
 
 TEST(PlantedDefects, WalkerKeepingStatesItWasReassignedAwayFromIsFound) {
