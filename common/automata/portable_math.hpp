@@ -183,9 +183,10 @@ inline double Log2(double x) {
   const double r2 = rhi * rhi;
   const double series =
       r2 * ((-0.5 + rhi * (1.0 / 3)) + r2 * (-0.25 + rhi * 0.2) + (r2 * r2) * (-1.0 / 6 + rhi * (1.0 / 7)));
-  const dd::Pair head = dd::FastTwoSum(static_cast<double>(exponent), point.log2_hi);
   if (exponent != 0) {
     // |log2 x| >= 1/2: r's error and r/ln2's rounding stay under 2^-60, a hundredth of an ulp.
+    // |E| >= 1 > |log2_hi|, so the fast two-sum is exact.
+    const dd::Pair head = dd::FastTwoSum(static_cast<double>(exponent), point.log2_hi);
     return head.hi + ((head.lo + point.log2_lo) + dd::kInverseLn2.hi * (rhi + series));
   }
   // r = d / c as rhi + rlo; d - rhi c is exact: split rhi into 44 + 9 bits, each product exact.

@@ -39,7 +39,7 @@ class HopTrace {
   }
   // `at`: when it happened, if not now (kArrive: on DDS's receive thread).
   void note(Event event, const protocol::Payload& payload, std::int64_t at = 0) {
-    if (enabled()) record(event, static_cast<int>(payload.index()), StepOf(payload), at);
+    if (enabled()) record(event, static_cast<int>(protocol::TopicOf(payload)), StepOf(payload), at);
   }
 
  private:

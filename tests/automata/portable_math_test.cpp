@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "common/core/counter_rng.hpp"
 #include "common/core/sha256.hpp"
 
 namespace lamas {
@@ -21,15 +22,10 @@ namespace {
 std::uint64_t Bits(double x) { return std::bit_cast<std::uint64_t>(x); }
 double FromBits(std::uint64_t b) { return std::bit_cast<double>(b); }
 
-// splitmix64: a fixed input stream, the same on every host.
+// splitmix64 (the project's Mix64 over a Weyl sequence): a fixed input stream, the same on every host.
 struct SplitMix {
   std::uint64_t state;
-  std::uint64_t operator()() {
-    std::uint64_t z = (state += 0x9e3779b97f4a7c15ULL);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-    return z ^ (z >> 31);
-  }
+  std::uint64_t operator()() { return Mix64(state += 0x9e3779b97f4a7c15ULL); }
 };
 
 // |computed - reference| in units of the last place of the double nearest the reference.
@@ -118,13 +114,9 @@ TEST(Log2, AnswersZeroNegativeInfiniteAndNaNLikeTheStandard) {
 }
 
 std::string HashOfBits(const std::vector<double>& values) {
-  std::string bytes;
-  bytes.reserve(values.size() * 8);
-  for (double v : values) {
-    const std::uint64_t b = Bits(v);
-    for (int i = 0; i < 8; ++i) bytes.push_back(static_cast<char>((b >> (8 * i)) & 0xff));
-  }
-  return Sha256Hex(bytes);
+  Sha256 sha;
+  sha.update_doubles(values);
+  return sha.hex_digest();
 }
 
 // The bits of Log2 over the inputs above: every host must compute these (a

@@ -9,7 +9,7 @@ target_compile_definitions(lamas_net_test_support PRIVATE LAMAS_BIN_DIR="$<TARGE
 
 lamas_add_test(NAME net_test
   SRCS lockstep_parity_test.cpp refusal_test.cpp compose_test.cpp run_isolation_test.cpp
-       netns_test.cpp async_quality_test.cpp metrics_test.cpp
+       netns_test.cpp async_quality_test.cpp metrics_test.cpp hop_trace_test.cpp
   DEPS lamas_net_test_support lamas::games
   LABELS net)
 target_compile_definitions(net_test PRIVATE LAMAS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
