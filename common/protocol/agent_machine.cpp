@@ -6,7 +6,10 @@
 // Transition(t); the agent answers it from version t and its reinforcement of
 // step t (RealActionAhead: the one automaton it reads as step t leaves it),
 // without waiting for the store's version t + 1, when it has answered Tick(t)
-// and reinforced step t on version t.
+// and reinforced step t on version t. Async: the agent's replica holds its
+// own updates from the moment it makes them (TableReplica::apply_own), so once
+// it has acted on a table the store vouched for (agent_steps), it waits only
+// for the Transitions of the steps it answered, never for the store.
 #include <map>
 #include <optional>
 
@@ -78,7 +81,7 @@ class AgentMachine::Impl {
                        std::to_string(spec.game->num_agents()) + " agents");
     }
     replica_.emplace(spec);
-    K_.emplace(spec.config);
+    params_.emplace(spec);
     map_.emplace(spec);
     layout_.emplace(spec);
   }
@@ -88,13 +91,20 @@ class AgentMachine::Impl {
     return spec().mode == RunMode::kLockstep ? replica_->at_version(step) : replica_->complete();
   }
 
-  // Async: the table holds the agents' updates up to the staleness bound, or
-  // the bounded wait for them is over.
-  bool fresh_enough(const wire::Tick& tick, Time now) const {
+  // Async: the table holds the agent's own updates up to the staleness bound:
+  // the store's shards say so (agent_steps), or, once they have said so once,
+  // the replica holds them itself (apply_own) and every step answered before
+  // the bound is reinforced; or the bounded wait for them is over.
+  bool fresh_enough(const wire::Tick& tick, Time now) {
     if (spec().mode != RunMode::kAsync) return true;
     const auto lag = static_cast<std::uint64_t>(config_.max_staleness);
     const std::uint64_t need = tick.step() > lag ? tick.step() - lag : 0;
-    return replica_->agent_steps() >= need || now - tick_seen_ >= config_.staleness_wait;
+    if (replica_->agent_steps() >= need) {
+      own_tracked_ = true;
+      return true;
+    }
+    if (own_tracked_ && (!unreinforced_ || *unreinforced_ >= need)) return true;
+    return now - tick_seen_ >= config_.staleness_wait;
   }
 
   void notice_stall(Time now, Outbox& out) {
@@ -117,7 +127,7 @@ class AgentMachine::Impl {
     if (ready_for(tick_->step())) {
       chosen = RealAction(spec(), replica_->table(), tick_->step(), tick_->old_state(), config_.agent);
     } else if (answers_ahead()) {
-      chosen = RealActionAhead(spec(), replica_->table(), *layout_, K_->at(reinforced_->tick.episode()),
+      chosen = RealActionAhead(spec(), replica_->table(), *layout_, params_->at(reinforced_->tick.episode()),
                                reinforced_->tick, reinforced_->update, *tick_, config_.agent);
     } else {
       return;
@@ -130,6 +140,7 @@ class AgentMachine::Impl {
     out.publish(std::move(action));
     sent_at_ = now;
     sent_step_ = tick_->step();
+    if (spec().mode == RunMode::kAsync) unreinforced_ = tick_->step();
     answered_ = *tick_;
     tick_.reset();
   }
@@ -174,17 +185,21 @@ class AgentMachine::Impl {
     batch.game_hash(spec().game_hash);
     batch.step(t.step());
     batch.batch(batches_++);
-    const PendingUpdate update = RealUpdate(spec(), replica_->table(), K_->at(t.episode()), move, config_.agent);
+    const PendingUpdate update = RealUpdate(spec(), replica_->table(), params_->at(t.episode()), move, config_.agent);
     if (answered_ && answered_->step() == t.step()) reinforced_ = Reinforced{*answered_, update};
     batch.partition(static_cast<std::uint32_t>(map_->owner(static_cast<std::uint32_t>(update.automaton))));
     batch.reinforcements().push_back(ToWire(update));
     out.publish(std::move(batch));
+    if (spec().mode == RunMode::kAsync) {
+      replica_->apply_own(config_.agent, t.step(), update);
+      if (unreinforced_ && t.step() >= *unreinforced_) unreinforced_.reset();
+    }
   }
 
   AgentConfig config_;
   SpecGate gate_;
   std::optional<TableReplica> replica_;
-  std::optional<KByEpisode> K_;
+  std::optional<EpisodeParams> params_;
   std::optional<PartitionMap> map_;
   std::optional<DummyLayout> layout_;
   std::optional<wire::Tick> tick_;
@@ -201,6 +216,10 @@ class AgentMachine::Impl {
   Time sent_at_{};
   std::uint64_t sent_step_ = ~0ull;
   std::uint64_t batches_ = 0;
+  // Async: the replica holds every own update since the agent first acted on
+  // a table the store vouched for; the last step answered and not reinforced.
+  bool own_tracked_ = false;
+  std::optional<std::uint64_t> unreinforced_;
   StallNotice stall_;
   std::vector<double> round_trips_us_;
   bool finished_ = false;

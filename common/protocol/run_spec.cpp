@@ -133,7 +133,7 @@ RunSpec MakeRunSpec(GamePtr game, const RunConfig& config, std::uint64_t seed, R
   }
   if (config.max_steps < 1) throw ParameterError("max_steps", "must be >= 1, got " + std::to_string(config.max_steps));
   if (config.episodes < 1) throw ParameterError("episodes", "must be >= 1, got " + std::to_string(config.episodes));
-  LaParamsFromConfig(config, spec.variant, *game);  // validates a, b and K
+  spec.la_params = LaParamsFromConfig(config, spec.variant, *game);  // validates a, b and K
   spec.game = std::move(game);
   spec.config = config;
   spec.seed = seed;

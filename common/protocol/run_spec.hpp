@@ -53,7 +53,11 @@ struct RunSpec {
   std::uint32_t shard_size = 0;
   int partitions = 1;       // store partitions (partition_map.hpp)
 
-  LaParams params() const { return LaParamsFromConfig(config, variant, *game); }
+  // The LA parameters (LaParamsFromConfig), built once by MakeRunSpec: building
+  // them computes Eq. (13)'s denominators (Pow, about 1 us each) and the reward
+  // bounds, too slow for every batch or step.
+  LaParams la_params;
+  const LaParams& params() const { return la_params; }
   // The randomness of run 0 (a networked run is `lamas train --runs 1`).
   CounterRng rng() const { return CounterRng(seed, 0); }
 };

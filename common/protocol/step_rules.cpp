@@ -7,12 +7,6 @@
 namespace lamas::protocol {
 namespace {
 
-LaParams ParamsWithK(const RunSpec& spec, double K) {
-  LaParams params = spec.params();
-  params.entropy.set_K(K);
-  return params;
-}
-
 int RealActionOn(const RunSpec& spec, std::span<const double> probabilities, std::uint64_t step, int agent) {
   return SelectAction(probabilities, spec.rng().uniform(step, Stream::kActionSelection, /*actor=*/0, agent));
 }
@@ -52,8 +46,8 @@ int RealAction(const RunSpec& spec, const ProbabilityTable& table, std::uint64_t
   return RealActionOn(spec, table.probabilities(id), step, agent);
 }
 
-int RealActionAhead(const RunSpec& spec, const ProbabilityTable& table, const DummyLayout& layout, double K,
-                    const wire::Tick& tick, const PendingUpdate& own, const wire::Tick& next, int agent) {
+int RealActionAhead(const RunSpec& spec, const ProbabilityTable& table, const DummyLayout& layout,
+                    const LaParams& params, const wire::Tick& tick, const PendingUpdate& own, const wire::Tick& next, int agent) {
   LAMAS_CHECK(next.step() == tick.step() + 1, "an action one step ahead of the table");
   const StateId state = next.old_state();
   const AutomatonId id = table.automaton(state, agent);
@@ -66,11 +60,11 @@ int RealActionAhead(const RunSpec& spec, const ProbabilityTable& table, const Du
   } else if (const int g = layout.group_at(state); g >= 0 && layout.acts(g, tick.old_state(), tick.dummies_act())) {
     std::vector<PendingUpdate> dummies;
     const int groups[] = {g};
-    DummyUpdates(spec, table, layout, K, tick.step(), groups, dummies);
+    DummyUpdates(spec, table, layout, params, tick.step(), groups, dummies);
     update = dummies.at(static_cast<std::size_t>(agent));
     LAMAS_CHECK(update->automaton == id, "a dummy group updates its state's automata agent by agent");
   }
-  if (update) UpdateSModel(p, update->action, update->beta, spec.params().scheme);
+  if (update) UpdateSModel(p, update->action, update->beta, params.scheme);
   return RealActionOn(spec, p, next.step(), agent);
 }
 
@@ -126,17 +120,16 @@ ActorMove FromTransition(const RunSpec& spec, const wire::Transition& in) {
   return move;
 }
 
-PendingUpdate RealUpdate(const RunSpec& spec, const ProbabilityTable& table, double K,
+PendingUpdate RealUpdate(const RunSpec& spec, const ProbabilityTable& table, const LaParams& params,
                          const ActorMove& move, int agent) {
   std::vector<PendingUpdate> updates;
-  AppendReinforcements(*spec.game, table, move, ParamsWithK(spec, K), nullptr, updates);
+  AppendReinforcements(*spec.game, table, move, params, nullptr, updates);
   return updates.at(static_cast<std::size_t>(agent));
 }
 
 void DummyUpdates(const RunSpec& spec, const ProbabilityTable& table, const DummyLayout& layout,
-                  double K, std::uint64_t step, std::span<const int> groups,
+                  const LaParams& params, std::uint64_t step, std::span<const int> groups,
                   std::vector<PendingUpdate>& out) {
-  const LaParams params = ParamsWithK(spec, K);
   const StepDraws draws(spec.rng(), step, spec.game->num_agents());  // shared by every group
   for (int g : groups) {
     const ActorMove move = PlayActor(*spec.game, table, draws, g + 1, layout.position(g));

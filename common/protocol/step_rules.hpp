@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "common/algorithms/dummy_agents.hpp"
+#include "common/algorithms/episode_driver.hpp"
 #include "common/algorithms/la_step.hpp"
 #include "common/protocol/partition_map.hpp"
 #include "common/protocol/run_spec.hpp"
@@ -51,6 +52,22 @@ class DummyLayout {
   std::vector<int> acting_;
 };
 
+// The LA parameters at each episode's K (KByEpisode; Experiment 9 grows K per
+// episode), built once per process: a machine keeps one and passes at(episode)
+// to the functions below (EntropyScale recomputes only when K changes).
+class EpisodeParams {
+ public:
+  explicit EpisodeParams(const RunSpec& spec) : params_(spec.params()), K_(spec.config) {}
+  const LaParams& at(std::uint64_t episode) {
+    params_.entropy.set_K(K_.at(episode));
+    return params_;
+  }
+
+ private:
+  LaParams params_;
+  KByEpisode K_;
+};
+
 // The episode's first state (LaLearner::episode_start): `step` is the global
 // step counter when the episode begins.
 StateId EpisodeStart(const RunSpec& spec, std::uint64_t step);
@@ -68,9 +85,9 @@ int RealAction(const RunSpec& spec, const ProbabilityTable& table, std::uint64_t
 // reinforcement of step t) when it stayed there, else the one of the dummy
 // group on that state when the group acted (computed here, S7), else not
 // updated. The same arithmetic as the store's (UpdateSModel), so the same
-// action as RealAction on version t + 1. `K`: K of tick's episode.
-int RealActionAhead(const RunSpec& spec, const ProbabilityTable& table, const DummyLayout& layout, double K,
-                    const wire::Tick& tick, const PendingUpdate& own, const wire::Tick& next, int agent);
+// action as RealAction on version t + 1. `params`: those of tick's episode.
+int RealActionAhead(const RunSpec& spec, const ProbabilityTable& table, const DummyLayout& layout,
+                    const LaParams& params, const wire::Tick& tick, const PendingUpdate& own, const wire::Tick& next, int agent);
 
 // The real agents' transition (PlayActor's draw with u(step, kTransition, 0)).
 ActorMove RealTransition(const RunSpec& spec, std::uint64_t step, StateId state,
@@ -82,12 +99,12 @@ wire::Transition ToTransition(const RunSpec& spec, std::uint64_t episode, std::u
 ActorMove FromTransition(const RunSpec& spec, const wire::Transition& transition);
 
 // Agent `agent`'s reinforcement of the real move (AppendReinforcements, entry `agent`).
-PendingUpdate RealUpdate(const RunSpec& spec, const ProbabilityTable& table, double K,
+PendingUpdate RealUpdate(const RunSpec& spec, const ProbabilityTable& table, const LaParams& params,
                          const ActorMove& move, int agent);
 
 // Appends every update of `groups` (dummy group ids) for `step` to `out`.
 void DummyUpdates(const RunSpec& spec, const ProbabilityTable& table, const DummyLayout& layout,
-                  double K, std::uint64_t step, std::span<const int> groups,
+                  const LaParams& params, std::uint64_t step, std::span<const int> groups,
                   std::vector<PendingUpdate>& out);
 
 // The automata step t updates, in LaLearner::step's order: the real agents'

@@ -232,7 +232,7 @@ class StoreMachine::Impl {
     peer_ready_.assign(spec().partitions, 0);
     peer_seen_.assign(spec().partitions, 0);
     collector_.emplace(spec(), seat_, *layout_, *table_);
-    K_.emplace(spec().config);
+    params_.emplace(spec());
     position_.emplace(spec());
     changed_.assign(NumShards(spec()), 0);
     group_partition_.resize(layout_->num_groups());
@@ -428,7 +428,7 @@ class StoreMachine::Impl {
     std::vector<int> acting = layout_->acting(tick.old_state(), tick.dummies_act());
     if (view_) std::erase_if(acting, [&](int g) { return group_partition_[g] != config_.partition; });
     own_.clear();
-    DummyUpdates(spec(), view_ ? view_->table() : *table_, *layout_, K_->at(tick.episode()), tick.step(), acting,
+    DummyUpdates(spec(), view_ ? view_->table() : *table_, *layout_, params_->at(tick.episode()), tick.step(), acting,
                  own_);
     counters_.own_dummy_updates += collector_->hold_computed(own_);
   }
@@ -643,10 +643,23 @@ class StoreMachine::Impl {
     const std::uint64_t agent_steps = lockstep() ? version : agent_steps_;
     const ShardSpan own = map_->shards(config_.partition);
     for (std::uint32_t s = own.first; s < own.end; ++s) {
-      publish_shard(MakeShard(spec(), *table_, s, version, agent_steps), out);
+      publish_shard(shard_of(s, version, agent_steps), out);
       changed_[s] = 0;
     }
     published_agent_steps_ = agent_steps_;
+  }
+
+  // Shard `s` of the table; async: with each agent's progress on this
+  // partition, so an agent can tell which of its own updates it holds.
+  wire::AutomatonShard shard_of(std::uint32_t s, std::uint64_t version, std::uint64_t agent_steps) const {
+    wire::AutomatonShard shard = MakeShard(spec(), *table_, s, version, agent_steps);
+    if (!lockstep()) {
+      for (std::uint32_t i = 0; i < static_cast<std::uint32_t>(spec().game->num_agents()); ++i) {
+        const auto next = agent_next_step_.find(i);
+        shard.agent_next_steps().push_back(next == agent_next_step_.end() ? 0 : next->second);
+      }
+    }
+    return shard;
   }
 
   void publish_shard(wire::AutomatonShard shard, Outbox& out) {
@@ -668,7 +681,7 @@ class StoreMachine::Impl {
     const ShardSpan own = map_->shards(config_.partition);
     for (std::uint32_t s = own.first; s < own.end; ++s) {
       if (!changed_[s]) continue;
-      publish_shard(MakeShard(spec(), *table_, s, version_, agent_steps_), out);
+      publish_shard(shard_of(s, version_, agent_steps_), out);
       automata += spec().shard_size;
       changed_[s] = 0;
     }
@@ -750,7 +763,7 @@ class StoreMachine::Impl {
   std::optional<RunPosition> position_;
   std::optional<CheckpointSchedule> schedule_;
   std::optional<WalkerRoster> roster_;
-  std::optional<KByEpisode> K_;
+  std::optional<EpisodeParams> params_;
   std::vector<PendingUpdate> own_;       // lockstep: the updates cover_unwalked computed
   std::uint64_t covered_step_ = ~0ull;   // ... and the step they are of
   StoreCounters counters_;

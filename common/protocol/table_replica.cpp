@@ -44,6 +44,7 @@ TableReplica::TableReplica(const RunSpec& spec)
       versions_(NumShards(spec), 0),
       received_(NumShards(spec), 0),
       missing_(NumShards(spec)),
+      agent_next_(static_cast<std::size_t>(NumShards(spec)) * static_cast<std::size_t>(spec.game->num_agents()), 0),
       staging_(spec.mode == RunMode::kLockstep && spec.partitions > 1) {
   if (staging_) staged_.resize(NumShards(spec));
 }
@@ -51,6 +52,10 @@ TableReplica::TableReplica(const RunSpec& spec)
 bool TableReplica::valid(const wire::AutomatonShard& shard, const ShardView& view) const {
   if (shard.run_id() != spec_->run_id || shard.game_hash() != spec_->game_hash) return false;
   if (shard.shard() >= versions_.size() || shard.shard_count() != versions_.size()) return false;
+  if (!shard.agent_next_steps().empty() &&
+      shard.agent_next_steps().size() != static_cast<std::size_t>(table_.num_agents())) {
+    return false;
+  }
   const ShardRange range =
       RangeOfShard(shard.shard(), spec_->total_automata, spec_->shard_size);
   if (view.first() != range.first || view.count() != range.count) return false;
@@ -103,6 +108,33 @@ void TableReplica::write(const ShardView& view, const wire::AutomatonShard& shar
   }
   versions_[s] = shard.version();
   agent_steps_ = std::max<std::uint64_t>(agent_steps_, shard.agent_steps());
+  const auto n = static_cast<std::size_t>(table_.num_agents());
+  const std::vector<std::uint64_t>& next = shard.agent_next_steps();
+  for (std::size_t i = 0; i < n; ++i) agent_next_[s * n + i] = next.empty() ? 0 : next[i];
+  if (!own_.empty()) reapply_own(view.first(), view.first() + view.count());
+}
+
+void TableReplica::apply_own(int agent, std::uint64_t step, const PendingUpdate& update) {
+  LAMAS_CHECK(agent >= 0 && agent < table_.num_agents() && update.automaton >= 0 &&
+                  update.automaton < table_.num_automata(),
+              "an own update of a real agent and an automaton of the table");
+  table_.update(update.automaton, update.action, update.beta, spec_->params().scheme);
+  own_.push_back({agent, step, update});
+  if (own_.size() > kMaxOwnUpdates) own_.pop_front();
+}
+
+void TableReplica::reapply_own(std::uint32_t first, std::uint32_t end) {
+  const auto n = static_cast<std::size_t>(table_.num_agents());
+  const auto in_range = [&](const OwnUpdate& u) {
+    return static_cast<std::uint32_t>(u.update.automaton) >= first && static_cast<std::uint32_t>(u.update.automaton) < end;
+  };
+  std::erase_if(own_, [&](const OwnUpdate& u) {
+    const std::size_t shard = static_cast<std::size_t>(u.update.automaton) / spec_->shard_size;
+    return in_range(u) && agent_next_[shard * n + static_cast<std::size_t>(u.agent)] > u.step;
+  });
+  for (const OwnUpdate& u : own_) {
+    if (in_range(u)) table_.update(u.update.automaton, u.update.action, u.update.beta, spec_->params().scheme);
+  }
 }
 
 void TableReplica::advance() {

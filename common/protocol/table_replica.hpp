@@ -16,11 +16,13 @@
 #pragma once
 
 #include <cstdint>
+#include <deque>
 #include <limits>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "common/algorithms/la_step.hpp"
 #include "common/automata/probability_table.hpp"
 #include "common/protocol/run_spec.hpp"
 #include "common/protocol/shard_view.hpp"
@@ -53,6 +55,19 @@ class TableReplica {
   // The highest agent_steps of any shard held: async agents act on a table
   // that holds their own updates up to a bound (real_agent.hpp).
   std::uint64_t agent_steps() const { return agent_steps_; }
+  // Async agents: the agent's own update of `step`, applied to this table now
+  // and again over every newer shard of its automaton that does not hold it
+  // yet (the shard's agent_next_steps entry of `agent` at most `step`), until
+  // one does. So the table an agent reads holds all its own updates however
+  // far the store's shards lag: it need not wait for the store to act on
+  // them (agent_machine.cpp). At most kMaxOwnUpdates wait (the oldest go first:
+  // one that long unpublished is one a restarted store lost). The store may
+  // have applied walkers' updates of the automaton before the agent's, so the
+  // agent's table is not one the store held: async's tables never are.
+  void apply_own(int agent, std::uint64_t step, const PendingUpdate& update);
+  std::size_t own_waiting() const { return own_.size(); }
+  static constexpr std::size_t kMaxOwnUpdates = 64;
+
   // "at version V" or "incomplete", for the logs of a waiting process.
   std::string describe() const;
   std::uint64_t refused() const { return refused_; }
@@ -63,6 +78,15 @@ class TableReplica {
   void write(const ShardView& view, const wire::AutomatonShard& shard);
   // Staging: applies the staged shards once every shard has a newer version.
   void advance();
+  // The own updates of automata [first, end) that the shards just written do
+  // not hold, applied again in step order; the rest are dropped.
+  void reapply_own(std::uint32_t first, std::uint32_t end);
+
+  struct OwnUpdate {
+    int agent;
+    std::uint64_t step;
+    PendingUpdate update;
+  };
 
   const RunSpec* spec_;
   ProbabilityTable table_;
@@ -71,6 +95,8 @@ class TableReplica {
   std::uint32_t missing_;
   std::uint64_t refused_ = 0;
   std::uint64_t agent_steps_ = 0;
+  std::vector<std::uint64_t> agent_next_;  // per shard and agent: AutomatonShard.agent_next_steps
+  std::deque<OwnUpdate> own_;              // in step order
   // Lockstep with several store partitions: each publishes its shards of
   // version t + 1 once its own part of step t is applied, while another may
   // still wait for step t's updates, computed from version t. A shard newer

@@ -85,7 +85,7 @@ class WalkerMachine::Impl {
   void begin(Time now, Outbox& out) {
     replica_.emplace(spec());
     layout_.emplace(spec());
-    K_.emplace(spec().config);
+    params_.emplace(spec());
     map_.emplace(spec());
     sent_to_.assign(spec().partitions, 0);
     heartbeat(now, out);
@@ -155,7 +155,7 @@ class WalkerMachine::Impl {
       if (std::find(groups_.begin(), groups_.end(), g) != groups_.end()) mine_.push_back(g);
     }
     updates_.clear();
-    DummyUpdates(spec(), replica_->table(), *layout_, K_->at(tick.episode()), tick.step(), mine_, updates_);
+    DummyUpdates(spec(), replica_->table(), *layout_, params_->at(tick.episode()), tick.step(), mine_, updates_);
     send(tick.step(), out);
   }
 
@@ -164,7 +164,7 @@ class WalkerMachine::Impl {
   // ends where the pace cap stops the walker, so nothing waits in it.
   void play_async(Outbox& out) {
     const StateId real_state = tick_ ? tick_->old_state() : kNoState;
-    const double K = K_->at(tick_ ? tick_->episode() : 0);
+    const LaParams& params = params_->at(tick_ ? tick_->episode() : 0);
     const auto per_group = static_cast<std::size_t>(spec().game->num_agents());
     const auto limit = static_cast<std::size_t>(config_.batch);
     updates_.clear();
@@ -177,7 +177,7 @@ class WalkerMachine::Impl {
         ++sweep_;
       }
       if (layout_->position(g) == real_state) continue;
-      DummyUpdates(spec(), replica_->table(), *layout_, K, async_base_ + sweep_, std::span<const int>(&g, 1), updates_);
+      DummyUpdates(spec(), replica_->table(), *layout_, params, async_base_ + sweep_, std::span<const int>(&g, 1), updates_);
     }
     if (!updates_.empty()) send(replica_->min_version(), out);
   }
@@ -218,7 +218,7 @@ class WalkerMachine::Impl {
   std::uint64_t async_base_;
   std::optional<TableReplica> replica_;
   std::optional<DummyLayout> layout_;
-  std::optional<KByEpisode> K_;
+  std::optional<EpisodeParams> params_;
   std::optional<PartitionMap> map_;
   std::vector<std::uint64_t> sent_to_;  // reinforcements sent, per store partition
   std::optional<wire::Tick> tick_;

@@ -94,7 +94,7 @@ void BM_AgentUpdate(benchmark::State& state) {
   ProbabilityTable table(*spec.game);
   const int joint[2] = {0, 0};
   const ActorMove move = RealTransition(spec, 0, spec.game->start_state(), joint);
-  for (auto _ : state) benchmark::DoNotOptimize(RealUpdate(spec, table, 1.0, move, 0));
+  for (auto _ : state) benchmark::DoNotOptimize(RealUpdate(spec, table, spec.params(), move, 0));
 }
 BENCHMARK(BM_AgentUpdate);
 
@@ -110,7 +110,7 @@ void BM_WalkerPerUpdate(benchmark::State& state) {
   std::int64_t updates = 0;
   for (auto _ : state) {
     out.clear();
-    DummyUpdates(spec, table, layout, 1.0, step++, groups, out);
+    DummyUpdates(spec, table, layout, spec.params(), step++, groups, out);
     updates += static_cast<std::int64_t>(out.size());
   }
   state.SetItemsProcessed(updates);

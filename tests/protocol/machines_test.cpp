@@ -211,8 +211,8 @@ TEST(RoleMachines, ALockstepAgentAnswersTheNextTickBeforeTheStorePublishesItsTab
   ASSERT_FALSE(game.is_terminal(move.outcome.next));
   DummyLayout layout(spec);
   std::vector<PendingUpdate> updates;
-  for (int i = 0; i < game.num_agents(); ++i) updates.push_back(RealUpdate(spec, table, spec.config.K, move, i));
-  DummyUpdates(spec, table, layout, spec.config.K, 0, layout.acting(tick.old_state(), true), updates);
+  for (int i = 0; i < game.num_agents(); ++i) updates.push_back(RealUpdate(spec, table, spec.params(), move, i));
+  DummyUpdates(spec, table, layout, spec.params(), 0, layout.acting(tick.old_state(), true), updates);
   ProbabilityTable next_table = table;
   ApplyUpdates(updates, spec.params().scheme, next_table);
 
@@ -226,6 +226,61 @@ TEST(RoleMachines, ALockstepAgentAnswersTheNextTickBeforeTheStorePublishesItsTab
   ASSERT_EQ(answered.size(), 2u) << "no answer to Tick(1) on version 0";
   EXPECT_EQ(answered[1].step(), 1u);
   EXPECT_EQ(static_cast<int>(answered[1].action()), RealAction(spec, next_table, 1, next.old_state(), 0));
+}
+
+// Async, max-staleness 0: the agent's replica holds its own updates from the
+// moment it makes them, so after Transition(t) it answers Tick(t + 1) from
+// them without any shard of the store, and an answered step's Transition is
+// what it waits for. 400 steps on the fresh table's one publication: every
+// answer is the action of the table with all the agent's own updates applied,
+// and in some steps that differs from the action of the table without them.
+TEST(RoleMachines, AnAsyncAgentActsOnItsOwnUpdatesWithoutWaitingForTheStore) {
+  const RunSpec spec = MakeRunSpec(LoadGame("gg1"), Proposed(50), /*seed=*/3, RunMode::kAsync, /*run_id=*/9);
+  const MarkovGame& game = *spec.game;
+  AgentMachine agent(AgentConfig{});
+  std::vector<wire::AgentAction> answered;
+  const auto feed = [&](const Payload& p) {
+    Outbox out;
+    agent.on_input(Time(0), Delivery{&p, 1}, out);
+    for (Effect& e : out.effects) {
+      if (const auto* sent = std::get_if<Payload>(&e); sent != nullptr && std::holds_alternative<wire::AgentAction>(*sent)) {
+        answered.push_back(std::get<wire::AgentAction>(*sent));
+      }
+    }
+  };
+  const ProbabilityTable published(game);  // the store's only publication
+  ProbabilityTable own = published;        // with agent 0's own updates
+  feed(Payload(ToGameSpec(spec)));
+  for (std::uint32_t s = 0; s < NumShards(spec); ++s) feed(Payload(MakeShard(spec, published, s, 0, 0)));
+  const auto tick_at = [&](std::uint64_t step, StateId state) {
+    wire::Tick tick;
+    tick.run_id(spec.run_id);
+    tick.step(step);
+    tick.old_state(state);
+    tick.dummies_act(true);
+    return tick;
+  };
+  StateId state = game.start_state();
+  feed(Payload(tick_at(0, state)));
+  int changed_by_own = 0;
+  for (std::uint64_t step = 0; step < 400; ++step) {
+    ASSERT_EQ(answered.size(), step + 1) << "Tick(" << step << ") not answered without the store";
+    const int expected = RealAction(spec, own, step, state, 0);
+    ASSERT_EQ(answered.back().step(), step);
+    ASSERT_EQ(static_cast<int>(answered.back().action()), expected) << "step " << step;
+    if (expected != RealAction(spec, published, step, state, 0)) ++changed_by_own;
+
+    const int joint[2] = {expected, RealAction(spec, published, step, state, 1)};
+    const ActorMove move = RealTransition(spec, step, state, joint);
+    const PendingUpdate update = RealUpdate(spec, own, spec.params(), move, 0);
+    own.update(update.automaton, update.action, update.beta, spec.params().scheme);
+    state = game.is_terminal(move.outcome.next) ? EpisodeStart(spec, step + 1) : move.outcome.next;
+    // Tick(t + 1) before Transition(t): the agent waits for its own update.
+    feed(Payload(tick_at(step + 1, state)));
+    ASSERT_EQ(answered.size(), step + 1) << "Tick(" << step + 1 << ") answered before step " << step << " was reinforced";
+    feed(Payload(ToTransition(spec, 0, step, move)));
+  }
+  EXPECT_GT(changed_by_own, 0) << "no step where the agent's own updates change its action";
 }
 
 // --- the store, one input at a time ------------------------------------------

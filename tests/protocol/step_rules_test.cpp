@@ -29,7 +29,7 @@ TEST(StepRules, AnActionAheadOfTheTableIsTheOneDrawnFromTheNextVersion) {
   const MarkovGame& game = *spec.game;
   DummyLayout layout(spec);
   ProbabilityTable table(game);
-  const double K = 1.0;
+  const LaParams& params = spec.params();
   int differs = 0, own = 0, dummy = 0;
   StateId state = game.start_state();
   for (std::uint64_t step = 0; step < 3000; ++step) {
@@ -38,14 +38,14 @@ TEST(StepRules, AnActionAheadOfTheTableIsTheOneDrawnFromTheNextVersion) {
     for (int i = 0; i < game.num_agents(); ++i) joint.push_back(RealAction(spec, table, step, state, i));
     const ActorMove move = RealTransition(spec, step, state, joint);
     std::vector<PendingUpdate> updates;
-    for (int i = 0; i < game.num_agents(); ++i) updates.push_back(RealUpdate(spec, table, K, move, i));
+    for (int i = 0; i < game.num_agents(); ++i) updates.push_back(RealUpdate(spec, table, params, move, i));
     const std::vector<int> acting = layout.acting(state, tick.dummies_act());
-    DummyUpdates(spec, table, layout, K, step, acting, updates);
+    DummyUpdates(spec, table, layout, params, step, acting, updates);
     const StateId next_state = game.is_terminal(move.outcome.next) ? EpisodeStart(spec, step + 1) : move.outcome.next;
     const wire::Tick next = TickAt(step + 1, next_state, false);
     std::vector<int> ahead;
     for (int i = 0; i < game.num_agents(); ++i) {
-      ahead.push_back(RealActionAhead(spec, table, layout, K, tick, updates[i], next, i));
+      ahead.push_back(RealActionAhead(spec, table, layout, params, tick, updates[i], next, i));
     }
     const int g = layout.group_at(next_state);
     own += next_state == state;

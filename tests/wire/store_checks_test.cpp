@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 
+#include "common/automata/s_model.hpp"
 #include "common/games/registry.hpp"
 #include "common/protocol/stall_notice.hpp"
 #include "common/protocol/store_core.hpp"
@@ -119,6 +120,53 @@ TEST(TableReplicaAgentSteps, ReplicaKnowsTheNewestAgentStepsItHoldsAndIgnoresOld
   EXPECT_EQ(replica.agent_steps(), 12u);
   ASSERT_TRUE(replica.apply(MakeShard(spec, table, 0, /*version=*/120, /*agent_steps=*/13)));
   EXPECT_EQ(replica.agent_steps(), 13u);
+}
+
+// An async agent's own update stays in its replica over every shard of its
+// automaton whose agent_next_steps entry says the store has not applied it,
+// applied after the shard's values (a walker's update may come first at the
+// store), and goes once one says it has; a shard of other automata keeps it.
+TEST(TableReplicaOwnUpdates, AnOwnUpdateStaysOverShardsWithoutItAndGoesWithTheFirstThatHoldsIt) {
+  const RunSpec spec = MakeRunSpec(LoadGame("gg1"), RunConfig{}, /*seed=*/1, RunMode::kAsync, /*run_id=*/7, /*partitions=*/2);
+  ASSERT_GE(NumShards(spec), 2u);
+  const LinearScheme& scheme = spec.params().scheme;
+  ProbabilityTable store(*spec.game);
+  TableReplica replica(spec);
+  for (std::uint32_t s = 0; s < NumShards(spec); ++s) ASSERT_TRUE(replica.apply(MakeShard(spec, store, s, 1, 0)));
+  const AutomatonId a = store.automaton(spec.game->start_state(), 0);
+  ASSERT_EQ(static_cast<std::uint32_t>(a) / spec.shard_size, 0u);
+  const PendingUpdate own{a, 0, 0.5};
+  const auto with_own = [&](std::span<const double> p) {
+    std::vector<double> v(p.begin(), p.end());
+    UpdateSModel(v, own.action, own.beta, scheme);
+    return v;
+  };
+  const auto held = [&] {
+    const auto p = replica.table().probabilities(a);
+    return std::vector<double>(p.begin(), p.end());
+  };
+  const auto shard = [&](std::uint32_t s, std::uint64_t version, std::vector<std::uint64_t> next) {
+    wire::AutomatonShard out = MakeShard(spec, store, s, version, 0);
+    out.agent_next_steps(std::move(next));
+    return out;
+  };
+
+  replica.apply_own(/*agent=*/0, /*step=*/5, own);
+  EXPECT_EQ(held(), with_own(store.probabilities(a)));
+  store.update(a, 1, 0.3, scheme);  // a walker's update, applied by the store first
+  ASSERT_TRUE(replica.apply(shard(0, 2, {5, 9})));  // agent 0's step 5 not in yet
+  EXPECT_EQ(held(), with_own(store.probabilities(a)));
+  ASSERT_TRUE(replica.apply(shard(1, 3, {6, 9})));  // the other shard holds it: not a's
+  EXPECT_EQ(replica.own_waiting(), 1u);
+  EXPECT_EQ(held(), with_own(store.probabilities(a)));
+  store.update(a, own.action, own.beta, scheme);  // the store applies it
+  ASSERT_TRUE(replica.apply(shard(0, 4, {6, 0})));
+  EXPECT_EQ(replica.own_waiting(), 0u);
+  const auto p = store.probabilities(a);
+  EXPECT_EQ(held(), std::vector<double>(p.begin(), p.end()));
+
+  EXPECT_FALSE(replica.apply(shard(0, 5, {6})));  // one entry for a game of two agents
+  EXPECT_EQ(replica.refused(), 1u);
 }
 
 TEST(StallNotice, IsDueOncePerStepAndOnlyAfterTheStepHasWaitedTwoSeconds) {
