@@ -22,7 +22,7 @@ void AddAgentFlags(CLI::App& app, AgentOptions& options) {
   app.add_option("--expect-game-hash", options.expect_game_hash,
                  "refuse a run whose game has another SHA-256");
   app.add_option("--max-staleness", options.max_staleness,
-                 "async: steps the agents' own updates may lag behind in the table they act on")
+                 "async: steps the store's table may lag behind the agents, whose own updates are always in theirs")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
   app.add_option("--staleness-wait-ms", options.staleness_wait_ms,

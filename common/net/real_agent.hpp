@@ -6,12 +6,18 @@
 // on Transition(t) it sends its one reinforcement (Eq. 13) to the store. Both
 // answers are pure functions of (seed, step, table), so answering a repeated
 // Tick or Transition again is harmless.
-// Async: it answers Tick(t) on a table that holds its own (and the other
-// agents') updates up to step t - 1 - max_staleness (AutomatonShard.agent_steps),
-// waiting at most staleness_wait_ms for it: a table tens of steps old made
-// async learning fall into the collision loop of GG1 far more often than in
-// process (docs/dds-figures.md, async quality). The wait is a bound, not a
-// lock: a store restarted without some updates does not stop the run.
+// Async: its replica applies each of its own updates as it makes it and
+// again over every shard the store publishes without it
+// (AutomatonShard.agent_next_steps), so its table always holds all its own
+// updates; it answers Tick(t) once it has reinforced the step it answered
+// last and the store's table holds the agents' updates up to step
+// t - 1 - max_staleness (AutomatonShard.agent_steps): a bound on the dummy
+// work its table may lack, since the walkers' batches queue at the store with
+// the agents'. It waits at most staleness_wait_ms: a table tens of steps old,
+// without the agent's own last updates, made async learning fall into the
+// collision loop of GG1 far more often than in process (docs/dds-figures.md,
+// async quality). The wait is a bound, not a lock: a store restarted without
+// some updates does not stop the run.
 //
 //   RealAgent agent(options, stop);   // options.agent = 0
 //   RunEnd end = agent.run();         // until the final EpisodeReport

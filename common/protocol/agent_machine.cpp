@@ -7,9 +7,9 @@
 // step t (RealActionAhead: the one automaton it reads as step t leaves it),
 // without waiting for the store's version t + 1, when it has answered Tick(t)
 // and reinforced step t on version t. Async: the agent's replica holds its
-// own updates from the moment it makes them (TableReplica::apply_own), so once
-// it has acted on a table the store vouched for (agent_steps), it waits only
-// for the Transitions of the steps it answered, never for the store.
+// own updates from the moment it makes them (TableReplica::apply_own), so the
+// store's table may lag max_staleness steps behind without the agent's table
+// lacking any of its own updates.
 #include <map>
 #include <optional>
 
@@ -91,20 +91,25 @@ class AgentMachine::Impl {
     return spec().mode == RunMode::kLockstep ? replica_->at_version(step) : replica_->complete();
   }
 
-  // Async: the table holds the agent's own updates up to the staleness bound:
-  // the store's shards say so (agent_steps), or, once they have said so once,
-  // the replica holds them itself (apply_own) and every step answered before
-  // the bound is reinforced; or the bounded wait for them is over.
+  // Async: the store's table holds the agents' updates up to max_staleness
+  // steps back (its shards' agent_steps: what bounds the dummy work the table
+  // may lack, since the walkers' batches queue at the store with the agents'),
+  // and the agent's own table holds every own update before the step: the
+  // store's shards say so, or, once they have said so once, the replica holds
+  // them itself (apply_own) and the last step answered is reinforced. Or the
+  // bounded wait for all that is over.
   bool fresh_enough(const wire::Tick& tick, Time now) {
     if (spec().mode != RunMode::kAsync) return true;
+    if (now - tick_seen_ >= config_.staleness_wait) return true;
     const auto lag = static_cast<std::uint64_t>(config_.max_staleness);
     const std::uint64_t need = tick.step() > lag ? tick.step() - lag : 0;
-    if (replica_->agent_steps() >= need) {
+    const std::uint64_t held = replica_->agent_steps();
+    if (held < need) return false;
+    if (held >= tick.step()) {
       own_tracked_ = true;
       return true;
     }
-    if (own_tracked_ && (!unreinforced_ || *unreinforced_ >= need)) return true;
-    return now - tick_seen_ >= config_.staleness_wait;
+    return own_tracked_ && !unreinforced_;
   }
 
   void notice_stall(Time now, Outbox& out) {
@@ -216,8 +221,8 @@ class AgentMachine::Impl {
   Time sent_at_{};
   std::uint64_t sent_step_ = ~0ull;
   std::uint64_t batches_ = 0;
-  // Async: the replica holds every own update since the agent first acted on
-  // a table the store vouched for; the last step answered and not reinforced.
+  // Async: the replica holds every own update since the store's shards first
+  // held all of them; the last step answered and not reinforced.
   bool own_tracked_ = false;
   std::optional<std::uint64_t> unreinforced_;
   StallNotice stall_;

@@ -112,6 +112,8 @@ class WalkerMachine::Impl {
       }
     }
     self_.take_groups(groups_, assigned_);
+    mine_flag_.assign(static_cast<std::size_t>(layout_->num_groups()), 0);
+    for (int g : groups_) mine_flag_[static_cast<std::size_t>(g)] = 1;
     cursor_ = 0;
     // Lockstep: the current step is computed again for the new groups.
     if (tick_ && lockstep()) due_[tick_->step()] = *tick_;
@@ -152,7 +154,7 @@ class WalkerMachine::Impl {
     if (!tick.dummies_act() || groups_.empty()) return;
     mine_.clear();
     for (int g : layout_->acting(tick.old_state(), true)) {
-      if (std::find(groups_.begin(), groups_.end(), g) != groups_.end()) mine_.push_back(g);
+      if (mine_flag_[static_cast<std::size_t>(g)] != 0) mine_.push_back(g);
     }
     updates_.clear();
     DummyUpdates(spec(), replica_->table(), *layout_, params_->at(tick.episode()), tick.step(), mine_, updates_);
@@ -226,6 +228,7 @@ class WalkerMachine::Impl {
   std::uint64_t epoch_ = 0;
   std::vector<int> assigned_;
   std::vector<int> groups_;
+  std::vector<std::uint8_t> mine_flag_;  // per dummy group: in groups_ (a lookup per acting group, not a search)
   std::vector<int> mine_;
   std::vector<PendingUpdate> updates_;
   std::size_t cursor_ = 0;

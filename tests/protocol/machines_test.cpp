@@ -228,59 +228,108 @@ TEST(RoleMachines, ALockstepAgentAnswersTheNextTickBeforeTheStorePublishesItsTab
   EXPECT_EQ(static_cast<int>(answered[1].action()), RealAction(spec, next_table, 1, next.old_state(), 0));
 }
 
-// Async, max-staleness 0: the agent's replica holds its own updates from the
-// moment it makes them, so after Transition(t) it answers Tick(t + 1) from
-// them without any shard of the store, and an answered step's Transition is
-// what it waits for. 400 steps on the fresh table's one publication: every
-// answer is the action of the table with all the agent's own updates applied,
-// and in some steps that differs from the action of the table without them.
-TEST(RoleMachines, AnAsyncAgentActsOnItsOwnUpdatesWithoutWaitingForTheStore) {
-  const RunSpec spec = MakeRunSpec(LoadGame("gg1"), Proposed(50), /*seed=*/3, RunMode::kAsync, /*run_id=*/9);
-  const MarkovGame& game = *spec.game;
-  AgentMachine agent(AgentConfig{});
-  std::vector<wire::AgentAction> answered;
-  const auto feed = [&](const Payload& p) {
-    Outbox out;
-    agent.on_input(Time(0), Delivery{&p, 1}, out);
-    for (Effect& e : out.effects) {
-      if (const auto* sent = std::get_if<Payload>(&e); sent != nullptr && std::holds_alternative<wire::AgentAction>(*sent)) {
-        answered.push_back(std::get<wire::AgentAction>(*sent));
-      }
+// An async agent of GG1 fed by hand: the store's fresh table published once
+// (agent_steps 0), then Ticks and Transitions as the referee sends them, with
+// the agent's own updates applied to `own` the way its replica must.
+class AsyncAgentByHand {
+ public:
+  explicit AsyncAgentByHand(int max_staleness)
+      : spec_(MakeRunSpec(LoadGame("gg1"), Proposed(50), /*seed=*/3, RunMode::kAsync, /*run_id=*/9)),
+        agent_(Config(max_staleness)),
+        published_(*spec_.game),
+        own_(published_),
+        state_(spec_.game->start_state()) {
+    feed(Payload(ToGameSpec(spec_)));
+    for (std::uint32_t s = 0; s < NumShards(spec_); ++s) feed(Payload(MakeShard(spec_, published_, s, 0, 0)));
+    feed(Payload(TickAt(0)));
+  }
+
+  // The referee's step `step` (answered) played out: its Transition after
+  // Tick(step + 1), which the agent must not answer before its reinforcement.
+  // Returns whether Tick(step + 1) was answered.
+  bool play(std::uint64_t step) {
+    const int joint[2] = {static_cast<int>(answered_.back().action()), RealAction(spec_, published_, step, state_, 1)};
+    const ActorMove move = RealTransition(spec_, step, state_, joint);
+    const PendingUpdate update = RealUpdate(spec_, own_, spec_.params(), move, 0);
+    own_.update(update.automaton, update.action, update.beta, spec_.params().scheme);
+    state_ = spec_.game->is_terminal(move.outcome.next) ? EpisodeStart(spec_, step + 1) : move.outcome.next;
+    const std::size_t before = answered_.size();
+    feed(Payload(TickAt(step + 1)));
+    EXPECT_EQ(answered_.size(), before) << "Tick(" << step + 1 << ") answered before step " << step << " was reinforced";
+    feed(Payload(ToTransition(spec_, 0, step, move)));
+    return answered_.size() > before;
+  }
+  void publish_agent_steps(std::uint64_t agent_steps) {
+    for (std::uint32_t s = 0; s < NumShards(spec_); ++s) {
+      feed(Payload(MakeShard(spec_, published_, s, 1 + agent_steps, agent_steps)));
     }
-  };
-  const ProbabilityTable published(game);  // the store's only publication
-  ProbabilityTable own = published;        // with agent 0's own updates
-  feed(Payload(ToGameSpec(spec)));
-  for (std::uint32_t s = 0; s < NumShards(spec); ++s) feed(Payload(MakeShard(spec, published, s, 0, 0)));
-  const auto tick_at = [&](std::uint64_t step, StateId state) {
+  }
+
+  const std::vector<wire::AgentAction>& answered() const { return answered_; }
+  int expected(std::uint64_t step) const { return RealAction(spec_, own_, step, state_, 0); }
+  int without_own(std::uint64_t step) const { return RealAction(spec_, published_, step, state_, 0); }
+
+ private:
+  static AgentConfig Config(int max_staleness) {
+    AgentConfig config;
+    config.max_staleness = max_staleness;
+    return config;
+  }
+  wire::Tick TickAt(std::uint64_t step) const {
     wire::Tick tick;
-    tick.run_id(spec.run_id);
+    tick.run_id(spec_.run_id);
     tick.step(step);
-    tick.old_state(state);
+    tick.old_state(state_);
     tick.dummies_act(true);
     return tick;
-  };
-  StateId state = game.start_state();
-  feed(Payload(tick_at(0, state)));
+  }
+  void feed(const Payload& p) {
+    Outbox out;
+    agent_.on_input(Time(0), Delivery{&p, 1}, out);
+    for (Effect& e : out.effects) {
+      if (const auto* sent = std::get_if<Payload>(&e); sent != nullptr && std::holds_alternative<wire::AgentAction>(*sent)) {
+        answered_.push_back(std::get<wire::AgentAction>(*sent));
+      }
+    }
+  }
+
+  RunSpec spec_;
+  AgentMachine agent_;
+  const ProbabilityTable published_;  // the store's only table: it never applies anything here
+  ProbabilityTable own_;              // with the agent's own updates
+  StateId state_;
+  std::vector<wire::AgentAction> answered_;
+};
+
+// Async: the agent's replica holds its own updates from the moment it makes
+// them, so while the store's table may lag (--max-staleness 400 here) it
+// answers Tick(t + 1) once it has reinforced step t, without any shard: 400
+// steps on the fresh table's one publication, every answer the action of the
+// table with all the agent's own updates applied, and in some steps not the
+// action of the table without them.
+TEST(RoleMachines, AnAsyncAgentActsOnItsOwnUpdatesWithoutWaitingForTheStoresTable) {
+  AsyncAgentByHand run(/*max_staleness=*/400);
   int changed_by_own = 0;
   for (std::uint64_t step = 0; step < 400; ++step) {
-    ASSERT_EQ(answered.size(), step + 1) << "Tick(" << step << ") not answered without the store";
-    const int expected = RealAction(spec, own, step, state, 0);
-    ASSERT_EQ(answered.back().step(), step);
-    ASSERT_EQ(static_cast<int>(answered.back().action()), expected) << "step " << step;
-    if (expected != RealAction(spec, published, step, state, 0)) ++changed_by_own;
-
-    const int joint[2] = {expected, RealAction(spec, published, step, state, 1)};
-    const ActorMove move = RealTransition(spec, step, state, joint);
-    const PendingUpdate update = RealUpdate(spec, own, spec.params(), move, 0);
-    own.update(update.automaton, update.action, update.beta, spec.params().scheme);
-    state = game.is_terminal(move.outcome.next) ? EpisodeStart(spec, step + 1) : move.outcome.next;
-    // Tick(t + 1) before Transition(t): the agent waits for its own update.
-    feed(Payload(tick_at(step + 1, state)));
-    ASSERT_EQ(answered.size(), step + 1) << "Tick(" << step + 1 << ") answered before step " << step << " was reinforced";
-    feed(Payload(ToTransition(spec, 0, step, move)));
+    ASSERT_EQ(run.answered().size(), step + 1) << "Tick(" << step << ") not answered without the store";
+    ASSERT_EQ(run.answered().back().step(), step);
+    ASSERT_EQ(static_cast<int>(run.answered().back().action()), run.expected(step)) << "step " << step;
+    if (run.expected(step) != run.without_own(step)) ++changed_by_own;
+    run.play(step);
   }
   EXPECT_GT(changed_by_own, 0) << "no step where the agent's own updates change its action";
+}
+
+// --max-staleness S bounds how far the store's table may lag: Tick(t) waits
+// for shards whose agent_steps is at least t - S (the walkers' work queues at
+// the store with the agents' updates), and is answered once they come.
+TEST(RoleMachines, AnAsyncAgentWaitsWhileTheStoresTableLagsMoreThanMaxStalenessSteps) {
+  AsyncAgentByHand run(/*max_staleness=*/3);
+  for (std::uint64_t step = 0; step < 3; ++step) ASSERT_TRUE(run.play(step)) << "Tick(" << step + 1 << ") held";
+  EXPECT_FALSE(run.play(3)) << "Tick(4) answered on a table with agent_steps 0 (needs 1)";
+  run.publish_agent_steps(1);
+  ASSERT_EQ(run.answered().size(), 5u) << "Tick(4) not answered once agent_steps reached 1";
+  EXPECT_EQ(static_cast<int>(run.answered().back().action()), run.expected(4));
 }
 
 // --- the store, one input at a time ------------------------------------------
