@@ -175,7 +175,26 @@ std::uint64_t ApplyBatch(const RunSpec& spec, const StoreSeat& seat, const wire:
   if (!AcceptBatchHeader(spec, seat.partition, batch, counters)) return 0;
   const LinearScheme scheme = spec.params().scheme;
   std::uint64_t applied = 0;
-  for (const wire::Reinforcement& update : batch.reinforcements()) {
+  const std::vector<wire::Reinforcement>& updates = batch.reinforcements();
+  // A large table's automata lie far apart in a batch (every walker's groups
+  // interleave): a miss to memory per update, first on the automaton's
+  // offset, then on its probabilities. Both are asked for ahead, the offset
+  // twice as far, so that neither stalls the update loop.
+  const std::span<const std::int32_t> offsets = table.offsets();
+  const double* values = table.values().data();
+  const auto automata = static_cast<std::uint32_t>(table.num_automata());
+  constexpr std::size_t kValuesAhead = 8;
+  constexpr std::size_t kOffsetsAhead = 2 * kValuesAhead;
+  for (std::size_t k = 0; k < updates.size(); ++k) {
+    if (k + kOffsetsAhead < updates.size()) {
+      const std::uint32_t id = updates[k + kOffsetsAhead].automaton();
+      if (id < automata) __builtin_prefetch(&offsets[id]);
+    }
+    if (k + kValuesAhead < updates.size()) {
+      const std::uint32_t id = updates[k + kValuesAhead].automaton();
+      if (id < automata) __builtin_prefetch(values + offsets[id], 1);
+    }
+    const wire::Reinforcement& update = updates[k];
     if (!AcceptReinforcement(table, seat.owned, update, counters)) continue;
     const auto id = static_cast<AutomatonId>(update.automaton());
     table.update_lazy(id, update.action(), update.beta(), scheme);  // entropy computed when read
