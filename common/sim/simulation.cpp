@@ -195,6 +195,7 @@ class Schedule : public ClusterHooks {
       agents_.push_back(add("agent-" + std::to_string(i), RoleKind::kAgent, [this, i](std::uint32_t incarnation) {
         protocol::AgentConfig c;
         c.agent = i;
+        c.max_staleness = config_.max_staleness;
         c.incarnation = incarnation;
         c.run_id = spec_.run_id;
         c.expect_game_hash = spec_.game_hash;

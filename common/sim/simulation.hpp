@@ -75,6 +75,7 @@ struct SimConfig {
   protocol::RunMode mode = protocol::RunMode::kLockstep;
   int walkers = 3;
   int stores = 1;  // store partitions (issue 14), each its own node and disk
+  int max_staleness = 0;  // async: the agents' AgentConfig::max_staleness
   FaultOptions faults;
   const RoleFactory* factory = nullptr;  // nullptr: the real machines
   bool keep_trace = false;               // every event, not only the last trace_tail

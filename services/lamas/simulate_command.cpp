@@ -24,6 +24,7 @@ struct SimulateOptions {
   std::string mode = "lockstep";
   int walkers = 3;
   int stores = 1;
+  int max_staleness = 0;
   int schedules = 100;
   std::string faults = "all";
   bool json = false;
@@ -99,6 +100,7 @@ std::string Json(const Totals& t, double wall_seconds, double cpu_seconds, const
       .field("faults_enabled", o.faults)
       .field("walkers", o.walkers)
       .field("stores", o.stores)
+      .field("max_staleness", o.max_staleness)
       .field("hosts", o.hosts)
       .field("wan_min_ms", o.wan_min_ms, 3)
       .field("wan_max_ms", o.wan_max_ms, 3)
@@ -141,6 +143,7 @@ void RunSimulate(const SimulateOptions& o) {
   config.mode = protocol::ParseMode(o.mode, "--mode");
   config.walkers = o.walkers;
   config.stores = o.stores;
+  config.max_staleness = o.max_staleness;
   config.faults = sim::ParseFaults(o.faults);
   config.keep_trace = o.trace;
   config.hosts = o.hosts;
@@ -241,6 +244,10 @@ void AddSimulateCommand(CLI::App& app) {
   simulate->add_option("--walkers", o->walkers, "dummy walkers at the start (more may join)")->capture_default_str();
   simulate->add_option("--stores", o->stores, "store partitions the table is split over (issue 14)")
       ->capture_default_str();
+  simulate->add_option("--max-staleness", o->max_staleness,
+                       "async: steps the store's table may lag behind the agents, whose own updates are always in theirs")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   simulate->add_option("--schedules", o->schedules, "fault schedules; schedule i has seed --seed + i")
       ->capture_default_str();
   simulate->add_option("--faults", o->faults, "none | network | crash | all")->capture_default_str();

@@ -71,6 +71,22 @@ TEST(Partitions, AsyncOverThreePartitionsKeepsEveryInvariantUnderAllFaults) {
   }
 }
 
+// Async agents that act ahead of the store's table (--max-staleness 8: their
+// own updates held by their replicas, TableReplica::apply_own) keep every
+// invariant under every fault, over one and two partitions.
+TEST(Partitions, AsyncAgentsAheadOfTheStoresTableKeepEveryInvariantUnderAllFaults) {
+  for (int stores : {1, 2}) {
+    SimConfig config = Partitioned(RunMode::kAsync, "all", stores, 3);
+    config.max_staleness = 8;
+    const Reference reference = RunReference(config);
+    for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+      const ScheduleResult r = RunSchedule(config, reference, seed);
+      ASSERT_TRUE(r.passed) << "stores " << stores << ": " << r.report();
+      EXPECT_GT(r.steps, 0u);
+    }
+  }
+}
+
 // A partition killed right after its checkpoint of step 30 (its pending step
 // announced to the others, not yet applied) comes back from it and the run
 // ends with the in-process table; so does one killed with no walker live,
