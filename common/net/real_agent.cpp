@@ -22,7 +22,8 @@ void AddAgentFlags(CLI::App& app, AgentOptions& options) {
   app.add_option("--expect-game-hash", options.expect_game_hash,
                  "refuse a run whose game has another SHA-256");
   app.add_option("--max-staleness", options.max_staleness,
-                 "async: steps the store's table may lag behind the agents, whose own updates are always in theirs")
+                 "async: steps the store's table may lag behind the agents, whose own updates are "
+                 "always in theirs")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
   app.add_option("--staleness-wait-ms", options.staleness_wait_ms,

@@ -132,8 +132,9 @@ class AgentMachine::Impl {
     if (ready_for(tick_->step())) {
       chosen = RealAction(spec(), replica_->table(), tick_->step(), tick_->old_state(), config_.agent);
     } else if (answers_ahead()) {
-      chosen = RealActionAhead(spec(), replica_->table(), *layout_, params_->at(reinforced_->tick.episode()),
-                               reinforced_->tick, reinforced_->update, *tick_, config_.agent);
+      chosen = RealActionAhead(spec(), replica_->table(), *layout_,
+                               params_->at(reinforced_->tick.episode()), reinforced_->tick,
+                               reinforced_->update, *tick_, config_.agent);
     } else {
       return;
     }
@@ -190,7 +191,8 @@ class AgentMachine::Impl {
     batch.game_hash(spec().game_hash);
     batch.step(t.step());
     batch.batch(batches_++);
-    const PendingUpdate update = RealUpdate(spec(), replica_->table(), params_->at(t.episode()), move, config_.agent);
+    const PendingUpdate update =
+        RealUpdate(spec(), replica_->table(), params_->at(t.episode()), move, config_.agent);
     if (answered_ && answered_->step() == t.step()) reinforced_ = Reinforced{*answered_, update};
     batch.partition(static_cast<std::uint32_t>(map_->owner(static_cast<std::uint32_t>(update.automaton))));
     batch.reinforcements().push_back(ToWire(update));

@@ -47,7 +47,8 @@ int RealAction(const RunSpec& spec, const ProbabilityTable& table, std::uint64_t
 }
 
 int RealActionAhead(const RunSpec& spec, const ProbabilityTable& table, const DummyLayout& layout,
-                    const LaParams& params, const wire::Tick& tick, const PendingUpdate& own, const wire::Tick& next, int agent) {
+                    const LaParams& params, const wire::Tick& tick, const PendingUpdate& own,
+                    const wire::Tick& next, int agent) {
   LAMAS_CHECK(next.step() == tick.step() + 1, "an action one step ahead of the table");
   const StateId state = next.old_state();
   const AutomatonId id = table.automaton(state, agent);

@@ -14,7 +14,6 @@
 #pragma once
 
 #include <algorithm>
-
 #include <cstdint>
 #include <vector>
 
@@ -87,7 +86,8 @@ int RealAction(const RunSpec& spec, const ProbabilityTable& table, std::uint64_t
 // updated. The same arithmetic as the store's (UpdateSModel), so the same
 // action as RealAction on version t + 1. `params`: those of tick's episode.
 int RealActionAhead(const RunSpec& spec, const ProbabilityTable& table, const DummyLayout& layout,
-                    const LaParams& params, const wire::Tick& tick, const PendingUpdate& own, const wire::Tick& next, int agent);
+                    const LaParams& params, const wire::Tick& tick, const PendingUpdate& own,
+                    const wire::Tick& next, int agent);
 
 // The real agents' transition (PlayActor's draw with u(step, kTransition, 0)).
 ActorMove RealTransition(const RunSpec& spec, std::uint64_t step, StateId state,

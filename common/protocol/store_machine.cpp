@@ -428,8 +428,8 @@ class StoreMachine::Impl {
     std::vector<int> acting = layout_->acting(tick.old_state(), tick.dummies_act());
     if (view_) std::erase_if(acting, [&](int g) { return group_partition_[g] != config_.partition; });
     own_.clear();
-    DummyUpdates(spec(), view_ ? view_->table() : *table_, *layout_, params_->at(tick.episode()), tick.step(), acting,
-                 own_);
+    DummyUpdates(spec(), view_ ? view_->table() : *table_, *layout_, params_->at(tick.episode()),
+                 tick.step(), acting, own_);
     counters_.own_dummy_updates += collector_->hold_computed(own_);
   }
 
@@ -651,7 +651,8 @@ class StoreMachine::Impl {
 
   // Shard `s` of the table; async: with each agent's progress on this
   // partition, so an agent can tell which of its own updates it holds.
-  wire::AutomatonShard shard_of(std::uint32_t s, std::uint64_t version, std::uint64_t agent_steps) const {
+  wire::AutomatonShard shard_of(std::uint32_t s, std::uint64_t version,
+                                std::uint64_t agent_steps) const {
     wire::AutomatonShard shard = MakeShard(spec(), *table_, s, version, agent_steps);
     if (!lockstep()) {
       for (std::uint32_t i = 0; i < static_cast<std::uint32_t>(spec().game->num_agents()); ++i) {

@@ -44,7 +44,9 @@ TableReplica::TableReplica(const RunSpec& spec)
       versions_(NumShards(spec), 0),
       received_(NumShards(spec), 0),
       missing_(NumShards(spec)),
-      agent_next_(static_cast<std::size_t>(NumShards(spec)) * static_cast<std::size_t>(spec.game->num_agents()), 0),
+      agent_next_(static_cast<std::size_t>(NumShards(spec)) *
+                      static_cast<std::size_t>(spec.game->num_agents()),
+                  0),
       staging_(spec.mode == RunMode::kLockstep && spec.partitions > 1) {
   if (staging_) staged_.resize(NumShards(spec));
 }
@@ -126,14 +128,16 @@ void TableReplica::apply_own(int agent, std::uint64_t step, const PendingUpdate&
 void TableReplica::reapply_own(std::uint32_t first, std::uint32_t end) {
   const auto n = static_cast<std::size_t>(table_.num_agents());
   const auto in_range = [&](const OwnUpdate& u) {
-    return static_cast<std::uint32_t>(u.update.automaton) >= first && static_cast<std::uint32_t>(u.update.automaton) < end;
+    return static_cast<std::uint32_t>(u.update.automaton) >= first &&
+           static_cast<std::uint32_t>(u.update.automaton) < end;
   };
   std::erase_if(own_, [&](const OwnUpdate& u) {
     const std::size_t shard = static_cast<std::size_t>(u.update.automaton) / spec_->shard_size;
     return in_range(u) && agent_next_[shard * n + static_cast<std::size_t>(u.agent)] > u.step;
   });
   for (const OwnUpdate& u : own_) {
-    if (in_range(u)) table_.update(u.update.automaton, u.update.action, u.update.beta, spec_->params().scheme);
+    if (in_range(u))
+      table_.update(u.update.automaton, u.update.action, u.update.beta, spec_->params().scheme);
   }
 }
 

@@ -157,7 +157,8 @@ class WalkerMachine::Impl {
       if (mine_flag_[static_cast<std::size_t>(g)] != 0) mine_.push_back(g);
     }
     updates_.clear();
-    DummyUpdates(spec(), replica_->table(), *layout_, params_->at(tick.episode()), tick.step(), mine_, updates_);
+    DummyUpdates(spec(), replica_->table(), *layout_, params_->at(tick.episode()), tick.step(),
+                 mine_, updates_);
     send(tick.step(), out);
   }
 
@@ -179,7 +180,8 @@ class WalkerMachine::Impl {
         ++sweep_;
       }
       if (layout_->position(g) == real_state) continue;
-      DummyUpdates(spec(), replica_->table(), *layout_, params, async_base_ + sweep_, std::span<const int>(&g, 1), updates_);
+      DummyUpdates(spec(), replica_->table(), *layout_, params, async_base_ + sweep_,
+                   std::span<const int>(&g, 1), updates_);
     }
     if (!updates_.empty()) send(replica_->min_version(), out);
   }
@@ -228,7 +230,8 @@ class WalkerMachine::Impl {
   std::uint64_t epoch_ = 0;
   std::vector<int> assigned_;
   std::vector<int> groups_;
-  std::vector<std::uint8_t> mine_flag_;  // per dummy group: in groups_ (a lookup per acting group, not a search)
+  std::vector<std::uint8_t>
+      mine_flag_;  // per dummy group: in groups_ (a lookup per acting group, not a search)
   std::vector<int> mine_;
   std::vector<PendingUpdate> updates_;
   std::size_t cursor_ = 0;

@@ -370,8 +370,10 @@ CLI::Option* AddLaunchFlags(CLI::App* launch, const std::shared_ptr<LaunchOption
                      "(0: whoever is there after the referee's start grace)")
       ->capture_default_str()
       ->check(AtLeast(0));
-  launch->add_option("--max-staleness", o->max_staleness,
-                     "async: steps the store's table may lag behind the agents, whose own updates are always in theirs (default 0)")
+  launch
+      ->add_option("--max-staleness", o->max_staleness,
+                   "async: steps the store's table may lag behind the agents, whose own updates "
+                   "are always in theirs (default 0)")
       ->check(AtLeast(0));
   launch->add_option("--walker-pace", o->walker_pace,
                      "async: sweeps over its groups each walker may make per real step (0: no cap)")

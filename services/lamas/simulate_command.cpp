@@ -125,7 +125,9 @@ std::string Json(const Totals& t, double wall_seconds, double cpu_seconds, const
       .field("store_load", per(t.store_busy_seconds, t.run_seconds), 6)
       .field("walker_updates", static_cast<std::int64_t>(t.walker_updates))
       .field("cross_partition_fraction",
-             per(static_cast<double>(t.walker_updates_off_home), static_cast<double>(t.walker_updates)), 6)
+             per(static_cast<double>(t.walker_updates_off_home),
+                 static_cast<double>(t.walker_updates)),
+             6)
       .raw_field("busy_fraction", BusyJson(t));
   if (t.schedules == 1) json.field("table_sha256", t.table_sha256);
   return json.end_object().str();
@@ -244,8 +246,10 @@ void AddSimulateCommand(CLI::App& app) {
   simulate->add_option("--walkers", o->walkers, "dummy walkers at the start (more may join)")->capture_default_str();
   simulate->add_option("--stores", o->stores, "store partitions the table is split over (issue 14)")
       ->capture_default_str();
-  simulate->add_option("--max-staleness", o->max_staleness,
-                       "async: steps the store's table may lag behind the agents, whose own updates are always in theirs")
+  simulate
+      ->add_option("--max-staleness", o->max_staleness,
+                   "async: steps the store's table may lag behind the agents, whose own updates "
+                   "are always in theirs")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
   simulate->add_option("--schedules", o->schedules, "fault schedules; schedule i has seed --seed + i")

@@ -12,6 +12,7 @@
 #include "common/protocol/machines.hpp"
 #include "common/protocol/step_rules.hpp"
 #include "common/protocol/table_replica.hpp"
+#include "tests/protocol/tick_of.hpp"
 
 namespace lamas::protocol {
 namespace {
@@ -143,11 +144,7 @@ TEST(RoleMachines, AnAgentWithoutTheTableSaysSoWhileTheStepIsAnnouncedAgain) {
   const RunSpec spec = MakeRunSpec(LoadGame("gg1"), Proposed(5), /*seed=*/1, RunMode::kLockstep, /*run_id=*/7);
   AgentMachine agent(AgentConfig{});
   const Payload game_spec(ToGameSpec(spec));
-  wire::Tick tick;
-  tick.run_id(spec.run_id);
-  tick.step(0);
-  tick.old_state(spec.game->start_state());
-  const Payload announced(tick);
+  const Payload announced(TickOf(spec, 0, spec.game->start_state(), /*dummies_act=*/false));
   Outbox out;
   agent.on_input(Time(0), Delivery{&game_spec, 1}, out);
   std::vector<std::string> lines;
@@ -196,11 +193,7 @@ TEST(RoleMachines, ALockstepAgentAnswersTheNextTickBeforeTheStorePublishesItsTab
   ProbabilityTable table(game);
   feed(Payload(ToGameSpec(spec)));
   for (std::uint32_t s = 0; s < NumShards(spec); ++s) feed(Payload(MakeShard(spec, table, s, 0, 0)));
-  wire::Tick tick;
-  tick.run_id(spec.run_id);
-  tick.step(0);
-  tick.old_state(game.start_state());
-  tick.dummies_act(true);
+  const wire::Tick tick = TickOf(spec, 0, game.start_state());
   feed(Payload(tick));
   ASSERT_EQ(actions().size(), 1u);
 
@@ -211,8 +204,10 @@ TEST(RoleMachines, ALockstepAgentAnswersTheNextTickBeforeTheStorePublishesItsTab
   ASSERT_FALSE(game.is_terminal(move.outcome.next));
   DummyLayout layout(spec);
   std::vector<PendingUpdate> updates;
-  for (int i = 0; i < game.num_agents(); ++i) updates.push_back(RealUpdate(spec, table, spec.params(), move, i));
-  DummyUpdates(spec, table, layout, spec.params(), 0, layout.acting(tick.old_state(), true), updates);
+  for (int i = 0; i < game.num_agents(); ++i)
+    updates.push_back(RealUpdate(spec, table, spec.params(), move, i));
+  DummyUpdates(spec, table, layout, spec.params(), 0, layout.acting(tick.old_state(), true),
+               updates);
   ProbabilityTable next_table = table;
   ApplyUpdates(updates, spec.params().scheme, next_table);
 
@@ -234,28 +229,33 @@ TEST(RoleMachines, ALockstepAgentAnswersTheNextTickBeforeTheStorePublishesItsTab
 class AsyncAgentByHand {
  public:
   explicit AsyncAgentByHand(int max_staleness)
-      : spec_(MakeRunSpec(LoadGame("gg1"), Proposed(50), /*seed=*/3, RunMode::kAsync, /*run_id=*/9)),
+      : spec_(
+            MakeRunSpec(LoadGame("gg1"), Proposed(50), /*seed=*/3, RunMode::kAsync, /*run_id=*/9)),
         agent_(Config(max_staleness)),
         published_(*spec_.game),
         own_(published_),
         state_(spec_.game->start_state()) {
     feed(Payload(ToGameSpec(spec_)));
-    for (std::uint32_t s = 0; s < NumShards(spec_); ++s) feed(Payload(MakeShard(spec_, published_, s, 0, 0)));
-    feed(Payload(TickAt(0)));
+    for (std::uint32_t s = 0; s < NumShards(spec_); ++s)
+      feed(Payload(MakeShard(spec_, published_, s, 0, 0)));
+    feed(Payload(TickOf(spec_, 0, state_)));
   }
 
   // The referee's step `step` (answered) played out: its Transition after
   // Tick(step + 1), which the agent must not answer before its reinforcement.
   // Returns whether Tick(step + 1) was answered.
   bool play(std::uint64_t step) {
-    const int joint[2] = {static_cast<int>(answered_.back().action()), RealAction(spec_, published_, step, state_, 1)};
+    const int joint[2] = {static_cast<int>(answered_.back().action()),
+                          RealAction(spec_, published_, step, state_, 1)};
     const ActorMove move = RealTransition(spec_, step, state_, joint);
     const PendingUpdate update = RealUpdate(spec_, own_, spec_.params(), move, 0);
     own_.update(update.automaton, update.action, update.beta, spec_.params().scheme);
-    state_ = spec_.game->is_terminal(move.outcome.next) ? EpisodeStart(spec_, step + 1) : move.outcome.next;
+    state_ = spec_.game->is_terminal(move.outcome.next) ? EpisodeStart(spec_, step + 1)
+                                                        : move.outcome.next;
     const std::size_t before = answered_.size();
-    feed(Payload(TickAt(step + 1)));
-    EXPECT_EQ(answered_.size(), before) << "Tick(" << step + 1 << ") answered before step " << step << " was reinforced";
+    feed(Payload(TickOf(spec_, step + 1, state_)));
+    EXPECT_EQ(answered_.size(), before)
+        << "Tick(" << step + 1 << ") answered before step " << step << " was reinforced";
     feed(Payload(ToTransition(spec_, 0, step, move)));
     return answered_.size() > before;
   }
@@ -267,7 +267,9 @@ class AsyncAgentByHand {
 
   const std::vector<wire::AgentAction>& answered() const { return answered_; }
   int expected(std::uint64_t step) const { return RealAction(spec_, own_, step, state_, 0); }
-  int without_own(std::uint64_t step) const { return RealAction(spec_, published_, step, state_, 0); }
+  int without_own(std::uint64_t step) const {
+    return RealAction(spec_, published_, step, state_, 0);
+  }
 
  private:
   static AgentConfig Config(int max_staleness) {
@@ -275,19 +277,12 @@ class AsyncAgentByHand {
     config.max_staleness = max_staleness;
     return config;
   }
-  wire::Tick TickAt(std::uint64_t step) const {
-    wire::Tick tick;
-    tick.run_id(spec_.run_id);
-    tick.step(step);
-    tick.old_state(state_);
-    tick.dummies_act(true);
-    return tick;
-  }
   void feed(const Payload& p) {
     Outbox out;
     agent_.on_input(Time(0), Delivery{&p, 1}, out);
     for (Effect& e : out.effects) {
-      if (const auto* sent = std::get_if<Payload>(&e); sent != nullptr && std::holds_alternative<wire::AgentAction>(*sent)) {
+      if (const auto* sent = std::get_if<Payload>(&e);
+          sent != nullptr && std::holds_alternative<wire::AgentAction>(*sent)) {
         answered_.push_back(std::get<wire::AgentAction>(*sent));
       }
     }
@@ -311,9 +306,11 @@ TEST(RoleMachines, AnAsyncAgentActsOnItsOwnUpdatesWithoutWaitingForTheStoresTabl
   AsyncAgentByHand run(/*max_staleness=*/400);
   int changed_by_own = 0;
   for (std::uint64_t step = 0; step < 400; ++step) {
-    ASSERT_EQ(run.answered().size(), step + 1) << "Tick(" << step << ") not answered without the store";
+    ASSERT_EQ(run.answered().size(), step + 1)
+        << "Tick(" << step << ") not answered without the store";
     ASSERT_EQ(run.answered().back().step(), step);
-    ASSERT_EQ(static_cast<int>(run.answered().back().action()), run.expected(step)) << "step " << step;
+    ASSERT_EQ(static_cast<int>(run.answered().back().action()), run.expected(step))
+        << "step " << step;
     if (run.expected(step) != run.without_own(step)) ++changed_by_own;
     run.play(step);
   }
@@ -325,7 +322,8 @@ TEST(RoleMachines, AnAsyncAgentActsOnItsOwnUpdatesWithoutWaitingForTheStoresTabl
 // the store with the agents' updates), and is answered once they come.
 TEST(RoleMachines, AnAsyncAgentWaitsWhileTheStoresTableLagsMoreThanMaxStalenessSteps) {
   AsyncAgentByHand run(/*max_staleness=*/3);
-  for (std::uint64_t step = 0; step < 3; ++step) ASSERT_TRUE(run.play(step)) << "Tick(" << step + 1 << ") held";
+  for (std::uint64_t step = 0; step < 3; ++step)
+    ASSERT_TRUE(run.play(step)) << "Tick(" << step + 1 << ") held";
   EXPECT_FALSE(run.play(3)) << "Tick(4) answered on a table with agent_steps 0 (needs 1)";
   run.publish_agent_steps(1);
   ASSERT_EQ(run.answered().size(), 5u) << "Tick(4) not answered once agent_steps reached 1";

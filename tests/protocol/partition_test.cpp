@@ -15,6 +15,7 @@
 #include "common/protocol/run_position.hpp"
 #include "common/protocol/store_core.hpp"
 #include "common/protocol/table_replica.hpp"
+#include "tests/protocol/tick_of.hpp"
 
 namespace lamas::protocol {
 namespace {
@@ -289,13 +290,9 @@ void PlayEpisodes(const RunSpec& spec, RunPosition& position, std::size_t episod
   while (position.finished().size() < episodes) {
     proto::StoreCheckpoint at;
     position.fill(at);
-    wire::Tick tick;
-    tick.run_id(spec.run_id);
-    tick.step(at.step());
+    wire::Tick tick = TickOf(spec, at.step(), at.old_state());
     tick.episode(static_cast<std::uint32_t>(at.episode()));
     tick.episode_step(static_cast<std::uint32_t>(at.episode_step()));
-    tick.old_state(at.old_state());
-    tick.dummies_act(true);
     const ActorMove move = RealTransition(spec, at.step(), at.old_state(), joint);
     position.on_applied(tick, ToTransition(spec, at.episode(), at.step(), move), layout, table);
   }

@@ -5,17 +5,10 @@
 
 #include "common/games/registry.hpp"
 #include "common/protocol/step_rules.hpp"
+#include "tests/protocol/tick_of.hpp"
 
 namespace lamas::protocol {
 namespace {
-
-wire::Tick TickAt(std::uint64_t step, StateId state, bool dummies_act) {
-  wire::Tick tick;
-  tick.step(step);
-  tick.old_state(state);
-  tick.dummies_act(dummies_act);
-  return tick;
-}
 
 // Plays `steps` lockstep steps of GG1 as the store applies them; at each, both
 // agents' actions one step ahead must equal those drawn from the next version.
@@ -33,16 +26,17 @@ TEST(StepRules, AnActionAheadOfTheTableIsTheOneDrawnFromTheNextVersion) {
   int differs = 0, own = 0, dummy = 0;
   StateId state = game.start_state();
   for (std::uint64_t step = 0; step < 3000; ++step) {
-    const wire::Tick tick = TickAt(step, state, step % 3 == 0);
+    const wire::Tick tick = TickOf(spec, step, state, step % 3 == 0);
     std::vector<int> joint;
     for (int i = 0; i < game.num_agents(); ++i) joint.push_back(RealAction(spec, table, step, state, i));
     const ActorMove move = RealTransition(spec, step, state, joint);
     std::vector<PendingUpdate> updates;
-    for (int i = 0; i < game.num_agents(); ++i) updates.push_back(RealUpdate(spec, table, params, move, i));
+    for (int i = 0; i < game.num_agents(); ++i)
+      updates.push_back(RealUpdate(spec, table, params, move, i));
     const std::vector<int> acting = layout.acting(state, tick.dummies_act());
     DummyUpdates(spec, table, layout, params, step, acting, updates);
     const StateId next_state = game.is_terminal(move.outcome.next) ? EpisodeStart(spec, step + 1) : move.outcome.next;
-    const wire::Tick next = TickAt(step + 1, next_state, false);
+    const wire::Tick next = TickOf(spec, step + 1, next_state, false);
     std::vector<int> ahead;
     for (int i = 0; i < game.num_agents(); ++i) {
       ahead.push_back(RealActionAhead(spec, table, layout, params, tick, updates[i], next, i));

@@ -127,12 +127,14 @@ TEST(TableReplicaAgentSteps, ReplicaKnowsTheNewestAgentStepsItHoldsAndIgnoresOld
 // applied after the shard's values (a walker's update may come first at the
 // store), and goes once one says it has; a shard of other automata keeps it.
 TEST(TableReplicaOwnUpdates, AnOwnUpdateStaysOverShardsWithoutItAndGoesWithTheFirstThatHoldsIt) {
-  const RunSpec spec = MakeRunSpec(LoadGame("gg1"), RunConfig{}, /*seed=*/1, RunMode::kAsync, /*run_id=*/7, /*partitions=*/2);
+  const RunSpec spec = MakeRunSpec(LoadGame("gg1"), RunConfig{}, /*seed=*/1, RunMode::kAsync,
+                                   /*run_id=*/7, /*partitions=*/2);
   ASSERT_GE(NumShards(spec), 2u);
   const LinearScheme& scheme = spec.params().scheme;
   ProbabilityTable store(*spec.game);
   TableReplica replica(spec);
-  for (std::uint32_t s = 0; s < NumShards(spec); ++s) ASSERT_TRUE(replica.apply(MakeShard(spec, store, s, 1, 0)));
+  for (std::uint32_t s = 0; s < NumShards(spec); ++s)
+    ASSERT_TRUE(replica.apply(MakeShard(spec, store, s, 1, 0)));
   const AutomatonId a = store.automaton(spec.game->start_state(), 0);
   ASSERT_EQ(static_cast<std::uint32_t>(a) / spec.shard_size, 0u);
   const PendingUpdate own{a, 0, 0.5};
@@ -153,7 +155,7 @@ TEST(TableReplicaOwnUpdates, AnOwnUpdateStaysOverShardsWithoutItAndGoesWithTheFi
 
   replica.apply_own(/*agent=*/0, /*step=*/5, own);
   EXPECT_EQ(held(), with_own(store.probabilities(a)));
-  store.update(a, 1, 0.3, scheme);  // a walker's update, applied by the store first
+  store.update(a, 1, 0.3, scheme);                  // a walker's update, applied by the store first
   ASSERT_TRUE(replica.apply(shard(0, 2, {5, 9})));  // agent 0's step 5 not in yet
   EXPECT_EQ(held(), with_own(store.probabilities(a)));
   ASSERT_TRUE(replica.apply(shard(1, 3, {6, 9})));  // the other shard holds it: not a's
