@@ -275,6 +275,7 @@ class StoreMachine::Impl {
     }
     version_ = c.version();
     if (lockstep()) collector_->resume_at(c.version());
+    if (!lockstep()) restore_agent_progress(c);
     if (barrier() && c.has_pending()) restore_pending(c.pending());
     covered_step_ = ~0ull;
     if (schedule_) schedule_->mark(run_step(), AsTimePoint(now));
@@ -310,10 +311,25 @@ class StoreMachine::Impl {
     }
     std::uint64_t& next = agent_next_step_[batch.agent()];
     next = std::max(next, batch.step() + 1);
+    refresh_agent_steps();
+  }
+
+  void refresh_agent_steps() {
     if (agent_next_step_.size() < static_cast<std::size_t>(spec().game->num_agents())) return;
     std::uint64_t lowest = ~0ull;
     for (const auto& [agent, step] : agent_next_step_) lowest = std::min(lowest, step);
     agent_steps_ = std::max(agent_steps_, lowest);
+  }
+
+  // Async: the agents' progress as the checkpoint's table holds it, so the
+  // shards tell the agents which of their own updates are in (an agent
+  // would otherwise apply them again over them) and agent_steps goes on.
+  void restore_agent_progress(const proto::StoreCheckpoint& c) {
+    if (c.agent_next_steps_size() != spec().game->num_agents()) return;  // an older file
+    for (int i = 0; i < c.agent_next_steps_size(); ++i) {
+      if (c.agent_next_steps(i) > 0) agent_next_step_[static_cast<std::uint32_t>(i)] = c.agent_next_steps(i);
+    }
+    refresh_agent_steps();
   }
 
   void take_tick(const wire::Tick& tick) {
@@ -626,6 +642,9 @@ class StoreMachine::Impl {
       fill_pending(c);
     }
     for (int g = 0; g < layout_->num_groups(); ++g) c.add_dummy_positions(layout_->position(g));
+    if (!lockstep()) {
+      for (const std::uint64_t next : agent_next_steps()) c.add_agent_next_steps(next);
+    }
     *c.mutable_counters() = CountersToProto(counters_);
     c.set_assignment_epoch(epoch_);
     write.sync = sync;
@@ -654,13 +673,18 @@ class StoreMachine::Impl {
   wire::AutomatonShard shard_of(std::uint32_t s, std::uint64_t version,
                                 std::uint64_t agent_steps) const {
     wire::AutomatonShard shard = MakeShard(spec(), *table_, s, version, agent_steps);
-    if (!lockstep()) {
-      for (std::uint32_t i = 0; i < static_cast<std::uint32_t>(spec().game->num_agents()); ++i) {
-        const auto next = agent_next_step_.find(i);
-        shard.agent_next_steps().push_back(next == agent_next_step_.end() ? 0 : next->second);
-      }
-    }
+    if (!lockstep()) shard.agent_next_steps(agent_next_steps());
     return shard;
+  }
+
+  // Async: per real agent, (its last step applied here) + 1, 0 for none.
+  std::vector<std::uint64_t> agent_next_steps() const {
+    std::vector<std::uint64_t> out;
+    for (std::uint32_t i = 0; i < static_cast<std::uint32_t>(spec().game->num_agents()); ++i) {
+      const auto next = agent_next_step_.find(i);
+      out.push_back(next == agent_next_step_.end() ? 0 : next->second);
+    }
+    return out;
   }
 
   void publish_shard(wire::AutomatonShard shard, Outbox& out) {

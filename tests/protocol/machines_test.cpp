@@ -439,6 +439,53 @@ TEST_F(AsyncStore, ARestartedWalkersBatchesAreAppliedFromNumberZeroAgain) {
   EXPECT_EQ(store_.updates_applied(), 3u);
 }
 
+// An async store's checkpoint keeps the agents' progress with its table
+// (agent_next_steps), and the store restarted from it publishes it again, so
+// no agent applies over the restored table the own updates it already holds.
+TEST_F(AsyncStore, ARestartedStoreTellsTheAgentsWhichOfTheirUpdatesItsCheckpointHolds) {
+  StoreConfig config;
+  config.checkpoint = true;
+  StoreMachine first(config);
+  std::optional<proto::StoreCheckpoint> written;
+  const auto run = [&](StoreMachine& store, const Payload* p, Time at) {
+    Outbox out;
+    if (p != nullptr) {
+      store.on_input(at, Delivery{p, 1}, out);
+    } else {
+      store.on_timer(at, out);
+    }
+    std::vector<wire::AutomatonShard> shards;
+    for (Effect& e : out.effects) {
+      if (auto* w = std::get_if<CheckpointWrite>(&e)) written = w->checkpoint;
+      if (auto* shard = std::get_if<wire::AutomatonShard>(std::get_if<Payload>(&e))) shards.push_back(*shard);
+    }
+    return shards;
+  };
+  const Payload game_spec = ToGameSpec(spec_);
+  run(first, &game_spec, Time(0));
+  for (std::uint64_t step = 0; step < 5; ++step) {
+    const Payload a0 = batch("agent-0", wire::SOURCE_ROLE_AGENT, 0, 1, step, step);
+    run(first, &a0, Time(0));
+  }
+  for (std::uint64_t step = 0; step < 3; ++step) {
+    const Payload a1 = batch("agent-1", wire::SOURCE_ROLE_AGENT, 1, 1, step, step);
+    run(first, &a1, Time(0));
+  }
+  run(first, nullptr, Time(0) + std::chrono::milliseconds(1500));  // an async checkpoint is due every second
+  ASSERT_TRUE(written.has_value()) << "no checkpoint in 1.5 s";
+  ASSERT_EQ(written->agent_next_steps_size(), 2);
+  EXPECT_EQ(written->agent_next_steps(0), 5u);
+  EXPECT_EQ(written->agent_next_steps(1), 3u);
+
+  config.resume = Resumed{*written};
+  StoreMachine second(config);
+  std::vector<wire::AutomatonShard> shards = run(second, &game_spec, Time(0));
+  for (int ms = 25; shards.empty() && ms <= 100; ms += 25) shards = run(second, nullptr, Time(0) + milliseconds(ms));
+  ASSERT_FALSE(shards.empty()) << "the restarted store published nothing in 100 ms";
+  EXPECT_EQ(shards.front().agent_next_steps(), (std::vector<std::uint64_t>{5, 3}));
+  EXPECT_EQ(shards.front().agent_steps(), 3u);
+}
+
 TEST_F(AsyncStore, ABatchOfAnotherRunIsRejectedAndNeverApplied) {
   wire::ReinforcementBatch b = batch("walker-a", wire::SOURCE_ROLE_WALKER, 0, 11, 0, 0);
   b.run_id(spec_.run_id + 1);
