@@ -126,9 +126,14 @@ TEST(MonitorCli, OnceOnASecureRunWithoutSecuritySaysTheRunIsProbablySecure) {
   EXPECT_EQ(r.exit_code, 3) << r.err;
   EXPECT_EQ(r.err, "lamas: participants on domain " + Domain() +
                        " but no GameSpec could be read: the run is probably secure; give --security DIR\n");
-  EXPECT_NE(r.out.find(" participants seen, but no GameSpec can be read: the run is probably secure; give "
+  // How many of the run's participants the monitor discovered before it gave
+  // up on a GameSpec depends on discovery timing: one or more.
+  EXPECT_NE(r.out.find(" seen, but no GameSpec can be read: the run is probably secure; give "
                        "--security DIR)\n"),
             std::string::npos)
+      << r.out;
+  EXPECT_TRUE(r.out.find("(1 participant seen, ") != std::string::npos ||
+              r.out.find(" participants seen, ") != std::string::npos)
       << r.out;
   p.group.signal("launch", SIGINT);
   ASSERT_TRUE(p.group.wait_for("launch", seconds(60)));
