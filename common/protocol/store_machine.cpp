@@ -29,6 +29,7 @@
 // a restarted referee continues from partition 0's checkpoint while every
 // partition recovers its own part of the table. The others, and every async
 // partition, keep only their part and their pending step.
+#include <algorithm>
 #include <map>
 #include <optional>
 #include <set>
@@ -235,6 +236,7 @@ class StoreMachine::Impl {
     params_.emplace(spec());
     position_.emplace(spec());
     changed_.assign(NumShards(spec()), 0);
+    agent_next_step_.assign(static_cast<std::size_t>(spec().game->num_agents()), 0);
     group_partition_.resize(layout_->num_groups());
     for (int g = 0; g < layout_->num_groups(); ++g) {
       group_partition_[g] = map_->owner(static_cast<std::uint32_t>(table_->automaton(layout_->position(g), 0)));
@@ -314,10 +316,9 @@ class StoreMachine::Impl {
     refresh_agent_steps();
   }
 
+  // Once every agent's updates have come (an entry is 0 until then).
   void refresh_agent_steps() {
-    if (agent_next_step_.size() < static_cast<std::size_t>(spec().game->num_agents())) return;
-    std::uint64_t lowest = ~0ull;
-    for (const auto& [agent, step] : agent_next_step_) lowest = std::min(lowest, step);
+    const std::uint64_t lowest = *std::min_element(agent_next_step_.begin(), agent_next_step_.end());
     agent_steps_ = std::max(agent_steps_, lowest);
   }
 
@@ -326,9 +327,7 @@ class StoreMachine::Impl {
   // would otherwise apply them again over them) and agent_steps goes on.
   void restore_agent_progress(const proto::StoreCheckpoint& c) {
     if (c.agent_next_steps_size() != spec().game->num_agents()) return;  // an older file
-    for (int i = 0; i < c.agent_next_steps_size(); ++i) {
-      if (c.agent_next_steps(i) > 0) agent_next_step_[static_cast<std::uint32_t>(i)] = c.agent_next_steps(i);
-    }
+    agent_next_step_.assign(c.agent_next_steps().begin(), c.agent_next_steps().end());
     refresh_agent_steps();
   }
 
@@ -642,9 +641,7 @@ class StoreMachine::Impl {
       fill_pending(c);
     }
     for (int g = 0; g < layout_->num_groups(); ++g) c.add_dummy_positions(layout_->position(g));
-    if (!lockstep()) {
-      for (const std::uint64_t next : agent_next_steps()) c.add_agent_next_steps(next);
-    }
+    if (!lockstep()) c.mutable_agent_next_steps()->Add(agent_next_step_.begin(), agent_next_step_.end());
     *c.mutable_counters() = CountersToProto(counters_);
     c.set_assignment_epoch(epoch_);
     write.sync = sync;
@@ -673,18 +670,8 @@ class StoreMachine::Impl {
   wire::AutomatonShard shard_of(std::uint32_t s, std::uint64_t version,
                                 std::uint64_t agent_steps) const {
     wire::AutomatonShard shard = MakeShard(spec(), *table_, s, version, agent_steps);
-    if (!lockstep()) shard.agent_next_steps(agent_next_steps());
+    if (!lockstep()) shard.agent_next_steps(agent_next_step_);
     return shard;
-  }
-
-  // Async: per real agent, (its last step applied here) + 1, 0 for none.
-  std::vector<std::uint64_t> agent_next_steps() const {
-    std::vector<std::uint64_t> out;
-    for (std::uint32_t i = 0; i < static_cast<std::uint32_t>(spec().game->num_agents()); ++i) {
-      const auto next = agent_next_step_.find(i);
-      out.push_back(next == agent_next_step_.end() ? 0 : next->second);
-    }
-    return out;
   }
 
   void publish_shard(wire::AutomatonShard shard, Outbox& out) {
@@ -797,7 +784,9 @@ class StoreMachine::Impl {
   std::map<std::uint64_t, wire::Tick> next_ticks_;  // lockstep: announced ahead of the collected step
   std::map<std::uint64_t, wire::Transition> transitions_of_;
   std::map<std::string, std::vector<int>> assigned_;
-  std::map<std::uint32_t, std::uint64_t> agent_next_step_;
+  // Async: per real agent, (its last step applied here) + 1, 0 for none yet
+  // (AutomatonShard.agent_next_steps).
+  std::vector<std::uint64_t> agent_next_step_;
   std::uint64_t agent_steps_ = 0;
   std::uint64_t published_agent_steps_ = 0;
   std::uint64_t epoch_ = 0;

@@ -230,8 +230,8 @@ class WalkerMachine::Impl {
   std::uint64_t epoch_ = 0;
   std::vector<int> assigned_;
   std::vector<int> groups_;
-  std::vector<std::uint8_t>
-      mine_flag_;  // per dummy group: in groups_ (a lookup per acting group, not a search)
+  // Per dummy group: in groups_ (a lookup per acting group, not a search).
+  std::vector<std::uint8_t> mine_flag_;
   std::vector<int> mine_;
   std::vector<PendingUpdate> updates_;
   std::size_t cursor_ = 0;
