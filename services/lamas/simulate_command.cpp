@@ -13,6 +13,7 @@
 #include "common/experiments/json_writer.hpp"
 #include "common/protocol/run_spec.hpp"
 #include "common/sim/simulation.hpp"
+#include "services/lamas/cli_words.hpp"
 #include "services/lamas/commands.hpp"
 #include "services/lamas/run_flags.hpp"
 
@@ -251,7 +252,7 @@ void AddSimulateCommand(CLI::App& app) {
                    "async: steps the store's table may lag behind the agents, whose own updates "
                    "are always in theirs")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(AtLeast(0));
   simulate->add_option("--schedules", o->schedules, "fault schedules; schedule i has seed --seed + i")
       ->capture_default_str();
   simulate->add_option("--faults", o->faults, "none | network | crash | all")->capture_default_str();

@@ -400,11 +400,13 @@ TEST(LamasCli, SimulateUnderAllFaultsPassesAndCountsTheFaultsByKind) {
 }
 
 TEST(LamasCli, SimulateRefusesBadInputWithOneLineAndExitCode2) {
-  for (const char* flags : {"--schedules 0", "--faults sometimes", "--mode sideways", "--walkers -1"}) {
+  for (const char* flags : {"--schedules 0", "--faults sometimes", "--mode sideways", "--walkers -1", "--max-staleness -1"}) {
     const auto r = RunCommand(kLamas + " simulate " + flags);
     EXPECT_EQ(r.exit_code, 2) << flags << ": " << r.err;
     EXPECT_EQ(LineCount(r.err), 1) << flags << ": " << r.err;
   }
+  EXPECT_EQ(RunCommand(kLamas + " simulate --max-staleness -1").err,
+            "lamas simulate: --max-staleness must be >= 0, got -1\n");
 }
 
 TEST(LamasCli, EvaluateRejectsAPolicyFromAnotherGame) {
