@@ -6,12 +6,13 @@
 
 #include "common/core/error.hpp"
 #include "common/net/net_node.hpp"
-#include "common/net/run_directory.hpp"
 #include "common/net/role_host.hpp"
 #include "common/net/role_metrics.hpp"
+#include "common/net/run_directory.hpp"
 #include "common/persistence/checkpoint.hpp"
 #include "common/persistence/checkpoint_table.hpp"
 #include "common/persistence/episode_log.hpp"
+#include "common/persistence/step_log.hpp"
 #include "common/protocol/machines.hpp"
 
 namespace lamas::protocol {}
@@ -21,7 +22,9 @@ namespace {
 
 // Carries out the store's CheckpointWrite effects on the files beside
 // --checkpoint: the episode log first (append-only), then the checkpoint
-// (atomic replace, the previous kept as .prev).
+// (atomic replace, the previous kept as .prev; the step log emptied after
+// it) or, between full lockstep checkpoints, the step's record appended to the
+// step log.
 class CheckpointFiles {
  public:
   CheckpointFiles(std::string path, std::uint64_t logged, const StoreMachine& store, int partition)
@@ -38,9 +41,16 @@ class CheckpointFiles {
         return ValidateAgainst(c, *store_.table(), store_.spec()->game_hash);
       });
     }
+    if (!steps_) steps_.emplace(StepLogPathFor(path_));
     for (const proto::EpisodeRecord& record : w.append) log_->append(record);
     if (w.sync) log_->sync();
-    writer_->write(w.checkpoint, w.sync);
+    if (w.step) {
+      steps_->append(*w.step);
+      if (w.sync) steps_->sync();
+    } else {
+      writer_->write(w.checkpoint, w.sync);
+      steps_->restart();
+    }
     ++writes_;
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     seconds_ += seconds;
@@ -56,6 +66,7 @@ class CheckpointFiles {
   std::uint32_t partition_;
   std::optional<EpisodeLogWriter> log_;
   std::optional<CheckpointWriter> writer_;
+  std::optional<StepLogWriter> steps_;
   std::uint64_t writes_ = 0;
   double seconds_ = 0.0;
 };
@@ -96,6 +107,13 @@ void AddStoreFlags(CLI::App& app, StoreOptions& options) {
   app.add_option("--checkpoint-every-seconds", options.checkpoint_every_seconds,
                  "checkpoint after this many seconds (0: off; default: lockstep 0, async 1)")
       ->check(CLI::NonNegativeNumber);
+  app.add_option(
+         "--full-checkpoint-every-steps", options.full_checkpoint_every_steps,
+         "lockstep: write the whole table every N checkpointed steps and log only each step's "
+         "changes between (default " +
+             std::to_string(protocol::kFullCheckpointEverySteps) +
+             "; 1: the whole table every time)")
+      ->check(CLI::PositiveNumber);
 }
 
 AutomataStore::AutomataStore(StoreOptions options, StopSource& stop)
@@ -107,9 +125,16 @@ RunEnd AutomataStore::run() {
   // that cannot be read is refused at once; a good .prev is used instead.
   if (!options_.checkpoint.empty()) {
     std::string why;
-    std::optional<proto::StoreCheckpoint> found = LoadLatestCheckpoint(options_.checkpoint, &why);
+    int replayed = 0;
+    std::optional<proto::StoreCheckpoint> found =
+        LoadLatestCheckpoint(options_.checkpoint, &why, {}, &replayed);
     if (!found && !why.empty()) throw UsageError(why + "; refusing to start over it");
     if (!why.empty()) std::cerr << "lamas-store: " << why << std::endl;
+    if (replayed > 0) {
+      std::cerr << "lamas-store: " << replayed
+                << " step(s) logged after the full checkpoint replayed from "
+                << StepLogPathFor(options_.checkpoint) << std::endl;
+    }
     if (found) config.resume = Resumed{std::move(*found)};
   }
   const PartitionId seat = ParsePartition(options_.partition, "--partition");
@@ -124,6 +149,8 @@ RunEnd AutomataStore::run() {
   config.checkpoint_every_steps = options_.checkpoint_every_steps;
   config.checkpoint_every_seconds = options_.checkpoint_every_seconds;
   config.checkpoint_sync_seconds = options_.checkpoint_sync_seconds;
+  if (options_.full_checkpoint_every_steps > 0)
+    config.full_checkpoint_every_steps = options_.full_checkpoint_every_steps;
   config.verbose = options_.verbose;
   const std::uint64_t logged = config.resume ? config.resume->checkpoint.episodes_in_log() : 0;
   // The metrics port first: one in use is refused before waiting for a run.

@@ -42,6 +42,11 @@ struct StoreOptions {
   // loss can take back (a store that comes back behind stops the referee with
   // one line). The last checkpoint of a run is always synced.
   double checkpoint_sync_seconds = 1.0;
+  // Lockstep (one partition): the whole table is written every this many
+  // checkpointed steps and each step between is appended to the step log
+  // (common/persistence/step_log.hpp); 1: the whole table every time. -1: the
+  // store's default (protocol::kFullCheckpointEverySteps).
+  std::int64_t full_checkpoint_every_steps = -1;
 };
 
 void AddStoreFlags(CLI::App& app, StoreOptions& options);

@@ -1,6 +1,4 @@
 #include "common/persistence/checkpoint.hpp"
-#include "common/persistence/episode_log.hpp"
-#include "common/persistence/file_io.hpp"
 
 #include <array>
 #include <cstring>
@@ -10,6 +8,9 @@
 #include "common/core/error.hpp"
 #include "common/core/sha256.hpp"
 #include "common/persistence/atomic_file.hpp"
+#include "common/persistence/episode_log.hpp"
+#include "common/persistence/file_io.hpp"
+#include "common/persistence/step_log.hpp"
 
 namespace lamas {
 namespace {
@@ -21,12 +22,15 @@ constexpr std::size_t kChecksumAt = 20;
 
 // "" when the file at `path` decodes, its episodes are in the log at
 // `episode_log` and it passes `validate`, else why not.
-std::string TryLoad(const std::string& path, const std::string& episode_log, const CheckpointValidator& validate,
-                    std::optional<proto::StoreCheckpoint>& out) {
+std::string TryLoad(const std::string& path, const std::string& episode_log,
+                    const std::string& step_log, const CheckpointValidator& validate,
+                    std::optional<proto::StoreCheckpoint>& out, int* steps_replayed = nullptr) {
   try {
     const std::optional<std::string> bytes = ReadWholeFile(path);
     if (!bytes) return "missing";
     proto::StoreCheckpoint checkpoint = DecodeCheckpoint(*bytes);
+    // The lockstep steps logged after it (step_log.hpp).
+    const int replayed = ReplayStepLog(checkpoint, ReadStepLog(step_log));
     if (checkpoint.episodes_in_log() > 0) {
       std::vector<proto::EpisodeRecord> records;
       std::string why = ReadEpisodeLog(episode_log, checkpoint.episodes_in_log(), records);
@@ -38,6 +42,7 @@ std::string TryLoad(const std::string& path, const std::string& episode_log, con
       if (!problem.empty()) return problem;
     }
     out = std::move(checkpoint);
+    if (steps_replayed != nullptr) *steps_replayed = replayed;
     return "";
   } catch (const UsageError& e) {
     return e.what();
@@ -104,7 +109,8 @@ void CheckpointWriter::write(const proto::StoreCheckpoint& checkpoint, bool sync
   if (!current_is_ours_) {
     RemoveStaleTemporaries(path_);
     std::optional<proto::StoreCheckpoint> current;
-    keep_current = TryLoad(path_, EpisodeLogPathFor(path_), validate_, current).empty();
+    keep_current =
+        TryLoad(path_, EpisodeLogPathFor(path_), StepLogPathFor(path_), validate_, current).empty();
   }
   ReplaceFileAtomically(path_, EncodeCheckpoint(checkpoint),
                         keep_current ? BackupPathFor(path_) : std::string(), sync);
@@ -117,14 +123,17 @@ void WriteCheckpointAtomically(const std::string& path, const proto::StoreCheckp
 
 std::optional<proto::StoreCheckpoint> LoadLatestCheckpoint(const std::string& path,
                                                            std::string* why_rejected,
-                                                           const CheckpointValidator& validate) {
+                                                           const CheckpointValidator& validate,
+                                                           int* steps_replayed) {
   std::optional<proto::StoreCheckpoint> loaded;
   const std::string backup = BackupPathFor(path);
   std::string why;
   const std::string log = EpisodeLogPathFor(path);
-  const std::string first = TryLoad(path, log, validate, loaded);
+  const std::string steps = StepLogPathFor(path);
+  if (steps_replayed != nullptr) *steps_replayed = 0;
+  const std::string first = TryLoad(path, log, steps, validate, loaded, steps_replayed);
   if (!first.empty()) {
-    const std::string second = TryLoad(backup, log, validate, loaded);
+    const std::string second = TryLoad(backup, log, steps, validate, loaded, steps_replayed);
     if (loaded) {
       why = "checkpoint " + path + ": " + first + "; using " + backup;
     } else if (first != "missing" || second != "missing") {

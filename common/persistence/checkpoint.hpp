@@ -6,7 +6,9 @@
 // so that truncation and corruption are both detected before parsing. Writes are
 // atomic (atomic_file.hpp) and keep the previous good file as `path.prev`, so a
 // crash at any point leaves a loadable checkpoint; the loader tries `path`, then
-// `path.prev`, and says why it refused one.
+// `path.prev`, and says why it refused one. Between a lockstep store's full
+// checkpoints its steps go to a log beside them (step_log.hpp), which the loader
+// replays.
 //
 // Example (the store):
 //   CheckpointWriter writer("run/store.ckpt");
@@ -77,8 +79,12 @@ void WriteCheckpointAtomically(const std::string& path, const proto::StoreCheckp
 //    corrupted); using run/store.ckpt.prev"
 // and is empty when `path` itself was used. nullopt with an empty reason: no
 // checkpoint exists (a fresh start); with a reason: every file was refused.
+// The lockstep steps logged after the checkpoint file (`path`.steps,
+// step_log.hpp) are replayed over it first: the result is the checkpoint of the
+// last step logged, and `steps_replayed` (when given) says how many there were.
 std::optional<proto::StoreCheckpoint> LoadLatestCheckpoint(const std::string& path,
                                                            std::string* why_rejected,
-                                                           const CheckpointValidator& validate = {});
+                                                           const CheckpointValidator& validate = {},
+                                                           int* steps_replayed = nullptr);
 
 }  // namespace lamas

@@ -23,13 +23,6 @@ std::string Quoted(const std::string& text) {
   return "'" + out + (text.size() > 64 ? "...'" : "'");
 }
 
-std::string ProbabilityHash(const proto::StoreCheckpoint& checkpoint) {
-  Sha256 sha;
-  sha.update_doubles({checkpoint.probabilities().data(),
-                      static_cast<std::size_t>(checkpoint.probabilities_size())});
-  return sha.hex_digest();
-}
-
 // The same checks, in the same floating-point order, as ProbabilityTable::assign.
 std::string CheckAutomaton(const proto::StoreCheckpoint& checkpoint, const ProbabilityTable& table,
                            AutomatonId id) {
@@ -50,6 +43,13 @@ std::string CheckAutomaton(const proto::StoreCheckpoint& checkpoint, const Proba
 
 
 }  // namespace
+
+std::string ProbabilityHash(const proto::StoreCheckpoint& checkpoint) {
+  Sha256 sha;
+  sha.update_doubles({checkpoint.probabilities().data(),
+                      static_cast<std::size_t>(checkpoint.probabilities_size())});
+  return sha.hex_digest();
+}
 
 std::string CheckState(std::int64_t state, const MarkovGame& game, const std::string& field) {
   if (state < 0 || state >= game.num_states()) {

@@ -25,6 +25,9 @@ namespace lamas {
 // Hex SHA-256 of the table's offsets, each an int32 little-endian: two tables
 // with equal layout hashes hold the same automata with the same action counts.
 std::string LayoutSha256(const ProbabilityTable& table);
+// The SHA-256 of a checkpoint's probabilities: what its table_sha256 must be
+// (ProbabilityTable::sha256 of the table they restore).
+std::string ProbabilityHash(const proto::StoreCheckpoint& checkpoint);
 
 // A checkpoint holding the table (probabilities, layout, fingerprint) and the
 // format version and game hash; the caller fills in the run position.

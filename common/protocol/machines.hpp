@@ -55,6 +55,10 @@ struct RefereeConfig {
   std::optional<Resumed> resume;      // lockstep: continue the store's checkpointed run
 };
 
+// The lockstep store's default: a full checkpoint every this many steps,
+// a step record for each of the others (common/persistence/step_log.hpp).
+inline constexpr std::int64_t kFullCheckpointEverySteps = 256;
+
 struct StoreConfig {
   int partition = 0;                  // this store's partition of the table ...
   int partitions = 1;                 // ... of this many (the run's GameSpec must agree)
@@ -67,6 +71,9 @@ struct StoreConfig {
   std::int64_t checkpoint_every_steps = -1;  // -1: lockstep 1, async 0
   double checkpoint_every_seconds = -1;      // -1: lockstep 0, async 1
   double checkpoint_sync_seconds = 1.0;      // sync at most this often (0: every one)
+  // Lockstep over one partition: a full checkpoint every this many checkpointed
+  // steps, a StepRecord for each step between them (1: full every time).
+  std::int64_t full_checkpoint_every_steps = kFullCheckpointEverySteps;
   bool verbose = false;               // log every reassignment of the walkers
   std::optional<Resumed> resume;      // the checkpoint found at start, if any
 };

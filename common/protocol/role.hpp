@@ -107,10 +107,16 @@ using Input = std::variant<Delivery, InstanceGone, WritersMatched, WriteCost>;
 // appended to the episode log, then the checkpoint replaces the previous one
 // atomically (the old one kept as the backup). `sync`: durable against power
 // loss too (fsync of both); without it, against the process's own death only.
+// A lockstep store between full checkpoints writes `step` instead: the step's
+// record is appended to the step log (common/persistence/step_log.hpp), and
+// `checkpoint` is left empty; a full checkpoint empties that log after it.
 struct CheckpointWrite {
   std::vector<proto::EpisodeRecord> append;
   proto::StoreCheckpoint checkpoint;
+  std::optional<proto::StepRecord> step;
   bool sync = true;
+  // The checkpoint this write makes the latest (the step's header when logged).
+  const proto::StoreCheckpoint& latest() const { return step ? step->header() : checkpoint; }
 };
 
 struct LogLine {

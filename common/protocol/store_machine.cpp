@@ -251,8 +251,10 @@ class StoreMachine::Impl {
     }
     if (config_.resume) resume(now, config_.resume->checkpoint, out);
     // A fresh run's first checkpoint: a referee restarted before step 0 is
-    // applied finds the run to continue.
-    if (schedule_ && !resumed_) checkpoint(now, out);
+    // applied finds the run to continue. A resumed store that logs steps
+    // starts its log afresh over the state it replayed, so its records always
+    // follow the checkpoint beside them (even one resumed from the backup).
+    if (schedule_ && (!resumed_ || logs_steps())) checkpoint(now, out);
     // A partition resumed with a pending step may have published the version
     // after it before it died: it publishes once it knows whether the others
     // are ready for that version (then it applies the step first).
@@ -415,13 +417,21 @@ class StoreMachine::Impl {
       if (lowest_ready() < step + 1) return false;
     }
     const wire::Tick tick = *collector_->tick();
+    const bool logged = logs_steps();
+    if (logged) {
+      step_automata_.clear();
+      for (const PendingUpdate& u : collector_->held_updates())
+        step_automata_.push_back(u.automaton);
+    }
     if (!collector_->try_apply(*table_, counters_)) return false;
     version_ = collector_->step();
     if (follows_position()) {
       position_->on_applied(tick, transition->second, *layout_, *table_);
       forget_before(collector_->step());
     }
-    if (!barrier() && schedule_ && schedule_->due(collector_->step(), AsTimePoint(now))) checkpoint(now, out);
+    if (!barrier() && schedule_ && schedule_->due(collector_->step(), AsTimePoint(now))) {
+      checkpoint(now, out, /*last=*/false, /*may_log=*/logged);
+    }
     publish_all(collector_->step(), out);
     next_ticks_.erase(next_ticks_.begin(), next_ticks_.lower_bound(collector_->step()));
     if (const auto next = next_ticks_.find(collector_->step()); next != next_ticks_.end()) {
@@ -616,19 +626,40 @@ class StoreMachine::Impl {
 
   // --- outputs ------------------------------------------------------------
 
-  void checkpoint(Time now, Outbox& out, bool last = false) {
+  // Lockstep over one partition with full checkpoints spaced out: the steps
+  // between them are logged (common/persistence/step_log.hpp).
+  bool logs_steps() const {
+    return lockstep() && !barrier() && schedule_ && config_.full_checkpoint_every_steps > 1;
+  }
+
+  // `may_log`: a step just applied, whose changed automata are step_automata_:
+  // unless a full checkpoint is due, only its StepRecord is written.
+  void checkpoint(Time now, Outbox& out, bool last = false, bool may_log = false) {
     const bool sync = last || config_.checkpoint_sync_seconds <= 0 ||
                       !synced_once_ || Seconds(now - last_sync_) >= config_.checkpoint_sync_seconds;
+    const bool full = !may_log || since_full_ + 1 >= static_cast<std::uint64_t>(
+                                                         config_.full_checkpoint_every_steps);
+    since_full_ = full ? 0 : since_full_ + 1;
     CheckpointWrite write;
-    write.checkpoint = CheckpointFromTable(*table_, spec().game_hash);
-    proto::StoreCheckpoint& c = write.checkpoint;
+    if (full) {
+      write.checkpoint = CheckpointFromTable(*table_, spec().game_hash);
+    } else {
+      // What changes from step to step; the run's constants come from the
+      // full checkpoint the record is replayed over (step_log.hpp).
+      write.step.emplace();
+      write.step->mutable_header()->set_old_state(kNoState);
+      log_changed(*write.step);
+    }
+    proto::StoreCheckpoint& c = full ? write.checkpoint : *write.step->mutable_header();
     c.set_run_id(spec().run_id);
-    c.set_algorithm(spec().config.algorithm);
-    c.set_seed(spec().seed);
-    WriteRunConfig(spec().config, c);
+    if (full) {
+      c.set_algorithm(spec().config.algorithm);
+      c.set_seed(spec().seed);
+      WriteRunConfig(spec().config, c);
+      c.set_partition(static_cast<std::uint32_t>(config_.partition));
+      c.set_partitions(static_cast<std::uint32_t>(spec().partitions));
+    }
     c.set_version(lockstep() ? collector_->step() : counters_.applied);
-    c.set_partition(static_cast<std::uint32_t>(config_.partition));
-    c.set_partitions(static_cast<std::uint32_t>(spec().partitions));
     if (follows_run()) {
       position_->fill(c);
       const auto& finished = position_->finished();
@@ -652,6 +683,21 @@ class StoreMachine::Impl {
     }
     schedule_->mark(run_step(), AsTimePoint(now));
     ++checkpoints_;
+  }
+
+  // The probabilities of the automata the step changed, each once, in table order.
+  void log_changed(proto::StepRecord& record) {
+    std::sort(step_automata_.begin(), step_automata_.end());
+    step_automata_.erase(std::unique(step_automata_.begin(), step_automata_.end()),
+                         step_automata_.end());
+    const std::span<const double> values = table_->values();
+    for (const AutomatonId a : step_automata_) {
+      const auto first = static_cast<std::size_t>(table_->offsets()[a]);
+      const auto count = static_cast<std::size_t>(table_->num_actions(a));
+      record.add_changed_first(static_cast<std::uint32_t>(first));
+      record.add_changed_count(static_cast<std::uint32_t>(count));
+      record.mutable_changed_values()->Add(values.begin() + first, values.begin() + first + count);
+    }
   }
 
   void publish_all(std::uint64_t version, Outbox& out) {
@@ -780,6 +826,9 @@ class StoreMachine::Impl {
   std::uint64_t covered_step_ = ~0ull;   // ... and the step they are of
   StoreCounters counters_;
   std::vector<std::uint8_t> changed_;
+  std::vector<AutomatonId>
+      step_automata_;             // logs_steps(): the automata the step being applied changes
+  std::uint64_t since_full_ = 0;  // steps logged since the last full checkpoint
   std::map<std::uint64_t, wire::Tick> ticks_of_;
   std::map<std::uint64_t, wire::Tick> next_ticks_;  // lockstep: announced ahead of the collected step
   std::map<std::uint64_t, wire::Transition> transitions_of_;

@@ -1,7 +1,7 @@
 // File: sim_disk.hpp
 // The store host's disk in the simulator: the checkpoint file (with its
-// `.prev` backup) and the append-only episode log of common/persistence, kept
-// as the messages a CheckpointWrite carries. A process crash keeps every
+// `.prev` backup), the append-only episode log and the step log of
+// common/persistence, kept as the messages a CheckpointWrite carries. A process crash keeps every
 // write (the page cache survives it); a power loss of the host keeps only what
 // was synced: the log back to its last synced length, the checkpoint back to
 // the last synced one.
@@ -24,14 +24,16 @@ namespace lamas::sim {
 class SimDisk {
  public:
   // Appends the records, then replaces the checkpoint atomically (the
-  // previous one becomes the backup); `sync` makes both durable.
+  // previous one becomes the backup) and empties the step log, or appends the
+  // step's record to it; `sync` makes all of it durable.
   void execute(const protocol::CheckpointWrite& write);
   void power_loss();
   // A store process opens the log keeping its first `keep` records (0: a
   // fresh run starts it afresh; a resumed one keeps its checkpoint's).
   void open_log(std::uint64_t keep);
 
-  // The newest checkpoint with the episode log's first episodes_in_log()
+  // The newest checkpoint with the step log replayed over it (ReplayStepLog,
+  // as the real loader does) and the episode log's first episodes_in_log()
   // records filled in; nullopt before the first write.
   std::optional<protocol::Resumed> resumable() const;
 
@@ -44,6 +46,9 @@ class SimDisk {
   std::optional<proto::StoreCheckpoint> current_;
   std::optional<proto::StoreCheckpoint> previous_;
   std::optional<proto::StoreCheckpoint> synced_;  // what a power loss goes back to
+  std::vector<proto::StepRecord> steps_;
+  std::vector<proto::StepRecord> steps_synced_;
+  bool full_since_sync_ = false;  // steps_synced_ is not a prefix of steps_
   std::uint64_t writes_ = 0;
 };
 

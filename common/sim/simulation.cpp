@@ -119,7 +119,9 @@ class Schedule : public ClusterHooks {
       }
       for (const protocol::Effect& e : out.effects) {
         if (const auto* w = std::get_if<protocol::CheckpointWrite>(&e)) {
-          t += m.checkpoint_per_automaton * static_cast<std::int64_t>(w->checkpoint.num_automata());
+          const auto automata =
+              w->step ? w->step->changed_first_size() : w->checkpoint.num_automata();
+          t += m.checkpoint_per_automaton * static_cast<std::int64_t>(automata);
         }
         const auto* p = std::get_if<Payload>(&e);
         if (p == nullptr) continue;
@@ -423,7 +425,7 @@ class Schedule : public ClusterHooks {
       const int p = store_index(node);
       if (p < 0) return;
       disks_[static_cast<std::size_t>(p)].execute(*write);
-      step_crash(write->checkpoint);
+      step_crash(write->latest());
     } else if (const auto* done = std::get_if<protocol::RunFinished>(&effect)) {
       if (node != referee_ || finished_) return;
       finished_ = *done;

@@ -14,15 +14,16 @@
 
 #include "common/core/error.hpp"
 #include "common/core/number_text.hpp"
-#include "common/experiments/train_outputs.hpp"
 #include "common/dds/reader.hpp"
 #include "common/dds/signal_stop.hpp"
 #include "common/dds/waitset_loop.hpp"
 #include "common/experiments/json_writer.hpp"
 #include "common/experiments/progress.hpp"
+#include "common/experiments/train_outputs.hpp"
 #include "common/net/net_node.hpp"
 #include "common/net/process_group.hpp"
 #include "common/net/run_directory.hpp"
+#include "common/protocol/machines.hpp"
 #include "common/protocol/run_spec.hpp"
 #include "services/lamas/cli_words.hpp"
 #include "services/lamas/commands.hpp"
@@ -81,6 +82,10 @@ std::vector<ChildCommand> LaunchPlan(const LaunchOptions& o, int num_agents) {
     }
     if (o.checkpoint_sync_seconds >= 0) {
       store.insert(store.end(), {"--checkpoint-sync-seconds", Number(o.checkpoint_sync_seconds)});
+    }
+    if (o.full_checkpoint_every_steps > 0) {
+      store.insert(store.end(), {"--full-checkpoint-every-steps",
+                                 std::to_string(o.full_checkpoint_every_steps)});
     }
     plan.push_back({o.stores == 1 ? "store" : "store-" + std::to_string(p), "lamas-store", store});
   }
@@ -411,6 +416,14 @@ CLI::Option* AddLaunchFlags(CLI::App* launch, const std::shared_ptr<LaunchOption
   launch->add_option("--checkpoint-sync-seconds", o->checkpoint_sync_seconds,
                      "fsync the store's checkpoint at most this often (default 1; 0: every one)")
       ->check(AtLeast(0));
+  launch
+      ->add_option("--full-checkpoint-every-steps", o->full_checkpoint_every_steps,
+                   "lockstep: the store writes the whole table every N checkpointed steps and logs "
+                   "only each "
+                   "step's changes between (default " +
+                       std::to_string(protocol::kFullCheckpointEverySteps) +
+                       "; 1: the whole table every time)")
+      ->check(AtLeast(1));
   launch->add_option("--metrics-port", o->metrics_port,
                      "Prometheus metrics: the store on this port, the referee on the next, then the agents "
                      "and walkers (0: none)")

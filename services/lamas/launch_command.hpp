@@ -5,6 +5,7 @@
 // deploy/docker-compose.yml can be checked against it:
 //   lamas-store    --domain D --checkpoint DIR/store.ckpt [--checkpoint-every-steps N]
 //                  [--checkpoint-every-seconds S] [--checkpoint-sync-seconds S]
+//                  [--full-checkpoint-every-steps N]
 //   lamas-referee  --domain D --mode M <run flags> --out DIR --resume-from DIR/store.ckpt
 //                  --quiet [--wait-walkers N]   (step 0: whichever walkers are there, or N)
 //   lamas-agent    --domain D --agent i [--max-staleness S]   (one per real agent)
@@ -28,7 +29,8 @@
 // and `--resume OUT` continues it (launch_resume.hpp).
 //
 //   LaunchOptions options;  // --game gg1 --walkers 4 ...
-//   for (const ChildCommand& c : LaunchPlan(options, /*num_agents=*/2)) std::cout << c.line() << "\n";
+//   for (const ChildCommand& c : LaunchPlan(options, /*num_agents=*/2)) std::cout << c.line() <<
+//   "\n";
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -63,6 +65,7 @@ struct LaunchOptions {
   std::int64_t checkpoint_every_steps = -1;   // -1: the store's default
   double checkpoint_every_seconds = -1;
   double checkpoint_sync_seconds = -1;  // -1: the store's default
+  std::int64_t full_checkpoint_every_steps = -1;  // -1: the store's default
   int max_staleness = -1;               // -1: the agents' default
   int metrics_port = 0;                 // 0: none; else the store's, the others after (launch_metrics.hpp)
   std::string metrics_address;          // "" = the services' default (127.0.0.1)

@@ -2,14 +2,19 @@
 // simulator: exact single-step checks of the store's ingest rules, and a whole
 // run over an instant, lossless in-process wire that must end with exactly the
 // in-process engine's table.
+#include "common/protocol/machines.hpp"
+
+#include <google/protobuf/io/coded_stream.h>
+#include <google/protobuf/io/zero_copy_stream_impl_lite.h>
 #include <gtest/gtest.h>
 
 #include <deque>
+#include <map>
 #include <memory>
 
 #include "common/experiments/train_runner.hpp"
 #include "common/games/registry.hpp"
-#include "common/protocol/machines.hpp"
+#include "common/persistence/step_log.hpp"
 #include "common/protocol/step_rules.hpp"
 #include "common/protocol/table_replica.hpp"
 #include "tests/protocol/tick_of.hpp"
@@ -63,6 +68,7 @@ class InstantWire {
   }
 
   std::vector<RunFinished> finished;
+  std::vector<CheckpointWrite> checkpoints;  // the store's, in order
 
  private:
   struct Node {
@@ -79,6 +85,7 @@ class InstantWire {
     for (Effect& e : out.effects) {
       if (auto* p = std::get_if<Payload>(&e)) queue_.push_back({from, std::move(*p)});
       if (auto* f = std::get_if<RunFinished>(&e)) finished.push_back(std::move(*f));
+      if (auto* w = std::get_if<CheckpointWrite>(&e)) checkpoints.push_back(std::move(*w));
     }
   }
 
@@ -136,6 +143,85 @@ void ExpectLockstepRunMatchesTrain(int walkers) {
   ASSERT_EQ(wire.finished.size(), 1u);
   EXPECT_EQ(wire.finished[0].episodes.size(), 30u);
   EXPECT_EQ(wire.finished[0].table_sha256, InProcessTableHash(game, config, 4)) << walkers << " walker(s)";
+}
+
+// The store's CheckpointWrites of a 30-episode lockstep run with two walkers
+// and a full checkpoint every `full_every` steps.
+std::vector<CheckpointWrite> LockstepCheckpoints(std::int64_t full_every) {
+  const GamePtr game = LoadGame("gg1");
+  RefereeConfig referee;
+  referee.spec = MakeRunSpec(game, Proposed(30), /*seed=*/4, RunMode::kLockstep, /*run_id=*/99);
+  referee.wait_walkers = 2;
+  referee.track_nash = false;
+  InstantWire wire;
+  wire.add(RoleKind::kReferee, std::make_unique<RefereeMachine>(referee));
+  StoreConfig store;
+  store.checkpoint = true;
+  store.full_checkpoint_every_steps = full_every;
+  wire.add(RoleKind::kStore, std::make_unique<StoreMachine>(store));
+  for (int i = 0; i < 2; ++i) {
+    AgentConfig agent;
+    agent.agent = i;
+    wire.add(RoleKind::kAgent, std::make_unique<AgentMachine>(agent));
+  }
+  for (int w = 0; w < 2; ++w) {
+    WalkerConfig walker;
+    walker.id = "walker-" + std::to_string(w);
+    wire.add(RoleKind::kWalker, std::make_unique<WalkerMachine>(walker));
+  }
+  wire.matched(0, Topic::kAction, 2);
+  wire.run_until([&] { return !wire.finished.empty(); }, std::chrono::seconds(600));
+  return std::move(wire.checkpoints);
+}
+
+// Protobuf maps (the counters) serialise in no fixed order unless asked to.
+std::string DeterministicBytes(const google::protobuf::Message& m) {
+  std::string bytes;
+  {
+    google::protobuf::io::StringOutputStream stream(&bytes);
+    google::protobuf::io::CodedOutputStream coded(&stream);
+    coded.SetSerializationDeterministic(true);
+    EXPECT_TRUE(m.SerializeToCodedStream(&coded));
+  }
+  return bytes;
+}
+
+// After every write, what a restart would load (the last full checkpoint with
+// the step log replayed over it) is byte for byte the checkpoint the store
+// writes when it rewrites the whole table every step.
+TEST(StepLog, ReplayedOverTheLastFullCheckpointGivesEveryStepsFullCheckpoint) {
+  std::map<std::uint64_t, std::string> every_step;
+  const std::vector<CheckpointWrite> full_every_step = LockstepCheckpoints(1);
+  for (const CheckpointWrite& w : full_every_step) {
+    ASSERT_FALSE(w.step);
+    every_step[w.checkpoint.version()] = DeterministicBytes(w.checkpoint);
+  }
+  ASSERT_GT(every_step.size(), 150u);
+  const std::vector<CheckpointWrite> logged = LockstepCheckpoints(7);
+  std::optional<proto::StoreCheckpoint> full;
+  std::vector<proto::StepRecord> log;
+  int records = 0, fulls = 0;
+  for (const CheckpointWrite& w : logged) {
+    if (w.step) {
+      log.push_back(*w.step);
+      ++records;
+    } else {
+      full = w.checkpoint;
+      log.clear();
+      ++fulls;
+    }
+    ASSERT_TRUE(full);
+    proto::StoreCheckpoint loaded = *full;
+    ASSERT_EQ(ReplayStepLog(loaded, log), static_cast<int>(log.size()));
+    ASSERT_EQ(loaded.version(), w.latest().version());
+    const auto expected = every_step.find(loaded.version());
+    ASSERT_NE(expected, every_step.end()) << "version " << loaded.version();
+    EXPECT_TRUE(DeterministicBytes(loaded) == expected->second) << "version " << loaded.version();
+  }
+  EXPECT_EQ(logged.size(), full_every_step.size());
+  // One full checkpoint in seven steps (and the first and the last).
+  EXPECT_GT(records, 5 * fulls);
+  EXPECT_GE(fulls, static_cast<int>(every_step.size() / 7));
 }
 
 // The referee announces a stalled step again every 500 ms; an agent that has

@@ -17,6 +17,7 @@
 #include "common/games/grid_games.hpp"
 #include "common/persistence/checkpoint.hpp"
 #include "common/persistence/checkpoint_table.hpp"
+#include "common/protocol/machines.hpp"
 #include "common/protocol/store_core.hpp"
 #include "tests/recovery/recovery_support.hpp"
 
@@ -95,6 +96,14 @@ TEST(Recovery, LockstepRunWithKilledStoreAndWalkerEndsWithTheUninterruptedTable)
   EXPECT_NE(log.find("(pid " + std::to_string(walker) + ") killed by signal 9; restarted as pid"),
             std::string::npos) << log;
   EXPECT_NE(ReadText(run.out() + "/logs/store.log").find("lamas-store: resumed run"), std::string::npos);
+  // Killed between full checkpoints (every 256 steps by default): the steps
+  // after the last one came back from the step log.
+  if (at_kill % protocol::kFullCheckpointEverySteps != 0) {
+    EXPECT_NE(
+        ReadText(run.out() + "/logs/store.log").find("logged after the full checkpoint replayed"),
+        std::string::npos)
+        << Diagnostics(run);
+  }
   EXPECT_EQ(EpisodeRows(run), kEpisodes);
   EXPECT_EQ(JsonField(Summary(run), "table_sha256"), UninterruptedTableSha(kEpisodes)) << Diagnostics(run);
 }

@@ -102,10 +102,12 @@ TEST(PlantedDefects, RestartedStoreForgettingTheEpisodeLogIsFound) {
   const StoreFactory<ForgetfulStore> factory;
   // A store crash, then a referee crash that resumes from the store's
   // checkpoint: the referee finishes, the store and every other role never do.
-  // (Seed 81 before the agents answered a step ahead of the store.)
+  // (Seed 81 before the agents answered a step ahead of the store, 204 before
+  // the store logged steps between full checkpoints and wrote a full one on
+  // resuming.)
   SimConfig config = SmallRun(RunMode::kLockstep, ParseFaults("crash"), /*episodes=*/50);
   config.factory = &factory;
-  ExpectFound(config, "liveness", /*expected_seed=*/204);
+  ExpectFound(config, "liveness", /*expected_seed=*/20);
 }
 
 TEST(PlantedDefects, WalkerKeepingStatesItWasReassignedAwayFromIsFound) {
