@@ -1,5 +1,6 @@
 # The engine: no DDS here except the separate dds/ layer.
 add_subdirectory(core)
+add_subdirectory(cli)
 add_subdirectory(proto)
 add_subdirectory(games)
 add_subdirectory(automata)

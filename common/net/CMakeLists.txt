@@ -6,5 +6,5 @@ lamas_add_library(NAME net
        real_agent.cpp dummy_walker.cpp process_group.cpp monitor_view.cpp nash_watch.cpp
        metrics_endpoint.cpp role_metrics.cpp
        hop_trace.cpp
-  DEPS lamas::protocol lamas::dds lamas::experiments lamas::games lamas::algorithms lamas::persistence CLI11::CLI11
+  DEPS lamas::protocol lamas::dds lamas::experiments lamas::games lamas::algorithms lamas::persistence lamas::cli_checks CLI11::CLI11
        prometheus-cpp::pull prometheus-cpp::core)

@@ -4,6 +4,7 @@
 #include <iostream>
 #include <optional>
 
+#include "common/cli/range_checks.hpp"
 #include "common/core/error.hpp"
 #include "common/net/net_node.hpp"
 #include "common/net/role_host.hpp"
@@ -81,14 +82,14 @@ void AddStoreFlags(CLI::App& app, StoreOptions& options) {
                  "refuse a run whose game has another SHA-256");
   app.add_option("--publish-ms", options.publish_ms, "async: shard publication period")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(Above(0));
   app.add_option("--stats-ms", options.stats_ms, "StoreStats period")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(Above(0));
   app.add_option("--walker-timeout-ms", options.walker_timeout_ms,
                  "drop a walker silent this long (liveliness loss drops it sooner)")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(Above(0));
   app.add_flag("--verbose", options.verbose, "log walker reassignments");
   app.add_option("--partition", options.partition,
                  "serve partition i of K (i/K, from 0): the run's table is split by state over K stores "
@@ -98,22 +99,22 @@ void AddStoreFlags(CLI::App& app, StoreOptions& options) {
                  "checkpoint file: written on the schedule below, resumed from when it exists");
   app.add_option("--checkpoint-every-steps", options.checkpoint_every_steps,
                  "checkpoint after this many steps (0: off; default: lockstep 1, async 0)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(AtLeast(0));
   app.add_option("--checkpoint-sync-seconds", options.checkpoint_sync_seconds,
                  "fsync a checkpoint at most this often (0: every one; each is atomic against a crash "
                  "of the process either way, the interval bounds what a power loss takes back)")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(AtLeast(0));
   app.add_option("--checkpoint-every-seconds", options.checkpoint_every_seconds,
                  "checkpoint after this many seconds (0: off; default: lockstep 0, async 1)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(AtLeast(0));
   app.add_option(
          "--full-checkpoint-every-steps", options.full_checkpoint_every_steps,
          "lockstep: write the whole table every N checkpointed steps and log only each step's "
          "changes between (default " +
              std::to_string(protocol::kFullCheckpointEverySteps) +
              "; 1: the whole table every time)")
-      ->check(CLI::PositiveNumber);
+      ->check(Above(0));
 }
 
 AutomataStore::AutomataStore(StoreOptions options, StopSource& stop)

@@ -2,6 +2,7 @@
 
 #include <iostream>
 
+#include "common/cli/range_checks.hpp"
 #include "common/net/net_node.hpp"
 #include "common/net/run_directory.hpp"
 #include "common/net/role_host.hpp"
@@ -27,7 +28,7 @@ void AddWalkerFlags(CLI::App& app, WalkerOptions& options) {
   app.add_option("--sweeps-per-step", options.sweeps_per_step,
                  "async: at most this many sweeps over the groups per real step (0: no cap)")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(AtLeast(0));
   app.add_flag("--verbose", options.verbose, "log assignments");
 }
 

@@ -2,6 +2,7 @@
 
 #include <iostream>
 
+#include "common/cli/range_checks.hpp"
 #include "common/net/net_node.hpp"
 #include "common/net/run_directory.hpp"
 #include "common/net/role_host.hpp"
@@ -17,7 +18,7 @@ void AddAgentFlags(CLI::App& app, AgentOptions& options) {
   AddMetricsFlags(app, options.metrics);
   app.add_option("--agent", options.agent, "which real agent this process plays (0-based)")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(AtLeast(0));
   app.add_option("--run-id", options.run_id, "join this run only (0: the first run seen)");
   app.add_option("--expect-game-hash", options.expect_game_hash,
                  "refuse a run whose game has another SHA-256");
@@ -25,11 +26,11 @@ void AddAgentFlags(CLI::App& app, AgentOptions& options) {
                  "async: steps the store's table may lag behind the agents, whose own updates are "
                  "always in theirs")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(AtLeast(0));
   app.add_option("--staleness-wait-ms", options.staleness_wait_ms,
                  "async: the longest wait for that table before acting anyway")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(AtLeast(0));
 }
 
 RealAgent::RealAgent(AgentOptions options, StopSource& stop) : options_(std::move(options)), stop_(stop) {}

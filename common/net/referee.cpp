@@ -5,6 +5,7 @@
 #include <iostream>
 #include <utility>
 
+#include "common/cli/range_checks.hpp"
 #include "common/core/error.hpp"
 #include "common/experiments/progress.hpp"
 #include "common/experiments/train_outputs.hpp"
@@ -31,21 +32,21 @@ void AddRefereeFlags(CLI::App& app, RefereeOptions& options) {
   app.add_option("--wait-walkers", options.wait_walkers,
                  "walkers that must hold groups before step 0 (0: whoever is there after --start-grace)")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(AtLeast(0));
   app.add_option("--start-grace", options.start_grace_s,
                  "with --wait-walkers 0: seconds step 0 waits for the walkers present to be assigned")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(AtLeast(0));
   app.add_option("--walker-grace", options.walker_grace_s,
                  "async: seconds without any walker before a step goes on entropy-only")
       ->capture_default_str();
   app.add_option("--retick-ms", options.retick_ms, "re-announce a stalled step this often")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(Above(0));
   app.add_option("--startup-timeout", options.startup_timeout_s,
                  "seconds to wait for the store, the agents and the walkers")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(Above(0));
   app.add_option("--out", options.out, "write episodes.csv, summary.json, policy.txt/.tsv here");
   app.add_flag("--json", options.json, "print the summary as one JSON object on stdout");
   app.add_flag("!--no-track-nash", options.track_nash,
@@ -55,11 +56,11 @@ void AddRefereeFlags(CLI::App& app, RefereeOptions& options) {
   app.add_option("--agent-timeout", options.agent_timeout_s,
                  "seconds without an agent's action before it is reported missing")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(Above(0));
   app.add_option("--agent-give-up", options.agent_give_up_s,
                  "seconds without an agent's action before the run stops")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(Above(0));
 }
 
 Referee::Referee(RefereeOptions options, StopSource& stop) : options_(std::move(options)), stop_(stop) {}

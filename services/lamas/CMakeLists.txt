@@ -2,7 +2,7 @@
 add_library(lamas_cli STATIC run_flags.cpp cli_words.cpp train_summary.cpp train_command.cpp evaluate_command.cpp games_command.cpp
   reproduce_command.cpp reproduce_summary.cpp)
 lamas_target_defaults(lamas_cli)
-target_link_libraries(lamas_cli PUBLIC lamas::experiments lamas::reproduce CLI11::CLI11)
+target_link_libraries(lamas_cli PUBLIC lamas::experiments lamas::reproduce lamas::cli_checks CLI11::CLI11)
 
 if(LAMAS_WITH_DDS)
   # The networked system's commands (launch, monitor) over common/net.

@@ -22,16 +22,6 @@ std::size_t EditDistance(const std::string& a, const std::string& b) {
   return row[b.size()];
 }
 
-CLI::Validator Check(double min, double max, std::string words) {
-  return CLI::Validator(
-      [min, max, words](std::string& text) -> std::string {
-        const std::optional<double> v = ParseDouble(text);
-        if (v && *v >= min && *v <= max) return "";
-        return words + ", got " + text;
-      },
-      words);
-}
-
 // The long flags `app` takes, as "--name".
 std::vector<std::string> FlagsOf(const CLI::App& app) {
   std::vector<std::string> flags;
@@ -52,12 +42,6 @@ const CLI::App* Selected(const CLI::App& app) {
 }
 
 }  // namespace
-
-CLI::Validator AtLeast(double min) { return Check(min, std::numeric_limits<double>::infinity(), "must be >= " + ShortestText(min)); }
-
-CLI::Validator InRange(double min, double max) {
-  return Check(min, max, "must be in [" + ShortestText(min) + ", " + ShortestText(max) + "]");
-}
 
 std::string Nearest(const std::string& word, const std::vector<std::string>& candidates) {
   std::string best;

@@ -1,7 +1,7 @@
 // File: cli_words.hpp
 // What makes the `lamas` command line speak in words: range checks whose
-// message is "must be >= 0, got -3" (CLI11's own print the limits of a double),
-// the nearest known name for a typo ("did you mean --episodes?"), and the
+// message is "must be >= 0, got -3" (common/cli/range_checks.hpp), the nearest
+// known name for a typo ("did you mean --episodes?"), and the
 // one-line form of CLI11's parse errors.
 //
 //   launch->add_option("--walkers", o->walkers)->check(AtLeast(0));
@@ -12,10 +12,9 @@
 #include <string>
 #include <vector>
 
-namespace lamas {
+#include "common/cli/range_checks.hpp"  // AtLeast, Above, InRange
 
-CLI::Validator AtLeast(double min);
-CLI::Validator InRange(double min, double max);
+namespace lamas {
 
 // The candidate closest to `word` by edit distance, or "" when none is close
 // (distance above a third of the word's length, at least 2).

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <sstream>
 #include <utility>
+#include <vector>
 
 #include "tests/dds/support.hpp"
 #include "tests/support/command_runner.hpp"
@@ -157,6 +158,26 @@ TEST(LaunchCli, ANegativeWaitWalkersIsARefusal) {
   const auto r = RunCommand(kLamas + " launch --dry-run --wait-walkers -1");
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_NE(r.err.find("--wait-walkers"), std::string::npos) << r.err;
+}
+
+// Each role service refuses a number out of its flag's range in one line that
+// names the bound (CLI11's own checks printed the limits of a double, 309 digits).
+TEST(RoleServices, ANumberOutOfRangeIsOneLineNamingTheBoundAndExitCode2) {
+  const std::string bin = std::filesystem::path(kLamas).parent_path().string();
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"lamas-store --checkpoint-every-steps -1", "--checkpoint-every-steps: must be >= 0, got -1"},
+      {"lamas-store --full-checkpoint-every-steps 0",
+       "--full-checkpoint-every-steps: must be > 0, got 0"},
+      {"lamas-referee --retick-ms 0", "--retick-ms: must be > 0, got 0"},
+      {"lamas-agent --agent -2", "--agent: must be >= 0, got -2"},
+      {"lamas-walker --sweeps-per-step -1", "--sweeps-per-step: must be >= 0, got -1"},
+  };
+  for (const auto& [command, refusal] : cases) {
+    const std::string service = command.substr(0, command.find(' '));
+    const auto r = RunCommand(bin + "/" + command);
+    EXPECT_EQ(r.exit_code, 2) << command << "\n" << r.err;
+    EXPECT_EQ(r.err, service + ": " + refusal + " (see " + service + " --help)\n") << command;
+  }
 }
 
 // The referee waited for both walkers: they held groups from step 0, so the
