@@ -48,16 +48,18 @@ class CheckpointFiles {
     if (w.step) {
       steps_->append(*w.step);
       if (w.sync) steps_->sync();
+      ++steps_logged_;
     } else {
       writer_->write(w.checkpoint, w.sync);
       steps_->restart();
+      ++writes_;
     }
-    ++writes_;
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     seconds_ += seconds;
     return seconds;
   }
-  std::uint64_t writes() const { return writes_; }
+  std::uint64_t writes() const { return writes_; }  // full checkpoints
+  std::uint64_t steps_logged() const { return steps_logged_; }
   double seconds() const { return seconds_; }
 
  private:
@@ -69,6 +71,7 @@ class CheckpointFiles {
   std::optional<CheckpointWriter> writer_;
   std::optional<StepLogWriter> steps_;
   std::uint64_t writes_ = 0;
+  std::uint64_t steps_logged_ = 0;
   double seconds_ = 0.0;
 };
 
@@ -169,8 +172,9 @@ RunEnd AutomataStore::run() {
   const std::string prefix = seat.count > 1 ? "lamas-store " + PartitionText(seat) : "lamas-store";
   const RunEnd end = RoleHost(node, RoleKind::kStore, prefix, seat).run(store, stop_, handlers);
   if (end == RunEnd::kFinished && files.writes() > 0) {
-    std::cerr << "lamas-store: " << files.writes() << " checkpoints written in " << files.seconds() * 1e3
-              << " ms\n";
+    std::cerr << "lamas-store: " << files.writes() << " checkpoints";
+    if (files.steps_logged() > 0) std::cerr << " and " << files.steps_logged() << " logged steps";
+    std::cerr << " written in " << files.seconds() * 1e3 << " ms\n";
   }
   return end;
 }

@@ -537,12 +537,16 @@ class StoreMachine::Impl {
     publish_stats(now, out);
     for (std::string& line : log_) out.log(std::move(line));
     log_.clear();
-    out.log("run " + std::to_string(spec().run_id) + ": applied " + std::to_string(counters_.applied) +
-            " updates in " + std::to_string(counters_.batches) + " batches, rejected " +
-            std::to_string(counters_.rejected()) + ", duplicates " + std::to_string(counters_.duplicates) +
-            ", conflicts " + std::to_string(counters_.conflicts) + ", checkpoints " + std::to_string(checkpoints_) +
+    out.log("run " + std::to_string(spec().run_id) + ": applied " +
+            std::to_string(counters_.applied) + " updates in " + std::to_string(counters_.batches) +
+            " batches, rejected " + std::to_string(counters_.rejected()) + ", duplicates " +
+            std::to_string(counters_.duplicates) + ", conflicts " +
+            std::to_string(counters_.conflicts) + ", checkpoints " +
+            std::to_string(checkpoints_ - steps_logged_) +
+            (steps_logged_ > 0 ? " and " + std::to_string(steps_logged_) + " logged steps" : "") +
             (resumed_ ? ", resumed" : "") +
-            (skipped_steps_ > 0 ? ", position skipped " + std::to_string(skipped_steps_) + " steps" : ""));
+            (skipped_steps_ > 0 ? ", position skipped " + std::to_string(skipped_steps_) + " steps"
+                                : ""));
     finished_ = true;
   }
 
@@ -683,6 +687,7 @@ class StoreMachine::Impl {
     }
     schedule_->mark(run_step(), AsTimePoint(now));
     ++checkpoints_;
+    steps_logged_ += full ? 0 : 1;
   }
 
   // The probabilities of the automata the step changed, each once, in table order.
@@ -829,6 +834,7 @@ class StoreMachine::Impl {
   std::vector<AutomatonId>
       step_automata_;             // logs_steps(): the automata the step being applied changes
   std::uint64_t since_full_ = 0;  // steps logged since the last full checkpoint
+  std::uint64_t steps_logged_ = 0;  // of checkpoints_, the step records
   std::map<std::uint64_t, wire::Tick> ticks_of_;
   std::map<std::uint64_t, wire::Tick> next_ticks_;  // lockstep: announced ahead of the collected step
   std::map<std::uint64_t, wire::Transition> transitions_of_;
