@@ -111,12 +111,11 @@ void AddStoreFlags(CLI::App& app, StoreOptions& options) {
   app.add_option("--checkpoint-every-seconds", options.checkpoint_every_seconds,
                  "checkpoint after this many seconds (0: off; default: lockstep 0, async 1)")
       ->check(AtLeast(0));
-  app.add_option(
-         "--full-checkpoint-every-steps", options.full_checkpoint_every_steps,
-         "lockstep: write the whole table every N checkpointed steps and log only each step's "
-         "changes between (default " +
-             std::to_string(protocol::kFullCheckpointEverySteps) +
-             "; 1: the whole table every time)")
+  const std::string full_every = "lockstep: write the whole table every N checkpointed steps and log only each "
+                                 "step's changes between (default " +
+                                 std::to_string(protocol::kFullCheckpointEverySteps) +
+                                 "; 1: the whole table every time)";
+  app.add_option("--full-checkpoint-every-steps", options.full_checkpoint_every_steps, full_every)
       ->check(Above(0));
 }
 

@@ -1,10 +1,10 @@
 // File: sim_disk.hpp
 // The store host's disk in the simulator: the checkpoint file (with its
 // `.prev` backup), the append-only episode log and the step log of
-// common/persistence, kept as the messages a CheckpointWrite carries. A process crash keeps every
-// write (the page cache survives it); a power loss of the host keeps only what
-// was synced: the log back to its last synced length, the checkpoint back to
-// the last synced one.
+// common/persistence, kept as the messages a CheckpointWrite carries. A
+// process crash keeps every write (the page cache survives it); a power loss
+// of the host keeps only what was synced: the logs back to their last synced
+// length, the checkpoint back to the last synced one.
 //
 //   SimDisk disk;
 //   disk.execute(write);                      // the store's CheckpointWrite

@@ -416,13 +416,11 @@ CLI::Option* AddLaunchFlags(CLI::App* launch, const std::shared_ptr<LaunchOption
   launch->add_option("--checkpoint-sync-seconds", o->checkpoint_sync_seconds,
                      "fsync the store's checkpoint at most this often (default 1; 0: every one)")
       ->check(AtLeast(0));
-  launch
-      ->add_option("--full-checkpoint-every-steps", o->full_checkpoint_every_steps,
-                   "lockstep: the store writes the whole table every N checkpointed steps and logs "
-                   "only each "
-                   "step's changes between (default " +
-                       std::to_string(protocol::kFullCheckpointEverySteps) +
-                       "; 1: the whole table every time)")
+  const std::string full_every = "lockstep: the store writes the whole table every N checkpointed steps and logs "
+                                 "only each step's changes between (default " +
+                                 std::to_string(protocol::kFullCheckpointEverySteps) +
+                                 "; 1: the whole table every time)";
+  launch->add_option("--full-checkpoint-every-steps", o->full_checkpoint_every_steps, full_every)
       ->check(AtLeast(1));
   launch->add_option("--metrics-port", o->metrics_port,
                      "Prometheus metrics: the store on this port, the referee on the next, then the agents "
