@@ -192,6 +192,8 @@ class StoreMachine::Impl {
     next = std::min(next, now_ + config_.walker_timeout / 4);
     if (spec().mode == RunMode::kAsync) {
       next = std::min(next, next_publish_);
+      // The agents' updates of a new step are in: they wait for that shard.
+      if (agent_steps_ > published_agent_steps_) next = std::min(next, next_prompt_publish_);
       if (final_seen_) next = std::min(next, drain_deadline());
       if (schedule_) next = std::min(next, now_ + std::chrono::milliseconds(100));
     } else if (collector_->step() == stalled_step_) {

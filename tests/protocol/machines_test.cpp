@@ -496,6 +496,28 @@ TEST_F(AsyncStore, AMeasuredWriteCostSpacesThePublicationsByFourTimesIt) {
   EXPECT_EQ(shards_, 3);
 }
 
+// The agents wait for the shard that says their step's updates are in: the
+// store publishes it once the spacing allows, on its own timer, not at the next
+// period or the next batch (before, async steps at --max-staleness 0 waited
+// for one of those: about 300 steps/s on GG1 instead of about 1,000).
+TEST_F(AsyncStore, TheAgentsUpdatesOfANewStepGoOutWhenTheSpacingAllowsWithoutAnotherInput) {
+  feed(batch("walker-a", wire::SOURCE_ROLE_WALKER, 0, 11, 0, 0));
+  advance(25);
+  ASSERT_EQ(shards_, 1);
+  const Time published = now_;
+  write_cost(1);  // the next prompt publication may go 4 ms after the last
+  feed(batch("agent-0", wire::SOURCE_ROLE_AGENT, 0, 2, 0, 0));
+  feed(batch("agent-1", wire::SOURCE_ROLE_AGENT, 1, 2, 0, 0));
+  ASSERT_EQ(shards_, 1) << "published sooner than the spacing allows";
+  EXPECT_LE(store_.next_timer(), published + milliseconds(4));
+  now_ = store_.next_timer();
+  Outbox out;
+  store_.on_timer(now_, out);
+  keep(out);
+  EXPECT_EQ(shards_, 2);
+  EXPECT_EQ(last_agent_steps_, 1u);
+}
+
 TEST_F(AsyncStore, AWalkerNamedLikeAnAgentDoesNotAdvanceTheAgentsProgress) {
   feed(batch("agent-7", wire::SOURCE_ROLE_WALKER, 7, 1, 0, 40));
   feed(batch("agent-0", wire::SOURCE_ROLE_WALKER, 0, 1, 0, 40));
