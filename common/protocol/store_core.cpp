@@ -298,6 +298,7 @@ bool LockstepCollector::try_apply(ProbabilityTable& table, StoreCounters& counte
   if (!complete()) return false;
   ApplyUpdates(held_updates(), spec_->params().scheme, table);
   counters.applied += ordered_.size();
+  applied_.swap(ordered_);
   ++step_;
   reset();
   return true;

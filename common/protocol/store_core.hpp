@@ -139,6 +139,9 @@ class LockstepCollector {
   const std::vector<PendingUpdate>& held_updates();
   // Applies and advances when every expected update is held.
   bool try_apply(ProbabilityTable& table, StoreCounters& counters);
+  // The updates the last try_apply applied, in its order (each automaton once:
+  // a step updates an automaton at most once, S5); until the next try_apply.
+  const std::vector<PendingUpdate>& last_applied() const { return applied_; }
 
  private:
   struct Held {
@@ -161,6 +164,7 @@ class LockstepCollector {
   std::size_t held_expected_ = 0;
   std::vector<Held> held_;
   std::vector<PendingUpdate> ordered_;
+  std::vector<PendingUpdate> applied_;
 };
 
 }  // namespace lamas::protocol

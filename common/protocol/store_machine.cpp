@@ -419,12 +419,6 @@ class StoreMachine::Impl {
       if (lowest_ready() < step + 1) return false;
     }
     const wire::Tick tick = *collector_->tick();
-    const bool logged = logs_steps();
-    if (logged) {
-      step_automata_.clear();
-      for (const PendingUpdate& u : collector_->held_updates())
-        step_automata_.push_back(u.automaton);
-    }
     if (!collector_->try_apply(*table_, counters_)) return false;
     version_ = collector_->step();
     if (follows_position()) {
@@ -432,7 +426,7 @@ class StoreMachine::Impl {
       forget_before(collector_->step());
     }
     if (!barrier() && schedule_ && schedule_->due(collector_->step(), AsTimePoint(now))) {
-      checkpoint(now, out, /*last=*/false, /*may_log=*/logged);
+      checkpoint(now, out, /*last=*/false, /*may_log=*/logs_steps());
     }
     publish_all(collector_->step(), out);
     next_ticks_.erase(next_ticks_.begin(), next_ticks_.lower_bound(collector_->step()));
@@ -638,8 +632,8 @@ class StoreMachine::Impl {
     return lockstep() && !barrier() && schedule_ && config_.full_checkpoint_every_steps > 1;
   }
 
-  // `may_log`: a step just applied, whose changed automata are step_automata_:
-  // unless a full checkpoint is due, only its StepRecord is written.
+  // `may_log`: a step just applied (the collector's last_applied()): unless a
+  // full checkpoint is due, only its StepRecord is written.
   void checkpoint(Time now, Outbox& out, bool last = false, bool may_log = false) {
     const bool sync = last || config_.checkpoint_sync_seconds <= 0 ||
                       !synced_once_ || Seconds(now - last_sync_) >= config_.checkpoint_sync_seconds;
@@ -692,13 +686,12 @@ class StoreMachine::Impl {
     steps_logged_ += full ? 0 : 1;
   }
 
-  // The probabilities of the automata the step changed, each once, in table order.
+  // The probabilities of the automata the step just applied changed, in its
+  // apply order.
   void log_changed(proto::StepRecord& record) {
-    std::sort(step_automata_.begin(), step_automata_.end());
-    step_automata_.erase(std::unique(step_automata_.begin(), step_automata_.end()),
-                         step_automata_.end());
     const std::span<const double> values = table_->values();
-    for (const AutomatonId a : step_automata_) {
+    for (const PendingUpdate& u : collector_->last_applied()) {
+      const AutomatonId a = u.automaton;
       const auto first = static_cast<std::size_t>(table_->offsets()[a]);
       const auto count = static_cast<std::size_t>(table_->num_actions(a));
       record.add_changed_first(static_cast<std::uint32_t>(first));
@@ -833,8 +826,6 @@ class StoreMachine::Impl {
   std::uint64_t covered_step_ = ~0ull;   // ... and the step they are of
   StoreCounters counters_;
   std::vector<std::uint8_t> changed_;
-  std::vector<AutomatonId>
-      step_automata_;             // logs_steps(): the automata the step being applied changes
   std::uint64_t since_full_ = 0;  // steps logged since the last full checkpoint
   std::uint64_t steps_logged_ = 0;  // of checkpoints_, the step records
   std::map<std::uint64_t, wire::Tick> ticks_of_;
