@@ -3,13 +3,9 @@
 #include <fcntl.h>
 #include <unistd.h>
 
-#include <array>
-#include <cstring>
 #include <optional>
-#include <span>
 
 #include "common/core/error.hpp"
-#include "common/core/sha256.hpp"
 #include "common/persistence/atomic_file.hpp"
 #include "common/persistence/frames.hpp"
 

@@ -2,8 +2,6 @@
 
 #include <algorithm>
 
-#include "common/core/number_text.hpp"
-
 namespace lamas {
 namespace {
 
