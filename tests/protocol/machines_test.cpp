@@ -118,16 +118,16 @@ std::string InProcessTableHash(const GamePtr& game, const RunConfig& config, std
   return RunTraining(request).runs.at(0).table_sha256;
 }
 
-void ExpectLockstepRunMatchesTrain(int walkers) {
-  const GamePtr game = LoadGame("gg1");
-  const RunConfig config = Proposed(30);
+// A lockstep run of `config` (seed 4) over `wire`, to its end: the referee,
+// a store configured as `store`, two agents and `walkers` walkers.
+void RunLockstep(InstantWire& wire, const GamePtr& game, const RunConfig& config, int walkers,
+                 const StoreConfig& store) {
   RefereeConfig referee;
   referee.spec = MakeRunSpec(game, config, /*seed=*/4, RunMode::kLockstep, /*run_id=*/99);
   referee.wait_walkers = walkers;
   referee.track_nash = false;
-  InstantWire wire;
   wire.add(RoleKind::kReferee, std::make_unique<RefereeMachine>(referee));
-  wire.add(RoleKind::kStore, std::make_unique<StoreMachine>(StoreConfig{}));
+  wire.add(RoleKind::kStore, std::make_unique<StoreMachine>(store));
   for (int i = 0; i < 2; ++i) {
     AgentConfig agent;
     agent.agent = i;
@@ -140,6 +140,13 @@ void ExpectLockstepRunMatchesTrain(int walkers) {
   }
   wire.matched(0, Topic::kAction, 2);
   wire.run_until([&] { return !wire.finished.empty(); }, std::chrono::seconds(600));
+}
+
+void ExpectLockstepRunMatchesTrain(int walkers) {
+  const GamePtr game = LoadGame("gg1");
+  const RunConfig config = Proposed(30);
+  InstantWire wire;
+  RunLockstep(wire, game, config, walkers, StoreConfig{});
   ASSERT_EQ(wire.finished.size(), 1u);
   EXPECT_EQ(wire.finished[0].episodes.size(), 30u);
   EXPECT_EQ(wire.finished[0].table_sha256, InProcessTableHash(game, config, 4)) << walkers << " walker(s)";
@@ -148,29 +155,12 @@ void ExpectLockstepRunMatchesTrain(int walkers) {
 // The store's CheckpointWrites of a 30-episode lockstep run with two walkers
 // and a full checkpoint every `full_every` steps.
 std::vector<CheckpointWrite> LockstepCheckpoints(std::int64_t full_every) {
-  const GamePtr game = LoadGame("gg1");
-  RefereeConfig referee;
-  referee.spec = MakeRunSpec(game, Proposed(30), /*seed=*/4, RunMode::kLockstep, /*run_id=*/99);
-  referee.wait_walkers = 2;
-  referee.track_nash = false;
-  InstantWire wire;
-  wire.add(RoleKind::kReferee, std::make_unique<RefereeMachine>(referee));
   StoreConfig store;
   store.checkpoint = true;
   store.full_checkpoint_every_steps = full_every;
-  wire.add(RoleKind::kStore, std::make_unique<StoreMachine>(store));
-  for (int i = 0; i < 2; ++i) {
-    AgentConfig agent;
-    agent.agent = i;
-    wire.add(RoleKind::kAgent, std::make_unique<AgentMachine>(agent));
-  }
-  for (int w = 0; w < 2; ++w) {
-    WalkerConfig walker;
-    walker.id = "walker-" + std::to_string(w);
-    wire.add(RoleKind::kWalker, std::make_unique<WalkerMachine>(walker));
-  }
-  wire.matched(0, Topic::kAction, 2);
-  wire.run_until([&] { return !wire.finished.empty(); }, std::chrono::seconds(600));
+  InstantWire wire;
+  RunLockstep(wire, LoadGame("gg1"), Proposed(30), /*walkers=*/2, store);
+  EXPECT_EQ(wire.finished.size(), 1u);
   return std::move(wire.checkpoints);
 }
 
