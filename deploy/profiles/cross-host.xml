@@ -16,6 +16,8 @@
 
   Transport: UDPv4, between hosts and between the processes of one host (no
   shared memory: not safe against kill -9 in Fast DDS 2.9.1, loopback.xml). Leases as in loopback.xml (1 s, announced every 0.25 s).
+  Socket buffers: 16 MiB asked for each UDP socket, as in loopback.xml
+  (the kernel's net.core.rmem_max / wmem_max cap what it grants).
   Profile name: lamas_participant.
 -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
@@ -24,6 +26,8 @@
       <transport_descriptor>
         <transport_id>lamas_cross_host_udp</transport_id>
         <type>UDPv4</type>
+        <sendBufferSize>16777216</sendBufferSize>
+        <receiveBufferSize>16777216</receiveBufferSize>
         <maxInitialPeersRange>32</maxInitialPeersRange>
       </transport_descriptor>
     </transport_descriptors>

@@ -25,6 +25,8 @@
   no shared memory (not safe against kill -9 in Fast DDS 2.9.1, loopback.xml); multicast is off (empty metatraffic unicast
   locator = every interface, default port, no multicast locator). Leases as
   in loopback.xml: a dead participant is dropped after 1 s.
+  * Socket buffers: 16 MiB asked for each UDP socket, as in loopback.xml
+    (the kernel's net.core.rmem_max / wmem_max cap what it grants).
 -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
@@ -32,6 +34,8 @@
       <transport_descriptor>
         <transport_id>lamas_ds_udp</transport_id>
         <type>UDPv4</type>
+        <sendBufferSize>16777216</sendBufferSize>
+        <receiveBufferSize>16777216</receiveBufferSize>
       </transport_descriptor>
     </transport_descriptors>
 

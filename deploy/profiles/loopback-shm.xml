@@ -19,6 +19,8 @@
     recovery (issue 5: a dead process is noticed in about a second).
   Profile name: lamas_participant (common/dds/profile.hpp). Use it with
   LAMAS_DDS_PROFILE=/path/to/loopback-shm.xml or the services' dds-profile flag.
+  * Socket buffers: 16 MiB asked for each UDP socket, as in loopback.xml
+    (the kernel's net.core.rmem_max / wmem_max cap what it grants).
 -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
@@ -30,6 +32,8 @@
       <transport_descriptor>
         <transport_id>lamas_loopback_udp</transport_id>
         <type>UDPv4</type>
+        <sendBufferSize>16777216</sendBufferSize>
+        <receiveBufferSize>16777216</receiveBufferSize>
         <interfaceWhiteList>
           <address>127.0.0.1</address>
         </interfaceWhiteList>

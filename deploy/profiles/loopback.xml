@@ -13,6 +13,12 @@
     runs stalled or crawled, none of 98 over UDP (docs/reliability-figures.md).
     UDP costs 7-13% of lockstep steps per second. loopback-shm.xml is
     this profile with SHM, for runs nothing kills.
+  * Socket buffers: 16 MiB asked for each UDP socket (the kernel grants at
+    most net.core.rmem_max / wmem_max, doubled). A store publishes its whole
+    table to every reader in one burst (4.2 MB on the 16x16 grid); the
+    default 208 KiB receive buffer dropped 39% of the run's datagrams there
+    and every drop waited for a repair: lamas launch warns when the kernel's
+    cap is below the burst (docs/dds-figures.md, "Socket buffers").
   * Discovery: unicast only. The custom metatraffic unicast locator replaces
     the multicast one; the initial peer 127.0.0.1 without a port expands to
     participant ids 0..maxInitialPeersRange-1 on this domain, so up to 32
@@ -30,6 +36,8 @@
       <transport_descriptor>
         <transport_id>lamas_loopback_udp</transport_id>
         <type>UDPv4</type>
+        <sendBufferSize>16777216</sendBufferSize>
+        <receiveBufferSize>16777216</receiveBufferSize>
         <interfaceWhiteList>
           <address>127.0.0.1</address>
         </interfaceWhiteList>

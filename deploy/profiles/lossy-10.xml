@@ -16,6 +16,8 @@
   (scripts/loss_figures.sh makes such copies).
     lamas launch --dds-profile /usr/share/lamas/profiles/lossy-10.xml ...
   Profile name: lamas_participant (common/dds/profile.hpp).
+  * Socket buffers: 16 MiB asked for each UDP socket, as in loopback.xml
+    (the kernel's net.core.rmem_max / wmem_max cap what it grants).
 -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
@@ -23,6 +25,8 @@
       <transport_descriptor>
         <transport_id>lamas_lossy_udp</transport_id>
         <type>UDPv4</type>
+        <sendBufferSize>16777216</sendBufferSize>
+        <receiveBufferSize>16777216</receiveBufferSize>
         <interfaceWhiteList>
           <address>127.0.0.1</address>
         </interfaceWhiteList>

@@ -2,12 +2,13 @@
 
 #include <fastdds/dds/log/Log.hpp>
 #include <fastdds/dds/log/StdoutConsumer.hpp>
-
 #include <fstream>
 #include <memory>
 
+#include "common/automata/probability_table.hpp"
 #include "common/core/error.hpp"
 #include "common/dds/profile.hpp"
+#include "common/dds/socket_buffers.hpp"
 #include "common/experiments/train_outputs.hpp"
 
 namespace lamas {
@@ -53,6 +54,20 @@ void CheckLaunchInputs(const LaunchOptions& o) {
   if (!o.out.empty()) ProveWritable(o.out);
   CheckProfile(o.profile);
   CheckSecurity(o.security);
+}
+
+std::optional<std::string> SocketBufferWarning(const MarkovGame& game, const std::string& profile) {
+  const std::optional<dds::KernelSocketLimits> limits = dds::ReadKernelSocketLimits();
+  if (!limits) return std::nullopt;
+  dds::ProfileSelection selection = dds::ResolveProfile(profile);
+  const QuietFastDdsLog quiet;
+  const std::optional<std::uint64_t> asked = dds::ProfileUdpReceiveBuffer(selection);
+  if (!asked) return std::nullopt;
+  // The shards' payload: an action count (octet) per automaton and a double per probability.
+  const ProbabilityTable table(game);
+  const std::uint64_t bytes =
+      static_cast<std::uint64_t>(table.num_automata()) + 8 * table.num_probabilities();
+  return dds::BurstWarning(bytes, *asked, *limits);
 }
 
 std::string StripTerminalCodes(std::string_view text) {

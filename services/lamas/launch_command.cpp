@@ -271,6 +271,11 @@ void RunLaunch(LaunchOptions o) {
   }
   for (const std::string& warning : warnings) std::cerr << "lamas launch: warning: " << warning << "\n";
   CheckLaunchInputs(o);  // before any process starts
+  if (!o.dry_run) {
+    if (const auto warning = SocketBufferWarning(*request.game, o.profile)) {
+      std::cerr << "lamas launch: warning: " << *warning << "\n";
+    }
+  }
   if (o.metrics_port > 0 && !o.dry_run) {
     RefuseBusyMetricsPorts(LaunchPlan(o, request.game->num_agents()), o.metrics_port, o.metrics_address);
   }

@@ -5,18 +5,22 @@
 //   dds_test_peer shard-reader DOMAIN SHARDS   print "got SHARDS" once it has them all
 //   dds_test_peer heartbeat DOMAIN WALKER      heartbeat every 100 ms until SIGTERM
 //   dds_test_peer check-profile - SPEC         load profile SPEC only; print "ok"
+//   dds_test_peer udp-buffer - SPEC            print the receiveBufferSize profile SPEC
+//                                              asks for (socket_buffers.hpp), or "shm"
 // Writers print "ready" once they have written; on SIGTERM every role prints
 // "shm <file>" for each /dev/shm file it had mapped, destroys its entities and
 // prints "done". Errors print "error: <message>" and exit 1.
 #include <cstdlib>
 #include <functional>
 #include <iostream>
+#include <optional>
 #include <set>
 #include <string>
 
 #include "common/dds/profile.hpp"
 #include "common/dds/reader.hpp"
 #include "common/dds/signal_stop.hpp"
+#include "common/dds/socket_buffers.hpp"
 #include "common/dds/waitset_loop.hpp"
 #include "common/dds/writer.hpp"
 #include "tests/dds/support.hpp"
@@ -36,6 +40,12 @@ int Run(const std::string& role, const std::string& domain_arg, const std::strin
   if (role == "check-profile") {
     dds::LoadProfile(dds::ResolveProfile(arg));
     std::cout << "ok" << std::endl;
+    return 0;
+  }
+  if (role == "udp-buffer") {
+    const std::optional<std::uint64_t> asked =
+        dds::ProfileUdpReceiveBuffer(dds::ResolveProfile(arg));
+    std::cout << (asked ? std::to_string(*asked) : "shm") << std::endl;
     return 0;
   }
   const int domain = std::stoi(domain_arg);
