@@ -22,6 +22,7 @@
 #include <string>
 #include <string_view>
 
+#include "common/dds/batch_type.hpp"
 #include "lamas_benchPubSubTypes.h"
 #include "lamas_wirePubSubTypes.h"
 
@@ -80,7 +81,7 @@ LAMAS_DDS_TOPIC_TRAITS(wire::Tick, wire::TickPubSubType, TopicKind::kTick, kTick
 LAMAS_DDS_TOPIC_TRAITS(wire::AgentAction, wire::AgentActionPubSubType, TopicKind::kAction, kActionTopic);
 LAMAS_DDS_TOPIC_TRAITS(wire::Transition, wire::TransitionPubSubType, TopicKind::kTransition,
                        kTransitionTopic);
-LAMAS_DDS_TOPIC_TRAITS(wire::ReinforcementBatch, wire::ReinforcementBatchPubSubType,
+LAMAS_DDS_TOPIC_TRAITS(wire::ReinforcementBatch, ReinforcementBatchType,  // batch_type.hpp
                        TopicKind::kReinforcement, kReinforcementTopic);
 LAMAS_DDS_TOPIC_TRAITS(wire::AutomatonShard, wire::AutomatonShardPubSubType, TopicKind::kShard,
                        kShardTopic);

@@ -12,7 +12,7 @@ lamas_add_test(NAME dds_test
   SRCS participant_test.cpp qos_test.cpp keyed_topics_test.cpp durability_test.cpp
        waitset_loop_test.cpp loopback_profile_test.cpp shm_cleanup_test.cpp
        two_process_test.cpp profiles_test.cpp fresh_identity_test.cpp
-       zombie_shm_test.cpp lossy_transport_test.cpp socket_buffers_test.cpp
+       zombie_shm_test.cpp lossy_transport_test.cpp socket_buffers_test.cpp batch_type_test.cpp
   DEPS lamas_dds_test_support lamas_test_support
   LABELS dds)
 add_dependencies(dds_test dds_test_peer)
