@@ -1,6 +1,7 @@
 #include "common/net/automata_store.hpp"
 
 #include <chrono>
+#include <filesystem>
 #include <iostream>
 #include <optional>
 
@@ -20,6 +21,8 @@ namespace lamas::protocol {}
 namespace lamas::net {
 using namespace lamas::protocol;  // NOLINT: the roles are built on the protocol core
 namespace {
+
+namespace fs = std::filesystem;
 
 // Carries out the store's CheckpointWrite effects on the files beside
 // --checkpoint: the episode log first (append-only), then the checkpoint
@@ -42,16 +45,19 @@ class CheckpointFiles {
         return ValidateAgainst(c, *store_.table(), store_.spec()->game_hash);
       });
     }
-    if (!steps_) steps_.emplace(StepLogPathFor(path_));
     for (const proto::EpisodeRecord& record : w.append) log_->append(record);
     if (w.sync) log_->sync();
     if (w.step) {
+      if (!steps_) steps_.emplace(StepLogPathFor(path_));
       steps_->append(*w.step);
       if (w.sync) steps_->sync();
       ++steps_logged_;
     } else {
       writer_->write(w.checkpoint, w.sync);
-      steps_->restart();
+      // Only a store that logs steps has a log to empty (a log left by an
+      // earlier process too: its records are at or below this checkpoint).
+      if (!steps_ && fs::exists(StepLogPathFor(path_))) steps_.emplace(StepLogPathFor(path_));
+      if (steps_) steps_->restart();
       ++writes_;
     }
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -23,14 +23,15 @@ constexpr std::size_t kChecksumAt = 20;
 // "" when the file at `path` decodes, its episodes are in the log at
 // `episode_log` and it passes `validate`, else why not.
 std::string TryLoad(const std::string& path, const std::string& episode_log,
-                    const std::string& step_log, const CheckpointValidator& validate,
-                    std::optional<proto::StoreCheckpoint>& out, int* steps_replayed = nullptr) {
+                    const std::vector<proto::StepRecord>& steps,
+                    const CheckpointValidator& validate, std::optional<proto::StoreCheckpoint>& out,
+                    int* steps_replayed = nullptr) {
   try {
     const std::optional<std::string> bytes = ReadWholeFile(path);
     if (!bytes) return "missing";
     proto::StoreCheckpoint checkpoint = DecodeCheckpoint(*bytes);
     // The lockstep steps logged after it (step_log.hpp).
-    const int replayed = ReplayStepLog(checkpoint, ReadStepLog(step_log));
+    const int replayed = ReplayStepLog(checkpoint, steps);
     if (checkpoint.episodes_in_log() > 0) {
       std::vector<proto::EpisodeRecord> records;
       std::string why = ReadEpisodeLog(episode_log, checkpoint.episodes_in_log(), records);
@@ -109,8 +110,9 @@ void CheckpointWriter::write(const proto::StoreCheckpoint& checkpoint, bool sync
   if (!current_is_ours_) {
     RemoveStaleTemporaries(path_);
     std::optional<proto::StoreCheckpoint> current;
-    keep_current =
-        TryLoad(path_, EpisodeLogPathFor(path_), StepLogPathFor(path_), validate_, current).empty();
+    keep_current = TryLoad(path_, EpisodeLogPathFor(path_), ReadStepLog(StepLogPathFor(path_)),
+                           validate_, current)
+                       .empty();
   }
   ReplaceFileAtomically(path_, EncodeCheckpoint(checkpoint),
                         keep_current ? BackupPathFor(path_) : std::string(), sync);
@@ -131,9 +133,17 @@ std::optional<proto::StoreCheckpoint> LoadLatestCheckpoint(const std::string& pa
   const std::string log = EpisodeLogPathFor(path);
   const std::string steps = StepLogPathFor(path);
   if (steps_replayed != nullptr) *steps_replayed = 0;
-  const std::string first = TryLoad(path, log, steps, validate, loaded, steps_replayed);
+  std::string damage;
+  const std::vector<proto::StepRecord> records = ReadStepLog(steps, &damage);
+  if (!damage.empty()) {
+    // Not what a crash leaves: resuming after the sound records would come back
+    // behind the run, and the next append would cut the rest off.
+    if (why_rejected) *why_rejected = damage;
+    return std::nullopt;
+  }
+  const std::string first = TryLoad(path, log, records, validate, loaded, steps_replayed);
   if (!first.empty()) {
-    const std::string second = TryLoad(backup, log, steps, validate, loaded, steps_replayed);
+    const std::string second = TryLoad(backup, log, records, validate, loaded, steps_replayed);
     if (loaded) {
       why = "checkpoint " + path + ": " + first + "; using " + backup;
     } else if (first != "missing" || second != "missing") {

@@ -82,6 +82,8 @@ void WriteCheckpointAtomically(const std::string& path, const proto::StoreCheckp
 // The lockstep steps logged after the checkpoint file (`path`.steps,
 // step_log.hpp) are replayed over it first: the result is the checkpoint of the
 // last step logged, and `steps_replayed` (when given) says how many there were.
+// A step log damaged before its end (not a torn last append) is refused: nullopt
+// with the reason naming the record.
 std::optional<proto::StoreCheckpoint> LoadLatestCheckpoint(const std::string& path,
                                                            std::string* why_rejected,
                                                            const CheckpointValidator& validate = {},

@@ -19,11 +19,24 @@ namespace {
 constexpr std::uint32_t kMaxStepRecordBytes = std::numeric_limits<std::uint32_t>::max();
 constexpr std::uint64_t kAll = std::numeric_limits<std::uint64_t>::max();
 
-// The records from the start of `bytes` and the offset after the last sound one.
-std::size_t ParseSteps(std::string_view bytes, std::vector<proto::StepRecord>* out) {
-  std::string why;  // a torn or corrupted frame ends the log
-  return ParseFrames(bytes, kAll, kMaxStepRecordBytes, "a StepRecord", out, why,
-                     /*stop_quietly=*/true);
+// The records from the start of `bytes` and the offset after the last sound
+// one; `why` (when given) says what is wrong with the first unsound frame.
+std::size_t ParseSteps(std::string_view bytes, std::vector<proto::StepRecord>* out,
+                       std::string* why = nullptr) {
+  std::string problem;  // a torn or corrupted frame ends the log
+  const std::size_t end = ParseFrames(bytes, kAll, kMaxStepRecordBytes, "a StepRecord", out,
+                                      problem, /*stop_quietly=*/true);
+  if (why != nullptr) *why = problem;
+  return end;
+}
+
+// The bytes of `bytes` after the unsound frame at `at`, as far as its length
+// field tells (0 when the frame runs to the end: what a torn append leaves).
+std::size_t BytesAfterFrame(std::string_view bytes, std::size_t at) {
+  if (bytes.size() - at < kFrameHeader) return 0;
+  const std::uint64_t length = GetLittleEndian(bytes, at, 4);
+  const std::uint64_t left = bytes.size() - at - kFrameHeader;
+  return left > length ? static_cast<std::size_t>(left - length) : 0;
 }
 
 // Whether `r` can be applied over `c`: the same run, only the fields a step
@@ -50,9 +63,27 @@ std::string StepLogPathFor(const std::string& checkpoint_path) {
   return checkpoint_path + ".steps";
 }
 
-std::vector<proto::StepRecord> ReadStepLog(const std::string& path) {
+std::vector<proto::StepRecord> ReadStepLog(const std::string& path, std::string* damage) {
   std::vector<proto::StepRecord> records;
-  if (const std::optional<std::string> bytes = ReadWholeFile(path)) ParseSteps(*bytes, &records);
+  if (damage != nullptr) damage->clear();
+  const std::optional<std::string> bytes = ReadWholeFile(path);
+  if (!bytes) return records;
+  std::string why;
+  const std::size_t end = ParseSteps(*bytes, &records, &why);
+  // An append is the only write, so a crash can tear only the last frame;
+  // an unsound frame with more of the log after it is damage.
+  const std::size_t after = end < bytes->size() ? BytesAfterFrame(*bytes, end) : 0;
+  if (damage != nullptr && after > 0) {
+    const char* what = why.find("checksum") != std::string::npos
+                           ? "its checksum does not match"
+                           : "it does not parse as a step record";
+    *damage =
+        path + ": step record " + std::to_string(records.size() + 1) + " is corrupted (" + what +
+        ") and " + std::to_string(after) +
+        " bytes of the log follow it, so the steps logged after it cannot be replayed; to resume "
+        "from the step before it, cut the log there: truncate -s " +
+        std::to_string(end) + " " + path;
+  }
   return records;
 }
 

@@ -31,8 +31,11 @@ namespace lamas {
 std::string StepLogPathFor(const std::string& checkpoint_path);  // path + ".steps"
 
 // The sound records from the start of the log at `path` (none when it is
-// missing); reading stops at the first truncated or corrupted frame.
-std::vector<proto::StepRecord> ReadStepLog(const std::string& path);
+// missing); reading stops at the first truncated or corrupted frame. A crash
+// can tear only the last frame; when an unsound frame has more of the log
+// after it, `damage` (when given) says so, naming the record and the command
+// that cuts the log before it, else it is "".
+std::vector<proto::StepRecord> ReadStepLog(const std::string& path, std::string* damage = nullptr);
 
 // Applies to `checkpoint` the records that follow it: the one whose header's
 // version is the checkpoint's plus one, then the next, and so on, each taking

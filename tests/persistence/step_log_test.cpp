@@ -1,8 +1,9 @@
 // The lockstep store's step log (common/persistence/step_log.hpp): records
 // replay in order over the checkpoint they follow (older ones skipped, a gap or
 // another run's record ends the replay), a torn last frame ends the log and is
-// cut off before the next append, a full checkpoint empties it, and the loader
-// hands back the checkpoint of the last step logged.
+// cut off before the next append, a record damaged before the end is refused,
+// a full checkpoint empties it, and the loader hands back the checkpoint of the
+// last step logged.
 #include "common/persistence/step_log.hpp"
 
 #include <gtest/gtest.h>
@@ -47,6 +48,15 @@ proto::StepRecord Step(std::uint64_t version, double p, std::uint64_t run_id = 7
   return r;
 }
 
+// A step log in `dir` holding the records of steps 11 and 12.
+std::string TwoStepLog(const ScratchDir& dir) {
+  const std::string path = dir.file("store.ckpt.steps");
+  StepLogWriter log(path);
+  log.append(Step(11, 0.3));
+  log.append(Step(12, 0.4));
+  return path;
+}
+
 std::vector<double> Probabilities(const proto::StoreCheckpoint& c) {
   return {c.probabilities().begin(), c.probabilities().end()};
 }
@@ -81,15 +91,12 @@ TEST(StepLog, AGapAnotherRunOrAValueOutsideTheTableEndsTheReplay) {
 
 TEST(StepLog, ATornLastFrameEndsTheLogAndIsCutOffBeforeTheNextAppend) {
   ScratchDir dir("slog");
-  const std::string path = dir.file("store.ckpt.steps");
-  {
-    StepLogWriter log(path);
-    log.append(Step(11, 0.3));
-    log.append(Step(12, 0.4));
-  }
+  const std::string path = TwoStepLog(dir);
   const auto size = std::filesystem::file_size(path);
   std::filesystem::resize_file(path, size - 5);  // a crash inside the second append
-  ASSERT_EQ(ReadStepLog(path).size(), 1u);
+  std::string damage = "unset";
+  ASSERT_EQ(ReadStepLog(path, &damage).size(), 1u);
+  EXPECT_EQ(damage, "");  // torn, not damaged
   {
     StepLogWriter log(path);
     log.append(Step(12, 0.6));
@@ -99,6 +106,63 @@ TEST(StepLog, ATornLastFrameEndsTheLogAndIsCutOffBeforeTheNextAppend) {
   proto::StoreCheckpoint c = Full(10);
   EXPECT_EQ(ReplayStepLog(c, records), 2);
   EXPECT_EQ(Probabilities(c), (std::vector<double>{0.5, 0.5, 0.6, 0.4}));
+}
+
+// A byte of `path` at `offset` flipped.
+void FlipByte(const std::string& path, std::uintmax_t offset) {
+  std::fstream file(path, std::ios::in | std::ios::out | std::ios::binary);
+  file.seekg(static_cast<std::streamoff>(offset));
+  const char byte = static_cast<char>(file.get());
+  file.seekp(static_cast<std::streamoff>(offset));
+  file.put(static_cast<char>(byte ^ 0x20));
+}
+
+TEST(StepLog, ALastRecordWhoseChecksumFailsIsATornWriteNotDamage) {
+  ScratchDir dir("slog");
+  const std::string path = TwoStepLog(dir);
+  FlipByte(path,
+           std::filesystem::file_size(path) - 1);  // a power loss's stale block in the last frame
+  std::string damage = "unset";
+  EXPECT_EQ(ReadStepLog(path, &damage).size(), 1u);
+  EXPECT_EQ(damage, "");
+}
+
+TEST(StepLog, ARecordDamagedBeforeTheEndIsRefusedNamingItAndTheCutThatResumesBeforeIt) {
+  ScratchDir dir("slog");
+  const std::string path = dir.file("store.ckpt");
+  const std::string steps = StepLogPathFor(path);
+  WriteCheckpointAtomically(path, Full(10));
+  {
+    StepLogWriter log(steps);
+    log.append(Step(11, 0.3));
+  }
+  const auto first_end = std::filesystem::file_size(steps);
+  {
+    StepLogWriter log(steps);
+    log.append(Step(12, 0.4));
+    log.append(Step(13, 0.45));
+  }
+  FlipByte(steps, first_end + 40);  // inside record 2's payload, record 3 after it
+
+  std::string damage;
+  EXPECT_EQ(ReadStepLog(steps, &damage).size(), 1u);
+  EXPECT_NE(damage.find("step record 2 is corrupted (its checksum does not match)"),
+            std::string::npos)
+      << damage;
+  const std::string cut = "truncate -s " + std::to_string(first_end) + " " + steps;
+  EXPECT_NE(damage.find(cut), std::string::npos) << damage;
+
+  std::string why;
+  int replayed = -1;
+  EXPECT_FALSE(LoadLatestCheckpoint(path, &why, {}, &replayed));  // not resumed behind the run
+  EXPECT_EQ(why, damage);
+
+  std::filesystem::resize_file(steps, first_end);  // what the message says to do
+  const std::optional<proto::StoreCheckpoint> loaded =
+      LoadLatestCheckpoint(path, &why, {}, &replayed);
+  ASSERT_TRUE(loaded) << why;
+  EXPECT_EQ(loaded->version(), 11u);
+  EXPECT_EQ(replayed, 1);
 }
 
 TEST(StepLog, TheLoaderReplaysTheLogOverTheCheckpointAndAFullCheckpointEmptiesIt) {
