@@ -58,6 +58,11 @@ struct RefereeConfig {
 // The lockstep store's default: a full checkpoint every this many steps,
 // a step record for each of the others (common/persistence/step_log.hpp).
 inline constexpr std::int64_t kFullCheckpointEverySteps = 256;
+// ... or sooner, before the records since the last one would hold more
+// probabilities than this (64 MiB of doubles): where a step changes a large
+// table (every automaton of the 16x16 grid's 4 MB, with all dummies acting),
+// 256 records would be a 1 GB log that a restart reads and replays whole.
+inline constexpr std::int64_t kStepLogMaxValues = std::int64_t{1} << 23;
 
 struct StoreConfig {
   int partition = 0;                  // this store's partition of the table ...
@@ -74,6 +79,7 @@ struct StoreConfig {
   // Lockstep over one partition: a full checkpoint every this many checkpointed
   // steps, a StepRecord for each step between them (1: full every time).
   std::int64_t full_checkpoint_every_steps = kFullCheckpointEverySteps;
+  std::int64_t step_log_max_values = kStepLogMaxValues;  // ... or once the log holds this many
   bool verbose = false;               // log every reassignment of the walkers
   std::optional<Resumed> resume;      // the checkpoint found at start, if any
 };

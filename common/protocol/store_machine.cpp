@@ -637,9 +637,13 @@ class StoreMachine::Impl {
   void checkpoint(Time now, Outbox& out, bool last = false, bool may_log = false) {
     const bool sync = last || config_.checkpoint_sync_seconds <= 0 ||
                       !synced_once_ || Seconds(now - last_sync_) >= config_.checkpoint_sync_seconds;
-    const bool full = !may_log || since_full_ + 1 >= static_cast<std::uint64_t>(
-                                                         config_.full_checkpoint_every_steps);
+    const std::uint64_t values = may_log ? changed_values() : 0;
+    const bool full =
+        !may_log ||
+        since_full_ + 1 >= static_cast<std::uint64_t>(config_.full_checkpoint_every_steps) ||
+        logged_values_ + values > static_cast<std::uint64_t>(config_.step_log_max_values);
     since_full_ = full ? 0 : since_full_ + 1;
+    logged_values_ = full ? 0 : logged_values_ + values;
     CheckpointWrite write;
     if (full) {
       write.checkpoint = CheckpointFromTable(*table_, spec().game_hash);
@@ -684,6 +688,14 @@ class StoreMachine::Impl {
     schedule_->mark(run_step(), AsTimePoint(now));
     ++checkpoints_;
     steps_logged_ += full ? 0 : 1;
+  }
+
+  // How many probabilities the step just applied changed (its record's values).
+  std::uint64_t changed_values() const {
+    std::uint64_t values = 0;
+    for (const PendingUpdate& u : collector_->last_applied())
+      values += static_cast<std::uint64_t>(table_->num_actions(u.automaton));
+    return values;
   }
 
   // The probabilities of the automata the step just applied changed, in its
@@ -827,6 +839,7 @@ class StoreMachine::Impl {
   StoreCounters counters_;
   std::vector<std::uint8_t> changed_;
   std::uint64_t since_full_ = 0;  // steps logged since the last full checkpoint
+  std::uint64_t logged_values_ = 0;  // ... and the probabilities their records hold
   std::uint64_t steps_logged_ = 0;  // of checkpoints_, the step records
   std::map<std::uint64_t, wire::Tick> ticks_of_;
   std::map<std::uint64_t, wire::Tick> next_ticks_;  // lockstep: announced ahead of the collected step

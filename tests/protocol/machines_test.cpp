@@ -154,10 +154,12 @@ void ExpectLockstepRunMatchesTrain(int walkers) {
 
 // The store's CheckpointWrites of a 30-episode lockstep run with two walkers
 // and a full checkpoint every `full_every` steps.
-std::vector<CheckpointWrite> LockstepCheckpoints(std::int64_t full_every) {
+std::vector<CheckpointWrite> LockstepCheckpoints(std::int64_t full_every,
+                                                 std::int64_t max_values = kStepLogMaxValues) {
   StoreConfig store;
   store.checkpoint = true;
   store.full_checkpoint_every_steps = full_every;
+  store.step_log_max_values = max_values;
   InstantWire wire;
   RunLockstep(wire, LoadGame("gg1"), Proposed(30), /*walkers=*/2, store);
   EXPECT_EQ(wire.finished.size(), 1u);
@@ -179,39 +181,90 @@ std::string DeterministicBytes(const google::protobuf::Message& m) {
 // After every write, what a restart would load (the last full checkpoint with
 // the step log replayed over it) is byte for byte the checkpoint the store
 // writes when it rewrites the whole table every step.
-TEST(StepLog, ReplayedOverTheLastFullCheckpointGivesEveryStepsFullCheckpoint) {
-  std::map<std::uint64_t, std::string> every_step;
-  const std::vector<CheckpointWrite> full_every_step = LockstepCheckpoints(1);
-  for (const CheckpointWrite& w : full_every_step) {
-    ASSERT_FALSE(w.step);
-    every_step[w.checkpoint.version()] = DeterministicBytes(w.checkpoint);
+// The checkpoint the store writes at each version when it rewrites the whole
+// table every step, and how many writes that makes.
+struct EveryStep {
+  std::map<std::uint64_t, std::string> checkpoints;
+  std::size_t writes = 0;
+};
+EveryStep EveryStepsFullCheckpoint() {
+  EveryStep every_step;
+  for (const CheckpointWrite& w : LockstepCheckpoints(1)) {
+    EXPECT_FALSE(w.step);
+    every_step.checkpoints[w.checkpoint.version()] = DeterministicBytes(w.checkpoint);
+    ++every_step.writes;
   }
-  ASSERT_GT(every_step.size(), 150u);
-  const std::vector<CheckpointWrite> logged = LockstepCheckpoints(7);
+  EXPECT_GT(every_step.checkpoints.size(), 150u);
+  return every_step;
+}
+
+struct LogShape {
+  int records = 0;
+  int fulls = 0;
+  std::uint64_t most_values = 0;  // the most probabilities the log held at once
+};
+
+// Replays `logged` as a restart after each write would, and checks each
+// result against `every_step` byte for byte.
+LogShape ExpectEveryRestartLoadsThatStepsFullCheckpoint(const std::vector<CheckpointWrite>& logged,
+                                                        const EveryStep& every_step) {
+  LogShape shape;
   std::optional<proto::StoreCheckpoint> full;
   std::vector<proto::StepRecord> log;
-  int records = 0, fulls = 0;
+  std::uint64_t values = 0;
   for (const CheckpointWrite& w : logged) {
     if (w.step) {
       log.push_back(*w.step);
-      ++records;
+      values += static_cast<std::uint64_t>(w.step->changed_values_size());
+      shape.most_values = std::max(shape.most_values, values);
+      ++shape.records;
     } else {
       full = w.checkpoint;
       log.clear();
-      ++fulls;
+      values = 0;
+      ++shape.fulls;
     }
-    ASSERT_TRUE(full);
+    EXPECT_TRUE(full);
+    if (!full) return shape;
     proto::StoreCheckpoint loaded = *full;
-    ASSERT_EQ(ReplayStepLog(loaded, log), static_cast<int>(log.size()));
-    ASSERT_EQ(loaded.version(), w.latest().version());
-    const auto expected = every_step.find(loaded.version());
-    ASSERT_NE(expected, every_step.end()) << "version " << loaded.version();
+    EXPECT_EQ(ReplayStepLog(loaded, log), static_cast<int>(log.size()));
+    EXPECT_EQ(loaded.version(), w.latest().version());
+    const auto expected = every_step.checkpoints.find(loaded.version());
+    EXPECT_NE(expected, every_step.checkpoints.end()) << "version " << loaded.version();
+    if (expected == every_step.checkpoints.end()) return shape;
     EXPECT_TRUE(DeterministicBytes(loaded) == expected->second) << "version " << loaded.version();
   }
-  EXPECT_EQ(logged.size(), full_every_step.size());
+  EXPECT_EQ(logged.size(), every_step.writes);
+  return shape;
+}
+
+// After every write, what a restart would load (the last full checkpoint with
+// the step log replayed over it) is byte for byte the checkpoint the store
+// writes when it rewrites the whole table every step.
+TEST(StepLog, ReplayedOverTheLastFullCheckpointGivesEveryStepsFullCheckpoint) {
+  const EveryStep every_step = EveryStepsFullCheckpoint();
+  const LogShape shape =
+      ExpectEveryRestartLoadsThatStepsFullCheckpoint(LockstepCheckpoints(7), every_step);
   // One full checkpoint in seven steps (and the first and the last).
-  EXPECT_GT(records, 5 * fulls);
-  EXPECT_GE(fulls, static_cast<int>(every_step.size() / 7));
+  EXPECT_GT(shape.records, 5 * shape.fulls);
+  EXPECT_GE(shape.fulls, static_cast<int>(every_step.checkpoints.size() / 7));
+}
+
+// Where a step changes a large part of the table the log is bounded by what
+// it holds, not only by its step count: a full checkpoint comes before the
+// records since the last one would hold more probabilities than the bound
+// (GG1 here, with a bound of about four steps' records; the default 256 steps
+// would give none between the first and the last).
+TEST(StepLog, AFullCheckpointComesBeforeTheLogWouldHoldMoreValuesThanItsBound) {
+  const EveryStep every_step = EveryStepsFullCheckpoint();
+  constexpr std::int64_t kBound = 1500;
+  const LogShape shape = ExpectEveryRestartLoadsThatStepsFullCheckpoint(
+      LockstepCheckpoints(kFullCheckpointEverySteps, kBound), every_step);
+  EXPECT_LE(shape.most_values, static_cast<std::uint64_t>(kBound));
+  EXPECT_GT(shape.most_values,
+            static_cast<std::uint64_t>(kBound) / 2);  // it was not full every step
+  EXPECT_GE(shape.fulls, static_cast<int>(every_step.checkpoints.size() / 8));
+  EXPECT_GT(shape.records, 2 * shape.fulls);
 }
 
 // The referee announces a stalled step again every 500 ms; an agent that has
