@@ -27,6 +27,13 @@ struct ShardRange {
 };
 
 std::uint32_t ShardCount(std::uint32_t total, std::uint32_t shard_size);
+// What every shard of a table of `automata` automata and `probabilities`
+// probabilities carries, headers aside: an action count (octet) per automaton
+// and a double per probability. A publication of the whole table sends this
+// to each reader at once (common/dds/socket_buffers.hpp).
+inline std::uint64_t ShardPayloadBytes(std::uint64_t automata, std::uint64_t probabilities) {
+  return automata + 8 * probabilities;
+}
 // The automata of shard `shard`; requires shard < ShardCount(total, shard_size).
 ShardRange RangeOfShard(std::uint32_t shard, std::uint32_t total, std::uint32_t shard_size);
 

@@ -10,6 +10,7 @@
 #include "common/dds/profile.hpp"
 #include "common/dds/socket_buffers.hpp"
 #include "common/experiments/train_outputs.hpp"
+#include "common/protocol/shard_view.hpp"
 
 namespace lamas {
 namespace {
@@ -63,10 +64,9 @@ std::optional<std::string> SocketBufferWarning(const MarkovGame& game, const std
   const QuietFastDdsLog quiet;
   const std::optional<std::uint64_t> asked = dds::ProfileUdpReceiveBuffer(selection);
   if (!asked) return std::nullopt;
-  // The shards' payload: an action count (octet) per automaton and a double per probability.
   const ProbabilityTable table(game);
   const std::uint64_t bytes =
-      static_cast<std::uint64_t>(table.num_automata()) + 8 * table.num_probabilities();
+      protocol::ShardPayloadBytes(table.num_automata(), table.num_probabilities());
   return dds::BurstWarning(bytes, *asked, *limits);
 }
 

@@ -10,6 +10,7 @@
 
 #include "common/automata/probability_table.hpp"
 #include "common/games/registry.hpp"
+#include "common/protocol/shard_view.hpp"
 #include "tests/dds/support.hpp"
 
 namespace lamas::dds {
@@ -89,8 +90,11 @@ TEST(SocketBuffers, EveryShippedUdpProfileAsksForEnoughToHoldTheLargestShippedGr
     if (entry.path().extension() != ".grid") continue;
     const ProbabilityTable table(*LoadGame(entry.path().string()));
     const std::uint64_t bytes =
-        static_cast<std::uint64_t>(table.num_automata()) + 8 * table.num_probabilities();
-    if (bytes > largest) largest = bytes, largest_grid = entry.path().filename().string();
+        protocol::ShardPayloadBytes(table.num_automata(), table.num_probabilities());
+    if (bytes > largest) {
+      largest = bytes;
+      largest_grid = entry.path().filename().string();
+    }
   }
   ASSERT_GT(largest, 10'000'000u) << "deploy/open24x24.grid expected";
   int checked = 0;
@@ -105,6 +109,8 @@ TEST(SocketBuffers, EveryShippedUdpProfileAsksForEnoughToHoldTheLargestShippedGr
     const std::string line = peer.read_line(std::chrono::seconds(20));
     EXPECT_EQ(peer.wait(), 0) << path;
     if (line == "shm") continue;  // local user data over shared memory
+    ASSERT_TRUE(!line.empty() && line.find_first_not_of("0123456789") == std::string::npos)
+        << path << ": " << line;
     EXPECT_GE(2 * std::stoull(line), largest)
         << path << " asks for " << line << "; " << largest_grid << " needs " << largest;
     ++checked;
