@@ -117,11 +117,11 @@ void AddStoreFlags(CLI::App& app, StoreOptions& options) {
   app.add_option("--checkpoint-every-seconds", options.checkpoint_every_seconds,
                  "checkpoint after this many seconds (0: off; default: lockstep 0, async 1)")
       ->check(AtLeast(0));
-  const std::string full_every = "lockstep: write the whole table every N checkpointed steps and log only each "
-                                 "step's changes between (default " +
-                                 std::to_string(protocol::kFullCheckpointEverySteps) +
-                                 "; 1: the whole table every time)";
-  app.add_option("--full-checkpoint-every-steps", options.full_checkpoint_every_steps, full_every)
+  app.add_option(
+         "--full-checkpoint-every-steps", options.full_checkpoint_every_steps,
+         "lockstep: write the whole table every N checkpointed steps and log only each step's "
+         "changes between (1: the whole table every time)")
+      ->capture_default_str()
       ->check(Above(0));
 }
 
@@ -158,8 +158,7 @@ RunEnd AutomataStore::run() {
   config.checkpoint_every_steps = options_.checkpoint_every_steps;
   config.checkpoint_every_seconds = options_.checkpoint_every_seconds;
   config.checkpoint_sync_seconds = options_.checkpoint_sync_seconds;
-  if (options_.full_checkpoint_every_steps > 0)
-    config.full_checkpoint_every_steps = options_.full_checkpoint_every_steps;
+  config.full_checkpoint_every_steps = options_.full_checkpoint_every_steps;
   config.verbose = options_.verbose;
   const std::uint64_t logged = config.resume ? config.resume->checkpoint.episodes_in_log() : 0;
   // The metrics port first: one in use is refused before waiting for a run.

@@ -17,6 +17,7 @@
 
 #include "common/net/metrics_endpoint.hpp"
 #include "common/net/service.hpp"
+#include "common/protocol/machines.hpp"
 
 namespace lamas::net {
 
@@ -44,9 +45,8 @@ struct StoreOptions {
   double checkpoint_sync_seconds = 1.0;
   // Lockstep (one partition): the whole table is written every this many
   // checkpointed steps and each step between is appended to the step log
-  // (common/persistence/step_log.hpp); 1: the whole table every time. -1: the
-  // store's default (protocol::kFullCheckpointEverySteps).
-  std::int64_t full_checkpoint_every_steps = -1;
+  // (common/persistence/step_log.hpp); 1: the whole table every time.
+  std::int64_t full_checkpoint_every_steps = protocol::kFullCheckpointEverySteps;
 };
 
 void AddStoreFlags(CLI::App& app, StoreOptions& options);
