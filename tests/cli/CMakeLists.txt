@@ -18,6 +18,7 @@ endif()
 if(LAMAS_WITH_DDS)
   lamas_add_test(NAME lamas_cli_unit_test SRCS run_config_test.cpp supervision_test.cpp launch_checks_test.cpp
     DEPS lamas_cli lamas::test_support)
+  target_compile_definitions(lamas_cli_unit_test PRIVATE LAMAS_DEPLOY_DIR="${PROJECT_SOURCE_DIR}/deploy")
 endif()
 
 # `lamas launch` and `lamas monitor` as a user meets them: the launcher's checks

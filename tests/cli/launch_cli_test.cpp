@@ -104,6 +104,21 @@ TEST(LaunchCli, ResumeOfAFinishedRunIsARefusalThatLeavesItsOutputs) {
   EXPECT_EQ(ReadText(dir.path() + "/summary.json"), summary);
 }
 
+// Only a lockstep store logs steps between its full checkpoints; an async
+// one writes full checkpoints only and leaves no (empty) step log beside them.
+TEST(LaunchCli, OnlyALockstepRunKeepsAStepLogBesideTheCheckpoint) {
+  const std::string domain = std::to_string(dds::testing::ProcessDomain());
+  for (const std::string mode : {"lockstep", "async"}) {
+    TempDir dir;
+    const auto run = RunCommand(kLamas + " launch --domain " + domain + " --mode " + mode +
+                                " --walkers 1 --episodes 5 --quiet --out " + dir.path());
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    EXPECT_TRUE(std::filesystem::exists(dir.path() + "/store.ckpt")) << mode;
+    EXPECT_EQ(std::filesystem::exists(dir.path() + "/store.ckpt.steps"), mode == "lockstep")
+        << mode;
+  }
+}
+
 // The referee's command line in `lamas launch --dry-run ARGS`, and how many lines name --wait-walkers.
 std::pair<std::string, int> DryRunReferee(const std::string& args) {
   const auto r = RunCommand(kLamas + " launch --dry-run " + args);

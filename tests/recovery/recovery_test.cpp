@@ -17,6 +17,7 @@
 #include "common/games/grid_games.hpp"
 #include "common/persistence/checkpoint.hpp"
 #include "common/persistence/checkpoint_table.hpp"
+#include "common/persistence/step_log.hpp"
 #include "common/protocol/machines.hpp"
 #include "common/protocol/store_core.hpp"
 #include "tests/recovery/recovery_support.hpp"
@@ -223,6 +224,38 @@ TEST(Recovery, StoreRefusesACorruptedOrTruncatedCheckpointWithOneLineAndExitCode
     EXPECT_NE(result.err.find(what), std::string::npos) << result.err;
     EXPECT_EQ(ReadText(run.checkpoint()), bad);  // nothing overwritten
   }
+}
+
+// A crash tears only a step log's last record; one damaged with more of the
+// log after it is refused (step_log.hpp), and nothing is cut off or rewritten.
+TEST(Recovery, StoreRefusesAStepLogDamagedBeforeItsEndWithOneLineAndExitCode2) {
+  RunUnderTest run;
+  WriteGG1Checkpoint(run.checkpoint(), std::string(64, 'a'));
+  const std::string steps = StepLogPathFor(run.checkpoint());
+  {
+    StepLogWriter log(steps);
+    for (std::uint64_t version : {1, 2}) {
+      proto::StepRecord record;
+      record.mutable_header()->set_run_id(77);
+      record.mutable_header()->set_version(version);
+      log.append(record);
+    }
+  }
+  std::string damaged = ReadText(steps);
+  damaged[40] ^= 0x5a;  // inside the first record's payload (after its 36-byte frame header)
+  WriteText(steps, damaged);
+  const std::string checkpoint = ReadText(run.checkpoint());
+
+  const CommandResult result = RunCommand(kBinDir + "/lamas-store --domain " + run.domain() +
+                                          " --checkpoint " + run.checkpoint());
+  EXPECT_EQ(result.exit_code, 2) << result.err;
+  EXPECT_EQ(Occurrences(result.err, "\n"), 1) << result.err;
+  EXPECT_NE(result.err.find("step record 1 is corrupted (its checksum does not match)"),
+            std::string::npos)
+      << result.err;
+  EXPECT_NE(result.err.find("truncate -s 0 " + steps), std::string::npos) << result.err;
+  EXPECT_EQ(ReadText(steps), damaged);  // nothing cut off
+  EXPECT_EQ(ReadText(run.checkpoint()), checkpoint);
 }
 
 TEST(Recovery, StoreKeepsAndUsesThePreviousGoodCheckpointWhenTheLatestIsCorrupted) {
