@@ -62,19 +62,22 @@ class ProbabilityTable {
   }
 
   // Applies one S-model update and refreshes the entropy cache (inline: the hot path).
+  // An update that provably changed nothing (UpdateSModel's false) keeps the entropy.
   void update(AutomatonId id, int action, double beta, const LinearScheme& scheme) {
-    UpdateSModel({values_.data() + offsets_[id], static_cast<std::size_t>(num_actions(id))}, action,
-                 beta, scheme);
-    refresh_entropy(id);
+    if (UpdateSModel({values_.data() + offsets_[id], static_cast<std::size_t>(num_actions(id))},
+                     action, beta, scheme)) {
+      refresh_entropy(id);
+    }
   }
   // The same update, its entropy computed when first read (entropy(),
   // mean_entropy()): the same double, since the entropy is a function of the
   // values alone, and no log2 for an automaton updated again before anyone
   // reads it. For a table read and written by one thread (the engine's run, the store).
   void update_lazy(AutomatonId id, int action, double beta, const LinearScheme& scheme) {
-    UpdateSModel({values_.data() + offsets_[id], static_cast<std::size_t>(num_actions(id))}, action,
-                 beta, scheme);
-    stale_[id] = 1;
+    if (UpdateSModel({values_.data() + offsets_[id], static_cast<std::size_t>(num_actions(id))},
+                     action, beta, scheme)) {
+      stale_[id] = 1;
+    }
   }
   // Overwrites one automaton (checkpoints, wire shards); the values must be a
   // probability vector of the right size. Its entropy is computed when first

@@ -13,7 +13,9 @@
 //   UpdateSModel(probabilities, /*chosen=*/2, /*beta=*/0.3, lri);
 #pragma once
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <span>
 #include <string>
 
@@ -58,12 +60,34 @@ inline double LinearStep(double q, bool chosen, double reward, double penalty, d
   return q < 0.0 ? 0.0 : (q > 1.0 ? 1.0 : q);
 }
 
+// Whether the L_R-I steps below leave p[0..size) exactly as it is: the fixed
+// point where a converged automaton spends most of a long run (40% of the
+// updates of `lamas train` on GG1 with a dummy on every state). It holds when
+// the chosen action is certain (1 + w(1 - 1) = 1) and every other value is
+// +0 or a subnormal m 2^-1074 with m w < 1/2, so that TimesExactly(q, w)
+// rounds to +0 and q - 0 = q; their sum, below 2^-1021, is far under half an
+// ulp of 1, so the vector still sums to exactly 1 and is not renormalised.
+// m < 2^52 converts exactly and fl(m w) <= m w (1 + 2^-53), so fl(m w) <
+// 0.49 proves m w < 1/2: the test may miss a fixed point near the bound (the
+// full update then computes the same values), never claims a false one.
+inline bool RewardInactionKeeps(const double* p, int size, int chosen, double reward) {
+  if (p[chosen] != 1.0) return false;
+  for (int j = 0; j < size; ++j) {
+    if (j == chosen) continue;
+    const std::uint64_t m = std::bit_cast<std::uint64_t>(p[j]);
+    if (m >= kMinNormalBits || static_cast<double>(m) * reward >= 0.49) return false;
+  }
+  return true;
+}
+
 // Eq. (7) on p[0..r): the steps above in action order, summed in that order,
 // then the renormalisation. With kFixed > 0 (r == kFixed) the vector is
 // worked on in registers and stored once: the same operations in the same
 // order, so the same doubles, without a store-to-load round trip per value.
+// Returns false when it has proved that no value changes (the fixed point
+// above, whose arithmetic is then skipped), true otherwise.
 template <int kFixed>
-inline void UpdateSModelOn(double* p, int r, int chosen, double beta, const LinearScheme& scheme) {
+inline bool UpdateSModelOn(double* p, int r, int chosen, double beta, const LinearScheme& scheme) {
   constexpr int kSlots = kFixed > 0 ? kFixed : 1;
   double local[kSlots];
   double* q = kFixed > 0 ? local : p;
@@ -71,6 +95,7 @@ inline void UpdateSModelOn(double* p, int r, int chosen, double beta, const Line
   const double reward = scheme.a * (1.0 - beta);
   double sum = 0.0;
   if (scheme.b == 0.0) {
+    if (RewardInactionKeeps(p, size, chosen, reward)) return false;
 #pragma GCC unroll 8
     for (int j = 0; j < size; ++j) {
       q[j] = RewardInactionStep(p[j], j == chosen, reward);
@@ -92,21 +117,24 @@ inline void UpdateSModelOn(double* p, int r, int chosen, double beta, const Line
     if constexpr (kFixed > 0) {
       for (int j = 0; j < size; ++j) p[j] = q[j];
     }
-    return;
+    return true;
   }
   const double inverse = 1.0 / sum;
 #pragma GCC unroll 8
   for (int j = 0; j < size; ++j) p[j] = TimesExactly(q[j], inverse);
+  return true;
 }
 }  // namespace internal
 
 // Inline: the engine's innermost loop (every LA update of every run). Two to
 // four actions (the grid games' automata) take the copies that work in registers.
-inline void UpdateSModel(std::span<double> p, int chosen, double beta, const LinearScheme& scheme) {
+// Returns false only when no value changed (RewardInactionKeeps): the caller
+// may then keep the automaton's cached entropy. True may also mean no change.
+inline bool UpdateSModel(std::span<double> p, int chosen, double beta, const LinearScheme& scheme) {
   const int r = static_cast<int>(p.size());
   LAMAS_CHECK(chosen >= 0 && chosen < r, "action out of range");
   LAMAS_CHECK(beta >= 0.0 && beta <= 1.0, "beta outside [0, 1]");
-  if (r == 1) return;  // a single action is certain whatever the response
+  if (r == 1) return false;  // a single action is certain whatever the response
   switch (r) {
     case 2: return internal::UpdateSModelOn<2>(p.data(), r, chosen, beta, scheme);
     case 3: return internal::UpdateSModelOn<3>(p.data(), r, chosen, beta, scheme);

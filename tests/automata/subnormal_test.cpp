@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -189,6 +190,96 @@ TEST(SModel, UpdatesIntoAndThroughTheSubnormalsAreBitIdenticalToThePlainArithmet
     }
   }
   EXPECT_GT(subnormal_values_seen, 100'000);  // the regime the integer paths are for was reached
+}
+
+// UpdateSModel returns false only after proving that L_R-I changes nothing
+// (RewardInactionKeeps: a certain chosen action, the others +0 or subnormal
+// m units with fl(m w) < 0.49). Over vectors drawn at that fixed point and
+// around its edges (m w just below and above 1/2, the smallest normals, a
+// chosen action one ulp below 1, w = 0 and w = a), for 2 to 6 actions: the
+// engine's values always equal the plain arithmetic's, and wherever it
+// returned false the plain arithmetic left every bit as it was. Both answers
+// must occur, or the skip was never taken (or never declined).
+TEST(SModel, AnUpdateProvedToChangeNothingIsTheIdentityOfThePlainArithmetic) {
+  std::mt19937_64 rng(2024);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int kept = 0;
+  int declined_unchanged = 0;
+  int changed = 0;
+  for (int trial = 0; trial < 400'000; ++trial) {
+    const int r = 2 + static_cast<int>(rng() % 5);
+    const double a = std::array<double, 3>{0.05, 0.3, 1.0}[rng() % 3];
+    const LinearScheme scheme = LinearScheme::RewardInaction(a);
+    const int pick = static_cast<int>(rng() % 8);
+    const double beta = pick == 0 ? 0.0 : (pick == 1 ? 1.0 : unit(rng));
+    const double w = scheme.a * (1.0 - beta);
+    const int chosen = static_cast<int>(rng() % r);
+    std::vector<double> p(r);
+    for (int j = 0; j < r; ++j) {
+      if (j == chosen) continue;
+      const int kind = static_cast<int>(rng() % 6);
+      double units = 0.0;
+      if (kind == 0) {
+        units = 0.0;
+      } else if (kind <= 2 && w > 0.0) {  // around the bound: m w near 1/2
+        units = std::floor(0.5 / w) + static_cast<double>(static_cast<int>(rng() % 5) - 2);
+      } else if (kind == 3) {
+        units = static_cast<double>(rng() % 16);
+      } else if (kind == 4) {
+        units = static_cast<double>(rng() >> 12);  // anywhere among the subnormals
+      } else {
+        units = static_cast<double>(internal::kMinNormalBits + rng() % 4);  // the smallest normals
+      }
+      p[j] = FromBits(static_cast<std::uint64_t>(units < 0.0 ? 0.0 : units));
+    }
+    p[chosen] = rng() % 16 == 0 ? std::nextafter(1.0, 0.0) : 1.0;
+    std::vector<double> engine = p;
+    std::vector<double> plain = p;
+    const bool may_change = UpdateSModel(engine, chosen, beta, scheme);
+    PlainUpdate(plain, chosen, beta, scheme);
+    bool plain_changed = false;
+    for (int j = 0; j < r; ++j) {
+      ASSERT_EQ(Bits(engine[j]), Bits(plain[j]))
+          << "r " << r << " a " << a << " beta " << beta << " j " << j;
+      plain_changed = plain_changed || Bits(plain[j]) != Bits(p[j]);
+    }
+    if (!may_change) {
+      ASSERT_FALSE(plain_changed) << "claimed unchanged: r " << r << " a " << a << " beta " << beta;
+      ++kept;
+    } else if (plain_changed) {
+      ++changed;
+    } else {
+      ++declined_unchanged;  // a fixed point the conservative test does not prove
+    }
+  }
+  EXPECT_GT(kept, 20'000);
+  EXPECT_GT(changed, 20'000);
+  EXPECT_GT(declined_unchanged, 0);
+}
+
+// An L_R-I automaton rewarded for one action reaches the fixed point the
+// update skips, and stays there; a penalty scheme moves mass at every update
+// and is never skipped.
+TEST(SModel, AConvergedRewardInactionAutomatonReachesTheFixedPointAndAPenaltySchemeNever) {
+  for (int r = 2; r <= 4; ++r) {
+    std::vector<double> p(r, 1.0 / r);
+    int first_kept = -1;
+    for (int step = 0; step < 40'000; ++step) {
+      const bool may_change = UpdateSModel(p, r - 1, 0.0, LinearScheme::RewardInaction(0.05));
+      if (!may_change && first_kept < 0) first_kept = step;
+      if (first_kept >= 0) {
+        ASSERT_FALSE(may_change) << "r " << r << " step " << step;
+      }
+    }
+    EXPECT_GT(first_kept, 10'000) << "r "
+                                  << r;  // only after the losers have shrunk through the subnormals
+    EXPECT_EQ(p[r - 1], 1.0);
+    std::vector<double> q(r, 1.0 / r);
+    for (int step = 0; step < 40'000; ++step) {
+      ASSERT_TRUE(UpdateSModel(q, r - 1, 0.5, LinearScheme::RewardEpsilonPenalty(0.05, 0.01)))
+          << step;
+    }
+  }
 }
 
 TEST(Reinforcement, SubnormalNextEntropyGivesTheHardwareSignal) {

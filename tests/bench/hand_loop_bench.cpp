@@ -16,8 +16,9 @@
 //   their entropy refresh. Its automata learn, as the engine's do, and start
 //   afresh every kStepsPerRun steps (what one run of 1000 GG1 episodes takes).
 // * BM_HandWrittenLaStepExactTiny: the same loop with the engine's own
-//   arithmetic -- the integer products for subnormals (subnormal.hpp) and the
-//   portable Log2 (portable_math.hpp) in XLog2X -- so the engine's doubles:
+//   arithmetic -- the integer products for subnormals (subnormal.hpp), the
+//   portable Log2 (portable_math.hpp) in XLog2X, and the skip of an update
+//   proved to change nothing (s_model.hpp) -- so the engine's doubles:
 //   the limit for runs long enough to converge, under the rule that results
 //   do not depend on the CPU (glibc's std::log2 does).
 //
@@ -32,6 +33,7 @@
 #include <vector>
 
 #include "common/automata/entropy.hpp"
+#include "common/automata/s_model.hpp"
 #include "common/automata/subnormal.hpp"
 #include "common/core/counter_rng.hpp"
 #include "common/games/grid_games.hpp"
@@ -183,6 +185,10 @@ void HandWrittenLaStep(benchmark::State& state) {
     for (int id = 0; id < automata; ++id) {
       double* q = p.data() + id * kActions;
       const double reward = kA * (1.0 - beta[id]);
+      // The engine's proof that an update changes nothing (a certain chosen
+      // action, the others subnormal fixed points): skipped, entropy kept.
+      if (kExactTiny && lamas::internal::RewardInactionKeeps(q, kActions, chosen[id], reward))
+        continue;
       double sum = 0.0;
       for (int j = 0; j < kActions; ++j) {
         q[j] += j == chosen[id] ? reward * (1.0 - q[j]) : -times(q[j], reward);

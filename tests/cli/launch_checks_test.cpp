@@ -47,7 +47,9 @@ TEST(LaunchChecks, TheSocketBufferWarningComesExactlyWhenTheWholeTableWouldNotFi
   const bool fits = bytes <= dds::GrantedReceiveBuffer(std::uint64_t{16} << 20, *limits);
   const std::optional<std::string> warning = SocketBufferWarning(*large, "");
   EXPECT_EQ(warning.has_value(), !fits);
-  if (warning) EXPECT_NE(warning->find("the whole table, 20.9 MB"), std::string::npos) << *warning;
+  if (warning) {
+    EXPECT_NE(warning->find("the whole table, 20.9 MB"), std::string::npos) << *warning;
+  }
 }
 
 TEST(LaunchResume, TheFlagsKeptForResumeAreThoseGivenWithoutTheOutputDirectory) {
