@@ -144,25 +144,25 @@ bool AcceptBatchHeader(const RunSpec& spec, int partition, const wire::Reinforce
   return true;
 }
 
-bool AcceptReinforcement(const ProbabilityTable& table, AutomatonRange owned, const wire::Reinforcement& update,
-                         StoreCounters& counters) {
-  if (update.automaton() >= static_cast<std::uint32_t>(table.num_automata())) {
+bool AcceptReinforcement(const ProbabilityTable& table, AutomatonRange owned,
+                         const ReinforcementFields& update, StoreCounters& counters) {
+  if (update.automaton >= static_cast<std::uint32_t>(table.num_automata())) {
     ++counters.unknown_automaton;
     return false;
   }
-  if (!owned.holds(update.automaton())) {
+  if (!owned.holds(update.automaton)) {
     ++counters.not_owned;
     return false;
   }
-  if (update.action() >= table.num_actions(static_cast<AutomatonId>(update.automaton()))) {
+  if (update.action >= table.num_actions(static_cast<AutomatonId>(update.automaton))) {
     ++counters.action_out_of_range;
     return false;
   }
-  if (!std::isfinite(update.beta())) {
+  if (!std::isfinite(update.beta)) {
     ++counters.non_finite_beta;
     return false;
   }
-  if (update.beta() < 0.0 || update.beta() > 1.0) {
+  if (update.beta < 0.0 || update.beta > 1.0) {
     ++counters.beta_out_of_range;
     return false;
   }
@@ -194,11 +194,11 @@ std::uint64_t ApplyBatch(const RunSpec& spec, const StoreSeat& seat, const wire:
       const std::uint32_t id = updates[k + kValuesAhead].automaton();
       if (id < automata) __builtin_prefetch(values + offsets[id], 1);
     }
-    const wire::Reinforcement& update = updates[k];
+    const ReinforcementFields update = ReinforcementFields::Of(updates[k]);
     if (!AcceptReinforcement(table, seat.owned, update, counters)) continue;
-    const auto id = static_cast<AutomatonId>(update.automaton());
-    table.update_lazy(id, update.action(), update.beta(), scheme);  // entropy computed when read
-    changed[update.automaton() / spec.shard_size] = 1;
+    table.update_lazy(static_cast<AutomatonId>(update.automaton), update.action, update.beta,
+                      scheme);  // entropy computed when read
+    changed[update.automaton / spec.shard_size] = 1;
     ++applied;
   }
   counters.applied += applied;
@@ -235,16 +235,16 @@ void LockstepCollector::on_tick(const wire::Tick& tick) {
   }
 }
 
-void LockstepCollector::hold(const wire::Reinforcement& update, StoreCounters& counters) {
-  const auto id = static_cast<AutomatonId>(update.automaton());
+void LockstepCollector::hold(const ReinforcementFields& update, StoreCounters& counters) {
+  const auto id = static_cast<AutomatonId>(update.automaton);
   if (const std::int32_t slot = slot_[id]; slot >= 0) {
     ++counters.duplicates;
     const Held& held = held_[slot];
-    if (held.action != update.action() || held.beta != update.beta()) ++counters.conflicts;
+    if (held.action != update.action || held.beta != update.beta) ++counters.conflicts;
     return;
   }
   slot_[id] = static_cast<std::int32_t>(held_.size());
-  held_.push_back({id, update.action(), update.beta()});
+  held_.push_back({id, update.action, update.beta});
   held_expected_ += wanted_[id];
 }
 
@@ -257,7 +257,8 @@ void LockstepCollector::on_batch(const wire::ReinforcementBatch& batch, StoreCou
   // Every update is checked, also in a stale batch, so bad input is counted by
   // its kind whatever step it names.
   const bool stale = batch.step() < step_;
-  for (const wire::Reinforcement& update : batch.reinforcements()) {
+  for (const wire::Reinforcement& received : batch.reinforcements()) {
+    const ReinforcementFields update = ReinforcementFields::Of(received);
     if (!AcceptReinforcement(*table_, seat_.owned, update, counters)) continue;
     if (stale) {
       ++counters.duplicates;

@@ -100,10 +100,21 @@ std::size_t BatchLimit(const RunSpec& spec);
 // run, game or partition, empty, or larger than BatchLimit.
 bool AcceptBatchHeader(const RunSpec& spec, int partition, const wire::ReinforcementBatch& batch,
                        StoreCounters& counters);
+// One reinforcement's fields, read once: the generated type's accessors are
+// out-of-line calls, and the checks and the update read each field several times.
+struct ReinforcementFields {
+  std::uint32_t automaton = 0;
+  int action = 0;
+  double beta = 0.0;
+  static ReinforcementFields Of(const wire::Reinforcement& update) {
+    return {update.automaton(), update.action(), update.beta()};
+  }
+};
+
 // False (and the matching counter incremented) when the update must not be
 // applied (malformed, or of an automaton outside `owned`).
-bool AcceptReinforcement(const ProbabilityTable& table, AutomatonRange owned, const wire::Reinforcement& update,
-                         StoreCounters& counters);
+bool AcceptReinforcement(const ProbabilityTable& table, AutomatonRange owned,
+                         const ReinforcementFields& update, StoreCounters& counters);
 
 // Async: checks and applies a whole batch in arrival order; marks the shards
 // it changed in `changed` (one flag per shard). Returns the updates applied.
@@ -149,7 +160,7 @@ class LockstepCollector {
     int action;
     double beta;
   };
-  void hold(const wire::Reinforcement& update, StoreCounters& counters);
+  void hold(const ReinforcementFields& update, StoreCounters& counters);
   void reset();
 
   const RunSpec* spec_;
