@@ -111,9 +111,17 @@ class WalkerMachine::Impl {
         assigned_.push_back(layout_->group_at(state));
       }
     }
+    // Played in the order of their states, as LaLearner plays anchored groups:
+    // the table is then read (and the store's batches written) front to back,
+    // not at random, which on a table larger than the caches was a miss to
+    // memory per automaton (the groups' own order is the seed's placement).
+    std::sort(assigned_.begin(), assigned_.end(),
+              [&](int x, int y) { return layout_->position(x) < layout_->position(y); });
     self_.take_groups(groups_, assigned_);
     mine_flag_.assign(static_cast<std::size_t>(layout_->num_groups()), 0);
     for (int g : groups_) mine_flag_[static_cast<std::size_t>(g)] = 1;
+    group_states_.clear();
+    for (int g : groups_) group_states_.push_back(layout_->position(g));
     cursor_ = 0;
     // Lockstep: the current step is computed again for the new groups.
     if (tick_ && lockstep()) due_[tick_->step()] = *tick_;
@@ -175,11 +183,12 @@ class WalkerMachine::Impl {
     for (std::size_t turn = 0; turn < 2 * groups_.size() + limit && updates_.size() + per_group <= limit; ++turn) {
       if (!may_play()) break;
       const int g = groups_[cursor_];
+      const StateId at = group_states_[cursor_];
       if (++cursor_ == groups_.size()) {
         cursor_ = 0;
         ++sweep_;
       }
-      if (layout_->position(g) == real_state) continue;
+      if (at == real_state) continue;
       DummyUpdates(spec(), replica_->table(), *layout_, params, async_base_ + sweep_,
                    std::span<const int>(&g, 1), updates_);
     }
@@ -230,6 +239,7 @@ class WalkerMachine::Impl {
   std::uint64_t epoch_ = 0;
   std::vector<int> assigned_;
   std::vector<int> groups_;
+  std::vector<StateId> group_states_;  // groups_[k]'s state (anchored: fixed), read in order
   // Per dummy group: in groups_ (a lookup per acting group, not a search).
   std::vector<std::uint8_t> mine_flag_;
   std::vector<int> mine_;
