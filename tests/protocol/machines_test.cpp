@@ -8,6 +8,7 @@
 #include <google/protobuf/io/zero_copy_stream_impl_lite.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <deque>
 #include <map>
 #include <memory>
@@ -350,6 +351,55 @@ TEST(RoleMachines, ALockstepAgentAnswersTheNextTickBeforeTheStorePublishesItsTab
   ASSERT_EQ(answered.size(), 2u) << "no answer to Tick(1) on version 0";
   EXPECT_EQ(answered[1].step(), 1u);
   EXPECT_EQ(static_cast<int>(answered[1].action()), RealAction(spec, next_table, 1, next.old_state(), 0));
+}
+
+// An async walker plays its groups in the order of their states, whatever the
+// order its assignment lists them in (the store's is the seed's placement), so
+// that it reads the table, and the store applies its batch, front to back: on
+// the 16x16 grid the placement order cost a miss to memory per automaton.
+TEST(RoleMachines, AnAsyncWalkerPlaysItsGroupsInTheOrderOfTheirStates) {
+  const RunSpec spec =
+      MakeRunSpec(LoadGame("gg1"), Proposed(50), /*seed=*/3, RunMode::kAsync, /*run_id=*/9);
+  WalkerConfig config;
+  config.id = "walker-0";
+  WalkerMachine walker(config);
+  std::vector<wire::ReinforcementBatch> batches;
+  const auto collect = [&](Outbox& out) {
+    for (Effect& e : out.effects) {
+      if (auto* sent = std::get_if<Payload>(&e);
+          sent != nullptr && std::holds_alternative<wire::ReinforcementBatch>(*sent)) {
+        batches.push_back(std::get<wire::ReinforcementBatch>(*sent));
+      }
+    }
+  };
+  const auto feed = [&](const Payload& p) {
+    Outbox out;
+    walker.on_input(Time(0), Delivery{&p, 1}, out);
+    collect(out);
+  };
+  const ProbabilityTable table(*spec.game);
+  feed(Payload(ToGameSpec(spec)));
+  for (std::uint32_t s = 0; s < NumShards(spec); ++s) feed(Payload(MakeShard(spec, table, s, 0, 0)));
+  feed(Payload(TickOf(spec, 0, spec.game->start_state())));
+  DummyLayout layout(spec);
+  std::vector<StateId> states;
+  for (int g = 0; g < layout.num_groups(); ++g) states.push_back(layout.position(g));
+  std::sort(states.rbegin(), states.rend());  // the order the walker must not keep
+  wire::WalkerAssignment assignment;
+  assignment.walker(config.id);
+  assignment.run_id(spec.run_id);
+  assignment.epoch(1);
+  assignment.dummy_states(std::vector<std::int32_t>(states.begin(), states.end()));
+  feed(Payload(assignment));
+  Outbox out;
+  walker.on_timer(Time(std::chrono::seconds(1)), out);
+  collect(out);
+  ASSERT_EQ(batches.size(), 1u);
+  std::vector<std::uint32_t> automata;
+  for (const wire::Reinforcement& r : batches[0].reinforcements()) automata.push_back(r.automaton());
+  // Every group but the one on the real agents' state, two agents each.
+  ASSERT_EQ(automata.size(), 2u * (states.size() - 1));
+  EXPECT_TRUE(std::is_sorted(automata.begin(), automata.end()));
 }
 
 // An async agent of GG1 fed by hand: the store's fresh table published once
