@@ -9,8 +9,9 @@ ratios measured side by side mean anything):
     first assumed for a run) and every 26,500 (the length `lamas train` runs
     actually average here, which reaches subnormal probabilities);
     BM_HandWrittenLaStepExactTiny/26500, the same loop with the engine's exact
-    integer arithmetic for subnormals and its portable Log2 (the engine's very
-    doubles: the fair limit at the run's length); and
+    integer arithmetic for subnormals, its portable Log2 and its skip of the
+    updates proved to change nothing (the engine's very doubles and work: the
+    fair limit at the run's length); and
     BM_HandWrittenLaLoop, the update arithmetic alone;
   * `lamas train --game gg1 --algorithm proposed --dummies max --episodes 1000
     --runs 20 --threads 1 --out TMP --json`: the CLI end to end (judging and the
@@ -57,7 +58,7 @@ LOOPS = [
     ("BM_HandWrittenLaStep/13000", "the step loop restarted every 13,000 steps"),
     ("BM_HandWrittenLaStep/26500", "the step loop at the run's own length (26,500 steps)"),
     ("BM_HandWrittenLaStepExactTiny/26500",
-     "the step loop at the run's own length with the engine's arithmetic (exact subnormals, portable log2)"),
+     "the step loop at the run's own length with the engine's arithmetic (exact subnormals, portable log2, skipped fixed points)"),
     ("BM_HandWrittenLaLoop", "the update arithmetic alone"),
 ]
 
