@@ -34,6 +34,13 @@ LaLearner::LaLearner(GamePtr game, const RunConfig& config, LaVariant variant, s
       driver_(*game_, config_, rng_),
       outcomes_(OutcomeCache::Build(*game_)) {
   if (config.normalization == Normalization::kCumulative) history_.emplace(table_.num_automata());
+  if (outcomes_) {
+    next_of_.reserve(static_cast<std::size_t>(outcomes_->num_outcomes()));
+    for (int k = 0; k < outcomes_->num_outcomes(); ++k) {
+      const Outcome& o = outcomes_->outcome(k);
+      next_of_.push_back({table_.automaton(o.next, 0), o.goal_mask});
+    }
+  }
   lanes_.resize(1);
   lanes_[0].pending.reserve(static_cast<std::size_t>(dummies_.num_groups() + 1) * game_->num_agents());
 }
@@ -61,20 +68,22 @@ int LaLearner::play_cached(const StepDraws& draws, int actor, StateId from, Rewa
     joint[i] = SelectAction(table_.probabilities(first + i), draws.action[i].uniform(actor));
   }
   const std::int32_t entry = outcomes_->entry(from, joint.data());
-  const int k = outcomes_->pick(entry, outcomes_->needs_draw(entry) ? draws.transition.uniform(actor) : 0.0);
-  const Outcome& outcome = outcomes_->outcome(k);
-  const AutomatonId next_first = table_.automaton(outcome.next, 0);
+  std::int32_t k = outcomes_->only_outcome(entry);
+  if (k < 0) k = outcomes_->pick(entry, draws.transition.uniform(actor));
+  const NextOf next = next_of_[k];
+  const AutomatonId next_first = next.first;
   // As AppendReinforcements: terminal states are exactly the states without automata.
   const bool next_terminal = next_first == kNoAutomaton;
   for (int i = 0; i < n; ++i) {
     const AutomatonId id = first + i;
     ReinforcementInput in;
-    in.reached_own_goal = outcome.reached_goal(i);
+    in.reached_own_goal = (next.goal_mask >> i) & 1u;
     in.next_terminal = next_terminal;
-    in.normalized_reward = history == nullptr
-                               ? outcomes_->normalized_reward(k, i)
-                               : NormalizeReward(history->add_and_mean(id, outcome.reward[i]),
-                                                 params_.reward_bounds[i]);
+    in.normalized_reward =
+        history == nullptr
+            ? outcomes_->normalized_reward(k, i)
+            : NormalizeReward(history->add_and_mean(id, outcomes_->outcome(k).reward[i]),
+                              params_.reward_bounds[i]);
     in.use_entropy = params_.variant.use_entropy;
     if (!next_terminal && in.use_entropy) {
       in.next_entropy = table_.entropy(next_first + i);

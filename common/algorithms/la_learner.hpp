@@ -102,6 +102,13 @@ class LaLearner : public Learner {
   std::optional<RewardHistory> history_;
   EpisodeDriver driver_;  // the episode loop, shared with the networked referee
   std::optional<OutcomeCache> outcomes_;  // nullopt: a game too large to cache
+  // Per cached outcome, what play_cached reads of it and of the table's layout
+  // in one place: the next state's first automaton (kNoAutomaton: terminal).
+  struct NextOf {
+    AutomatonId first = kNoAutomaton;
+    std::uint32_t goal_mask = 0;
+  };
+  std::vector<NextOf> next_of_;
   std::vector<int> acting_;
   std::vector<Lane> lanes_;  // one per thread of a step; lanes_[0] on one thread
   std::unique_ptr<ThreadTeam> team_;  // null: steps on one thread

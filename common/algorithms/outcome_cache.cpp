@@ -28,6 +28,8 @@ std::optional<OutcomeCache> OutcomeCache::Build(const MarkovGame& game) {
       game.outcomes(s, joint, all);
       LAMAS_CHECK(!all.empty(), "a non-terminal state has no outcome");
       cache.first_outcome_.push_back(static_cast<std::int32_t>(cache.outcomes_.size()));
+      cache.only_.push_back(all.size() == 1 ? static_cast<std::int32_t>(cache.outcomes_.size())
+                                            : -1);
       for (const Outcome& o : all) {
         cache.outcomes_.push_back(o);
         for (int i = 0; i < n; ++i) cache.normalized_.push_back(NormalizeReward(o.reward[i], bounds[i]));

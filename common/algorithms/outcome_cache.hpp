@@ -41,6 +41,9 @@ class OutcomeCache {
   }
   // Whether the entry's outcome depends on the transition's uniform.
   bool needs_draw(std::int32_t e) const { return first_outcome_[e + 1] - first_outcome_[e] > 1; }
+  // The entry's outcome index when it has only one (pick's for every u), else -1.
+  std::int32_t only_outcome(std::int32_t e) const { return only_[e]; }
+  int num_outcomes() const { return static_cast<int>(outcomes_.size()); }
   // The outcome index sample(s, joint, u) returns: the first whose cumulative
   // probability exceeds u, else the last.
   int pick(std::int32_t e, double u) const {
@@ -66,6 +69,7 @@ class OutcomeCache {
   std::vector<std::int32_t> first_entry_;  // per state; -1 for terminal states
   std::vector<std::int32_t> stride_;       // per (state, agent): joint-index weight
   std::vector<std::int32_t> first_outcome_;  // per entry, and one past the last
+  std::vector<std::int32_t> only_;           // per entry: its single outcome, or -1
   std::vector<Outcome> outcomes_;
   std::vector<double> normalized_;         // per (outcome, agent)
 };

@@ -22,10 +22,13 @@ namespace internal {
 inline constexpr std::uint64_t kTinyEntropyUnits = 4096;
 const double* TinyEntropyTerms();
 
-// x * log2(x) for x > 0, bit for bit.
+// x * log2(x) for x > 0, bit for bit. x = 1 (a converged automaton's chosen
+// action) is 1 * (+0) = +0 (Log2.GivesPowersOfTwoTheirExponentExactly), which
+// Log2 would reach by its longest path.
 inline double XLog2X(double x) {
   const std::uint64_t units = std::bit_cast<std::uint64_t>(x);
-  return units < kTinyEntropyUnits ? TinyEntropyTerms()[units] : x * Log2(x);
+  if (units < kTinyEntropyUnits) return TinyEntropyTerms()[units];
+  return x == 1.0 ? 0.0 : x * Log2(x);
 }
 
 // r an int or a std::integral_constant (unrolled); the same operations either way.

@@ -26,7 +26,6 @@ ProbabilityTable::ProbabilityTable(const MarkovGame& game)
     }
   }
   entropy_.resize(num_automata());
-  stale_.assign(num_automata(), 0);
   for (AutomatonId id = 0; id < num_automata(); ++id) {
     entropy_[id] = MaxEntropyBits(num_actions(id));
   }
@@ -51,7 +50,7 @@ void ProbabilityTable::assign(AutomatonId id, std::span<const double> values) {
   }
   LAMAS_CHECK(std::abs(sum - 1.0) <= 1e-9, "probabilities must sum to 1");
   std::copy(values.begin(), values.end(), values_.begin() + offsets_[id]);
-  stale_[id] = 1;
+  entropy_[id] = kStale;
 }
 
 std::string ProbabilityTable::sha256() const {

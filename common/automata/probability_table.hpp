@@ -14,6 +14,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <span>
 #include <vector>
 
@@ -48,8 +49,8 @@ class ProbabilityTable {
     return {values_.data() + offsets_[id], static_cast<std::size_t>(num_actions(id))};
   }
   double entropy(AutomatonId id) const {
-    if (stale_[id]) refresh_entropy(id);
-    return entropy_[id];
+    const double h = entropy_[id];
+    return IsStale(h) ? refresh_entropy(id) : h;
   }
   double mean_entropy() const;
   // Computes every entropy that update_lazy or assign left stale, so that
@@ -57,7 +58,7 @@ class ProbabilityTable {
   // (its probabilities unchanged meanwhile).
   void refresh_entropies() const {
     for (AutomatonId id = 0; id < num_automata(); ++id) {
-      if (stale_[id]) refresh_entropy(id);
+      if (IsStale(entropy_[id])) refresh_entropy(id);
     }
   }
 
@@ -76,7 +77,7 @@ class ProbabilityTable {
   void update_lazy(AutomatonId id, int action, double beta, const LinearScheme& scheme) {
     if (UpdateSModel({values_.data() + offsets_[id], static_cast<std::size_t>(num_actions(id))},
                      action, beta, scheme)) {
-      stale_[id] = 1;
+      entropy_[id] = kStale;
     }
   }
   // Overwrites one automaton (checkpoints, wire shards); the values must be a
@@ -93,9 +94,12 @@ class ProbabilityTable {
   std::string sha256() const;
 
  private:
-  void refresh_entropy(AutomatonId id) const {
-    entropy_[id] = EntropyBits(probabilities(id));
-    stale_[id] = 0;
+  // An entropy not yet recomputed is this NaN, which no entropy is: one load
+  // tells both whether it is stale and its value.
+  static constexpr double kStale = std::numeric_limits<double>::quiet_NaN();
+  static bool IsStale(double h) { return h != h; }
+  double refresh_entropy(AutomatonId id) const {
+    return entropy_[id] = EntropyBits(probabilities(id));
   }
 
   int num_agents_;
@@ -103,8 +107,7 @@ class ProbabilityTable {
   std::vector<StateId> state_of_slot_;
   std::vector<std::int32_t> offsets_;
   std::vector<double> values_;
-  mutable std::vector<double> entropy_;
-  mutable std::vector<std::uint8_t> stale_;  // per automaton: entropy_ not yet recomputed
+  mutable std::vector<double> entropy_;  // kStale: not yet recomputed
 };
 
 }  // namespace lamas

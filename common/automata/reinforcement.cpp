@@ -20,6 +20,8 @@ void EntropyScale::recompute(double K) {
     const bool power_of_two = cached_[r] > 0.0 && std::frexp(cached_[r], &exponent) == 0.5;
     const double inverse = power_of_two ? 1.0 / cached_[r] : 0.0;
     exact_inverse_[r] = power_of_two && std::isnormal(inverse) ? inverse : 0.0;
+    divides_tiny_[r] = internal::TinyDivisor::Accepts(cached_[r]);
+    tiny_[r] = divides_tiny_[r] ? internal::TinyDivisor(cached_[r]) : internal::TinyDivisor();
   }
 }
 

@@ -63,8 +63,10 @@ class EntropyScale {
   }
   // x / of(num_actions), by the exact reciprocal where there is one.
   double divide(double x, int num_actions) const {
-    if (num_actions < kCachedActions && exact_inverse_[num_actions] != 0.0) {
-      return TimesExactly(x, exact_inverse_[num_actions]);
+    if (num_actions < kCachedActions) {
+      if (exact_inverse_[num_actions] != 0.0) return TimesExactly(x, exact_inverse_[num_actions]);
+      if (divides_tiny_[num_actions] && internal::IsTinyNonNegative(x))
+        return tiny_[num_actions].divide(x);
     }
     return DividedExactly(x, of(num_actions));
   }
@@ -75,6 +77,8 @@ class EntropyScale {
   double K_ = 1.0;
   std::array<double, kCachedActions> cached_{};
   std::array<double, kCachedActions> exact_inverse_{};  // 1 / cached_[r] when exact, else 0
+  std::array<internal::TinyDivisor, kCachedActions> tiny_{};  // cached_[r], for subnormal x
+  std::array<bool, kCachedActions> divides_tiny_{};           // TinyDivisor::Accepts(cached_[r])
 };
 
 namespace internal {

@@ -75,6 +75,50 @@ inline double TinyDividedBy(double t, double d) {
   return std::bit_cast<double>(quotient);
 }
 
+// TinyDividedBy(t, d) for one d fixed in [1, 2^53), without a division: a
+// multiply by the divisor's 64-bit reciprocal, which the exact remainder then
+// corrects (the divisors of Eq. (13), Hmax(r)^K, are fixed for an episode).
+class TinyDivisor {
+ public:
+  TinyDivisor() = default;
+  explicit TinyDivisor(double d) {
+    const std::uint64_t db = std::bit_cast<std::uint64_t>(d);
+    significand_ = (db & kMantissaMask) | kMinNormalBits;
+    up_ = 1075 - static_cast<int>(db >> 52);  // 0..52 for d in [1, 2^53)
+    reciprocal_ =
+        static_cast<std::uint64_t>((Uint128{1} << 116) / significand_);  // in (2^63, 2^64)
+  }
+  // Whether d is one this class divides by: not a power of two (whose exact
+  // reciprocal TimesExactly multiplies by), so that R fits in 64 bits.
+  static bool Accepts(double d) {
+    return std::isnormal(d) && d >= 1.0 && d < 0x1p53 &&
+           (std::bit_cast<std::uint64_t>(d) & kMantissaMask) != 0;
+  }
+
+  // fl(t / d) for t with bits below 2^52 (zero or subnormal, non-negative).
+  double divide(double t) const {
+    const std::uint64_t m = std::bit_cast<std::uint64_t>(t);
+    // t / d = m 2^up / D units. m R / 2^(116 - up), R = floor(2^116 / D), is
+    // below it by less than m 2^up / 2^116 < 2^-12: its integer part is the
+    // quotient's or one less.
+    auto q = static_cast<std::uint64_t>((static_cast<Uint128>(m) * reciprocal_) >> (116 - up_));
+    const Uint128 numerator = static_cast<Uint128>(m) << up_;
+    Uint128 rest = numerator - static_cast<Uint128>(q) * significand_;
+    if (rest >= significand_) {
+      ++q;
+      rest -= significand_;
+    }
+    const Uint128 twice_rest = rest * 2;
+    if (twice_rest > significand_ || (twice_rest == significand_ && (q & 1))) ++q;
+    return std::bit_cast<double>(q);
+  }
+
+ private:
+  std::uint64_t significand_ = kMinNormalBits;
+  int up_ = 52;
+  std::uint64_t reciprocal_ = std::uint64_t{1} << 63;
+};
+
 // True for +0 and the positive subnormals (bits below 2^52).
 inline bool IsTinyNonNegative(double t) { return std::bit_cast<std::uint64_t>(t) < kMinNormalBits; }
 }  // namespace internal

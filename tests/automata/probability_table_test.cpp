@@ -57,6 +57,36 @@ TEST(ProbabilityTable, EntropyCacheFollowsEveryUpdate) {
   EXPECT_NEAR(table.mean_entropy(), mean, 1e-12);
 }
 
+// update_lazy and assign leave an entropy stale; entropy(), mean_entropy() and
+// refresh_entropies() recompute it: always the very double of the values.
+TEST(ProbabilityTable, AnEntropyLeftStaleByALazyUpdateOrAnAssignIsRecomputedWhenRead) {
+  const ThreeStateGame game;
+  ProbabilityTable table(game);
+  const LinearScheme scheme = LinearScheme::RewardInaction(0.3);
+  const auto expect_fresh = [&table](const char* after) {
+    double sum = 0.0;
+    for (AutomatonId id = 0; id < table.num_automata(); ++id) {
+      ASSERT_EQ(table.entropy(id), EntropyBits(table.probabilities(id)))
+          << after << ", automaton " << id;
+      sum += table.entropy(id);
+    }
+    ASSERT_EQ(table.mean_entropy(), sum / table.num_automata()) << after;
+  };
+  for (int t = 0; t < 40; ++t) {
+    table.update_lazy(t % table.num_automata(), 0, 0.1 * (t % 10), scheme);
+    if (t % 3 == 0) expect_fresh("a lazy update");
+  }
+  const double before = table.entropy(3);
+  table.assign(3, std::vector<double>{0.5, 0.5, 0.0, 0.0});
+  EXPECT_EQ(table.entropy(3), 1.0);
+  EXPECT_NE(table.entropy(3), before);
+  table.update_lazy(0, 1, 0.0, scheme);
+  table.assign(1,
+               std::vector<double>(table.probabilities(1).begin(), table.probabilities(1).end()));
+  table.refresh_entropies();
+  expect_fresh("refresh_entropies");
+}
+
 TEST(ProbabilityTable, HashCoversEveryProbabilityInOrder) {
   const ThreeStateGame game;
   ProbabilityTable a(game);

@@ -105,6 +105,62 @@ TEST(Subnormal, IntegerQuotientIsTheHardwareQuotientBitForBit) {
   EXPECT_EQ(compared, 1'000'000);
 }
 
+// The reciprocal's quotient against the hardware's, for Eq. (13)'s divisors
+// Hmax(r)^K and any other d it accepts, at the extremes of m and at exact ties.
+TEST(Subnormal, AFixedDivisorsReciprocalGivesTheHardwareQuotientBitForBit) {
+  std::mt19937_64 rng(29);
+  std::uniform_real_distribution<double> mantissa(1.0, 2.0);
+  std::vector<double> divisors;
+  for (int r = 3; r < 16; ++r) {
+    for (int k2 = 1; k2 <= 20; ++k2)
+      divisors.push_back(Pow(Log2(static_cast<double>(r)), k2 / 2.0));
+  }
+  for (int i = 0; i < 400; ++i)
+    divisors.push_back(std::ldexp(mantissa(rng), static_cast<int>(rng() % 53)));
+  for (int k = 1; k < 16; ++k) {  // significands with many trailing zeros: exact ties exist
+    for (int e = 0; e <= 52; e += 4) divisors.push_back(std::ldexp(1.0 + k / 16.0, e));
+  }
+  divisors.push_back(std::nextafter(2.0, 0.0));
+  divisors.push_back(std::nextafter(0x1p53, 0.0));
+  divisors.push_back(std::nextafter(1.0, 2.0));
+  int accepted = 0;
+  int ties = 0;
+  for (const double d : divisors) {
+    if (!internal::TinyDivisor::Accepts(d)) continue;
+    ++accepted;
+    const internal::TinyDivisor divisor(d);
+    // t / d = m 2^(52 - e) / D units (d = D 2^(e - 52), D = c 2^z with c odd) is
+    // o + 1/2 exactly for m = (2o + 1) c 2^(z + e - 53).
+    const std::uint64_t significand =
+        (Bits(d) & internal::kMantissaMask) | internal::kMinNormalBits;
+    const int exponent = static_cast<int>(Bits(d) >> 52) - 1023;
+    const int zeros = std::countr_zero(significand);
+    const int shift = zeros + exponent - 53;
+    for (int j = 0; j < 3000; ++j) {
+      double t = DrawTiny(rng);
+      if (j < 16) t = FromBits((std::uint64_t{1} << 52) - 1 - j);  // the largest subnormals
+      if (j >= 16 && j < 32) t = FromBits(static_cast<std::uint64_t>(j - 16));
+      if (j >= 32 && j < 64 && shift >= 0) {
+        const std::uint64_t odd = 2 * static_cast<std::uint64_t>(rng() % 1024) + 1;
+        const std::uint64_t c = significand >> zeros;
+        if (shift < 52 && c < (std::uint64_t{1} << 52) / odd &&
+            (odd * c) < ((std::uint64_t{1} << 52) >> shift)) {
+          t = FromBits((odd * c) << shift);
+          ++ties;
+        }
+      }
+      ASSERT_EQ(Bits(divisor.divide(t)), Bits(HardwareQuotient(t, d)))
+          << "t units " << Bits(t) << ", d " << d;
+      ASSERT_EQ(Bits(divisor.divide(t)), Bits(internal::TinyDividedBy(t, d)));
+    }
+  }
+  EXPECT_GT(accepted, 600);
+  EXPECT_GT(ties, 2000);
+  EXPECT_FALSE(internal::TinyDivisor::Accepts(2.0));  // powers of two take the exact reciprocal
+  EXPECT_FALSE(internal::TinyDivisor::Accepts(0.75));
+  EXPECT_FALSE(internal::TinyDivisor::Accepts(0x1p53 + 2.0));
+}
+
 TEST(Subnormal, ExactOperationsEqualTheOperatorsOnEveryOperandTheyAccept) {
   // Normal operands and factors of 2 or more take the FPU's path: the same values.
   std::mt19937_64 rng(5);
@@ -125,6 +181,27 @@ TEST(Entropy, TinyTermTableEqualsTheDirectComputation) {
     const double direct = x * Log2(x);
     ASSERT_EQ(Bits(internal::XLog2X(FromBits(units))), Bits(direct)) << units;
   }
+}
+
+// XLog2X(1) returns +0 at once instead of taking Log2's longest path.
+TEST(Entropy, ACertainActionsTermIsTheZeroTheFullLog2Gives) {
+  volatile double one = 1.0;
+  EXPECT_EQ(Bits(internal::XLog2X(1.0)), Bits(one * Log2(one)));
+  EXPECT_EQ(Bits(internal::XLog2X(1.0)), 0u);  // +0, not -0
+  for (const double near :
+       {std::nextafter(1.0, 0.0), std::nextafter(std::nextafter(1.0, 0.0), 0.0), 0.999}) {
+    volatile double x = near;
+    EXPECT_EQ(Bits(internal::XLog2X(near)), Bits(x * Log2(x))) << near;
+  }
+  // A converged automaton: its entropy, the sum of the tiny terms, as the plain sum gives it.
+  const std::vector<double> converged = {FromBits(7), 1.0, FromBits(0), FromBits(4095)};
+  double plain = 0.0;
+  for (double v : converged) {
+    volatile double x = v;
+    if (x > 0.0) plain -= x * Log2(x);
+  }
+  EXPECT_EQ(Bits(EntropyBits(converged)), Bits(plain));
+  EXPECT_GT(EntropyBits(converged), 0.0);
 }
 
 // Eq. (7) and the renormalisation with the FPU only: the update as it was
