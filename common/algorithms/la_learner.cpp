@@ -34,6 +34,7 @@ LaLearner::LaLearner(GamePtr game, const RunConfig& config, LaVariant variant, s
       driver_(*game_, config_, rng_),
       outcomes_(OutcomeCache::Build(*game_)) {
   if (config.normalization == Normalization::kCumulative) history_.emplace(table_.num_automata());
+  reward_inaction_ = params_.scheme.b == 0.0;
   if (outcomes_) {
     next_of_.reserve(static_cast<std::size_t>(outcomes_->num_outcomes()));
     for (int k = 0; k < outcomes_->num_outcomes(); ++k) {
@@ -88,6 +89,14 @@ int LaLearner::play_cached(const StepDraws& draws, int actor, StateId from, Rewa
     if (!next_terminal && in.use_entropy) {
       in.next_entropy = table_.entropy(next_first + i);
       in.next_num_actions = table_.num_actions(next_first + i);
+      // A converged next state's entropy is subnormal, and so is the signal,
+      // rn H / Hmax^K <= H < 2^-1022: an L_R-I update reads it only as
+      // 1 - beta, which rounds to 1 for every beta <= 2^-54. So beta = 0 gives
+      // the update's very doubles without Eq. (13)'s integer arithmetic.
+      if (reward_inaction_ && internal::IsTinyNonNegative(in.next_entropy)) {
+        pending.push_back({id, joint[i], 0.0});
+        continue;
+      }
     }
     pending.push_back({id, joint[i], Reinforcement(in, params_.entropy)});
   }

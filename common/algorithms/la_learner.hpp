@@ -102,6 +102,7 @@ class LaLearner : public Learner {
   std::optional<RewardHistory> history_;
   EpisodeDriver driver_;  // the episode loop, shared with the networked referee
   std::optional<OutcomeCache> outcomes_;  // nullopt: a game too large to cache
+  bool reward_inaction_ = false;          // L_R-I: an update reads beta only as 1 - beta
   // Per cached outcome, what play_cached reads of it and of the table's layout
   // in one place: the next state's first automaton (kNoAutomaton: terminal).
   struct NextOf {

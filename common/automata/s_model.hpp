@@ -87,7 +87,8 @@ inline bool RewardInactionKeeps(const double* p, int size, int chosen, double re
 // Returns false when it has proved that no value changes (the fixed point
 // above, whose arithmetic is then skipped), true otherwise.
 template <int kFixed>
-inline bool UpdateSModelOn(double* p, int r, int chosen, double beta, const LinearScheme& scheme) {
+[[gnu::noinline]] inline bool UpdateSModelOn(double* p, int r, int chosen, double beta,
+                                             const LinearScheme& scheme) {
   constexpr int kSlots = kFixed > 0 ? kFixed : 1;
   double local[kSlots];
   double* q = kFixed > 0 ? local : p;

@@ -114,5 +114,32 @@ TEST(LaLearnerReference, CachedStepsEqualThePublicStepFunctionsWithThreeAgents) 
   ExpectSameRun(grid, config, "proposed", 10);
 }
 
+// A run long enough for automata to converge: their losing probabilities and
+// the entropies the signals read become subnormal, where the engine takes its
+// exact shortcuts (a proved fixed point skipped, an L_R-I signal of a
+// subnormal entropy taken as 0); the reference computes everything.
+TEST(LaLearnerReference, CachedStepsEqualThePublicStepFunctionsOverARunLongEnoughToConverge) {
+  RunConfig config;
+  const LaVariant variant = *LaVariantByName("proposed");
+  LaLearner learner(MakeGG1(), config, variant, /*seed=*/5, /*run=*/1);
+  ReferenceRun reference(MakeGG1(), config, variant, 5, 1);
+  // Until 40,000 steps (one run of the main configuration averages 26,500).
+  for (int e = 0; learner.steps_taken() < 40'000; ++e) {
+    const EpisodeMetrics a = learner.run_episode(e);
+    const EpisodeMetrics b = reference.run_episode();
+    ASSERT_TRUE(SameEpisode(a, b)) << "episode " << e;
+    if (e % 200 == 199) {
+      ASSERT_EQ(learner.table().sha256(), reference.table().sha256()) << "episode " << e;
+    }
+  }
+  ASSERT_EQ(learner.table().sha256(), reference.table().sha256());
+  int tiny_entropies = 0;
+  for (AutomatonId id = 0; id < learner.table().num_automata(); ++id) {
+    const double h = learner.table().entropy(id);
+    tiny_entropies += h > 0.0 && internal::IsTinyNonNegative(h) ? 1 : 0;
+  }
+  EXPECT_GT(tiny_entropies, 10) << "the run should reach subnormal entropies";
+}
+
 }  // namespace
 }  // namespace lamas

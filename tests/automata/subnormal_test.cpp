@@ -337,6 +337,52 @@ TEST(SModel, AnUpdateProvedToChangeNothingIsTheIdentityOfThePlainArithmetic) {
 // An L_R-I automaton rewarded for one action reaches the fixed point the
 // update skips, and stays there; a penalty scheme moves mass at every update
 // and is never skipped.
+// What lets the engine take an L_R-I signal of a subnormal next entropy as 0
+// (la_learner.cpp): the update reads beta only as a (1 - beta), and 1 - beta
+// rounds to 1 for every beta <= 2^-54, so every such beta gives the update of
+// beta = 0. Not so for 2^-53, nor for a penalty scheme, which reads b beta.
+TEST(SModel, ARewardInactionUpdateIsTheSameForEverySignalUpToTwoToTheMinus54) {
+  std::mt19937_64 rng(31);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const LinearScheme lri = LinearScheme::RewardInaction(0.05);
+  const LinearScheme lrep = LinearScheme::RewardEpsilonPenalty(0.05, 0.1);
+  const std::vector<double> tiny_betas = {
+      FromBits(1), FromBits(12345), FromBits((std::uint64_t{1} << 52) - 1), 0x1p-1022, 1e-300,
+      1e-30,       0x1p-54};
+  int lri_differs_at_2_53 = 0;
+  int lrep_differs = 0;
+  for (int i = 0; i < 20'000; ++i) {
+    const int r = 2 + static_cast<int>(rng() % 3);
+    std::vector<double> p(r);
+    double sum = 0.0;
+    for (double& v : p) sum += (v = unit(rng) + (i % 5 == 0 ? 0.0 : 1e-300));
+    for (double& v : p) v /= sum;
+    if (i % 3 == 0) {  // a converged automaton: one certain action, the others subnormal
+      for (double& v : p) v = DrawTiny(rng);
+      p[rng() % r] = 1.0;
+    }
+    const int chosen = static_cast<int>(rng() % r);
+    std::vector<double> zero = p;
+    UpdateSModel(zero, chosen, 0.0, lri);
+    for (const double beta : tiny_betas) {
+      std::vector<double> q = p;
+      UpdateSModel(q, chosen, beta, lri);
+      for (int j = 0; j < r; ++j)
+        ASSERT_EQ(Bits(q[j]), Bits(zero[j])) << "beta " << beta << ", i " << i;
+    }
+    std::vector<double> above = p;
+    UpdateSModel(above, chosen, 0x1p-53, lri);
+    lri_differs_at_2_53 += above != zero ? 1 : 0;
+    std::vector<double> penalised = p;
+    std::vector<double> penalised_zero = p;
+    UpdateSModel(penalised, chosen, 1e-300, lrep);
+    UpdateSModel(penalised_zero, chosen, 0.0, lrep);
+    lrep_differs += penalised != penalised_zero ? 1 : 0;
+  }
+  EXPECT_GT(lri_differs_at_2_53, 0);
+  EXPECT_GT(lrep_differs, 0);
+}
+
 TEST(SModel, AConvergedRewardInactionAutomatonReachesTheFixedPointAndAPenaltySchemeNever) {
   for (int r = 2; r <= 4; ++r) {
     std::vector<double> p(r, 1.0 / r);

@@ -13,12 +13,16 @@
 //   action drawn from its automaton with the counter-based draw of design S7,
 //   the deterministic move looked up in a table built before timing, the
 //   Eq. (13) signal from the start-of-step entropies, then the 114 updates with
-//   their entropy refresh. Its automata learn, as the engine's do, and start
-//   afresh every kStepsPerRun steps (what one run of 1000 GG1 episodes takes).
+//   their entropy refresh. Each automaton has its agent's legal actions in its
+//   cell (2 in a corner, 3 on an edge, 4 in the middle), as the engine's. Its
+//   automata learn, as the engine's do, and start afresh every kStepsPerRun
+//   steps (what one run of 1000 GG1 episodes takes). (Until 21 Dec 2026 it gave
+//   every automaton 4 actions, the missing ones a zero signal: other work.)
 // * BM_HandWrittenLaStepExactTiny: the same loop with the engine's own
 //   arithmetic -- the integer products for subnormals (subnormal.hpp), the
-//   portable Log2 (portable_math.hpp) in XLog2X, and the skip of an update
-//   proved to change nothing (s_model.hpp) -- so the engine's doubles:
+//   portable Log2 (portable_math.hpp) in XLog2X, the skip of an update
+//   proved to change nothing (s_model.hpp), and beta = 0 where the next
+//   state's entropy is subnormal (la_learner.cpp) -- so the engine's doubles:
 //   the limit for runs long enough to converge, under the rule that results
 //   do not depend on the CPU (glibc's std::log2 does).
 //
@@ -33,6 +37,7 @@
 #include <vector>
 
 #include "common/automata/entropy.hpp"
+#include "common/automata/reinforcement.hpp"
 #include "common/automata/s_model.hpp"
 #include "common/automata/subnormal.hpp"
 #include "common/core/counter_rng.hpp"
@@ -93,14 +98,17 @@ void BM_HandWrittenLaLoop(benchmark::State& state) {
 BENCHMARK(BM_HandWrittenLaLoop)->MinTime(0.5);
 
 // GG1's moves as a table over automaton slots: for slot s and joint action
-// (a0, a1), the next slot (-1 when terminal) and each agent's signal inputs.
+// (a0, a1), the next slot (-1 when terminal) and each agent's signal inputs;
+// and each automaton's action count (2 in a corner, 3 on an edge, 4 in the
+// middle of the 3x3 grid), which every loop over an automaton's actions uses.
 struct MoveTable {
   struct Move {
     int next = -1;
     std::array<bool, 2> goal{};
     std::array<double, 2> rn{};
   };
-  std::vector<Move> moves;  // slot * 16 + a0 * 4 + a1
+  std::vector<Move> moves;   // slot * 16 + a0 * 4 + a1, for the legal actions only
+  std::vector<int> actions;  // per automaton (slot * 2 + agent)
   int slots = 0;
 };
 
@@ -117,6 +125,7 @@ MoveTable BuildGG1Moves() {
   table.slots = static_cast<int>(state_of.size());
   table.moves.resize(static_cast<std::size_t>(table.slots) * 16);
   for (int slot = 0; slot < table.slots; ++slot) {
+    for (int i = 0; i < 2; ++i) table.actions.push_back(game->num_actions(state_of[slot], i));
     for (int a0 = 0; a0 < game->num_actions(state_of[slot], 0); ++a0) {
       for (int a1 = 0; a1 < game->num_actions(state_of[slot], 1); ++a1) {
         const int joint[2] = {a0, a1};
@@ -134,6 +143,37 @@ MoveTable BuildGG1Moves() {
   return table;
 }
 
+// One L_R-I update of an automaton of R actions and its entropy, written for R.
+// kExactTiny: the engine's arithmetic (exact subnormals, the portable Log2 in
+// XLog2X, the skip of a proved fixed point); otherwise the FPU's and glibc's.
+template <bool kExactTiny, int R>
+void UpdateTight(double* q, int chosen, double beta, double& entropy) {
+  const auto times = [](double t, double x) {
+    return kExactTiny ? lamas::TimesExactly(t, x) : t * x;
+  };
+  const auto xlog2x = [](double x) {
+    return kExactTiny ? lamas::internal::XLog2X(x) : x * std::log2(x);
+  };
+  const double reward = kA * (1.0 - beta);
+  // The engine's proof that an update changes nothing (a certain chosen
+  // action, the others subnormal fixed points): skipped, entropy kept.
+  if (kExactTiny && lamas::internal::RewardInactionKeeps(q, R, chosen, reward)) return;
+  double sum = 0.0;
+  for (int j = 0; j < R; ++j) {
+    q[j] += j == chosen ? reward * (1.0 - q[j]) : -times(q[j], reward);
+    sum += q[j];
+  }
+  if (!kExactTiny || sum != 1.0) {  // q * (1 / 1) == q
+    const double inverse = 1.0 / sum;
+    for (int j = 0; j < R; ++j) q[j] = times(q[j], inverse);
+  }
+  double h = 0.0;
+  for (int j = 0; j < R; ++j) {
+    if (q[j] > 0.0) h -= xlog2x(q[j]);
+  }
+  entropy = h;
+}
+
 // Steps before the automata start afresh (the benchmark's argument): 13,000 was
 // taken for one run of 1000 GG1 episodes; `lamas train --game gg1 --episodes
 // 1000` in fact averages about 26,500 steps per run (episodes lengthen when
@@ -141,16 +181,25 @@ MoveTable BuildGG1Moves() {
 // fall into the subnormal range, where the FPU slows down.
 // kExactTiny: the same loop with the engine's exact integer arithmetic for
 // subnormal probabilities and entropies (common/automata/subnormal.hpp), at
-// the speed the FPU has on normal numbers, and the engine's portable Log2.
+// the speed the FPU has on normal numbers, the engine's portable Log2, and
+// its division of Eq. (13) by log2(3) (EntropyScale::divide); otherwise glibc's
+// log2 and the FPU's division.
 template <bool kExactTiny>
 void HandWrittenLaStep(benchmark::State& state) {
   const auto kStepsPerRun = static_cast<std::uint64_t>(state.range(0));
-  const auto times = [](double t, double x) { return kExactTiny ? lamas::TimesExactly(t, x) : t * x; };
-  const auto xlog2x = [](double x) { return kExactTiny ? lamas::internal::XLog2X(x) : x * std::log2(x); };
+  const auto times = [](double t, double x) {
+    return kExactTiny ? lamas::TimesExactly(t, x) : t * x;
+  };
   const MoveTable moves = BuildGG1Moves();
   const int automata = moves.slots * 2;
-  std::vector<double> p(static_cast<std::size_t>(automata) * kActions, 1.0 / kActions);
-  std::vector<double> entropy(automata, kMaxEntropy);
+  const lamas::EntropyScale scale(/*K=*/1.0);  // Hmax(r) = log2(r), Eq. (13)'s divisor
+  std::array<double, kActions + 1> hmax{};
+  for (int r = 2; r <= kActions; ++r) hmax[r] = std::log2(static_cast<double>(r));
+  const auto divide = [&](double x, int r) {
+    return kExactTiny ? scale.divide(x, r) : x / hmax[r];
+  };
+  std::vector<double> p(static_cast<std::size_t>(automata) * kActions);  // stride kActions
+  std::vector<double> entropy(automata);
   std::vector<int> chosen(automata);
   std::vector<double> beta(automata);
   const lamas::CounterRng rng(/*seed=*/1, /*run=*/0);
@@ -158,8 +207,11 @@ void HandWrittenLaStep(benchmark::State& state) {
   std::int64_t updates = 0;
   for (auto _ : state) {
     if (step % kStepsPerRun == 0) {
-      std::fill(p.begin(), p.end(), 1.0 / kActions);
-      std::fill(entropy.begin(), entropy.end(), kMaxEntropy);
+      for (int id = 0; id < automata; ++id) {
+        const int r = moves.actions[id];
+        std::fill_n(p.begin() + id * kActions, r, 1.0 / r);
+        entropy[id] = kExactTiny ? lamas::MaxEntropyBits(r) : std::log2(static_cast<double>(r));
+      }
     }
     const lamas::DrawKey key[2] = {rng.key(step, lamas::Stream::kActionSelection, 0),
                                    rng.key(step, lamas::Stream::kActionSelection, 1)};
@@ -167,16 +219,26 @@ void HandWrittenLaStep(benchmark::State& state) {
       int joint[2];
       for (int i = 0; i < 2; ++i) {
         const double* q = p.data() + (slot * 2 + i) * kActions;
+        const int last = moves.actions[slot * 2 + i] - 1;
         const double u = key[i].uniform(slot + 1);
         double cumulative = q[0];
         int a = 0;
-        while (a < kActions - 1 && u >= cumulative) cumulative += q[++a];
+        while (a < last && u >= cumulative) cumulative += q[++a];
         joint[i] = a;
       }
       const MoveTable::Move& m = moves.moves[slot * 16 + joint[0] * 4 + joint[1]];
       for (int i = 0; i < 2; ++i) {
-        double b = m.goal[i] ? 0.0
-                             : (m.next < 0 ? m.rn[i] : times(times(entropy[m.next * 2 + i], m.rn[i]), 1.0 / kMaxEntropy));
+        double b = 0.0;
+        if (!m.goal[i]) {
+          const double h = m.next < 0 ? 0.0 : entropy[m.next * 2 + i];
+          // The engine's L_R-I shortcut: a subnormal entropy gives a signal
+          // that 1 - beta rounds away, so beta = 0 (la_learner.cpp).
+          if (m.next < 0) {
+            b = m.rn[i];
+          } else if (!kExactTiny || !lamas::internal::IsTinyNonNegative(h)) {
+            b = divide(times(h, m.rn[i]), moves.actions[m.next * 2 + i]);
+          }
+        }
         b = b > 1.0 ? 1.0 : b;
         chosen[slot * 2 + i] = joint[i];
         beta[slot * 2 + i] = b;
@@ -184,25 +246,17 @@ void HandWrittenLaStep(benchmark::State& state) {
     }
     for (int id = 0; id < automata; ++id) {
       double* q = p.data() + id * kActions;
-      const double reward = kA * (1.0 - beta[id]);
-      // The engine's proof that an update changes nothing (a certain chosen
-      // action, the others subnormal fixed points): skipped, entropy kept.
-      if (kExactTiny && lamas::internal::RewardInactionKeeps(q, kActions, chosen[id], reward))
-        continue;
-      double sum = 0.0;
-      for (int j = 0; j < kActions; ++j) {
-        q[j] += j == chosen[id] ? reward * (1.0 - q[j]) : -times(q[j], reward);
-        sum += q[j];
+      switch (moves.actions[id]) {
+        case 2:
+          UpdateTight<kExactTiny, 2>(q, chosen[id], beta[id], entropy[id]);
+          break;
+        case 3:
+          UpdateTight<kExactTiny, 3>(q, chosen[id], beta[id], entropy[id]);
+          break;
+        default:
+          UpdateTight<kExactTiny, 4>(q, chosen[id], beta[id], entropy[id]);
+          break;
       }
-      if (!kExactTiny || sum != 1.0) {  // q * (1 / 1) == q
-        const double inverse = 1.0 / sum;
-        for (int j = 0; j < kActions; ++j) q[j] = times(q[j], inverse);
-      }
-      double h = 0.0;
-      for (int j = 0; j < kActions; ++j) {
-        if (q[j] > 0.0) h -= xlog2x(q[j]);
-      }
-      entropy[id] = h;
     }
     updates += automata;
     ++step;
