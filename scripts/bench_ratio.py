@@ -5,12 +5,14 @@ Runs, interleaved and repeated in one session (the machine is shared, so only
 ratios measured side by side mean anything):
   * BM_HandWrittenLaStep (tests/bench/hand_loop_bench.cpp, -march=native): the
     limit, the step's whole LA work written tight (draws, selection, signal,
-    update, entropy), its automata restarted every 13,000 steps (the length
+    update, entropy; each automaton with GG1's action count in its cell),
+    its automata restarted every 13,000 steps (the length
     first assumed for a run) and every 26,500 (the length `lamas train` runs
     actually average here, which reaches subnormal probabilities);
     BM_HandWrittenLaStepExactTiny/26500, the same loop with the engine's exact
-    integer arithmetic for subnormals, its portable Log2 and its skip of the
-    updates proved to change nothing (the engine's very doubles and work: the
+    integer arithmetic for subnormals, its portable Log2, its skip of the
+    updates proved to change nothing and its L_R-I signal of 0 for a subnormal
+    entropy (the engine's very doubles and work: the
     fair limit at the run's length); and
     BM_HandWrittenLaLoop, the update arithmetic alone;
   * `lamas train --game gg1 --algorithm proposed --dummies max --episodes 1000
@@ -58,7 +60,7 @@ LOOPS = [
     ("BM_HandWrittenLaStep/13000", "the step loop restarted every 13,000 steps"),
     ("BM_HandWrittenLaStep/26500", "the step loop at the run's own length (26,500 steps)"),
     ("BM_HandWrittenLaStepExactTiny/26500",
-     "the step loop at the run's own length with the engine's arithmetic (exact subnormals, portable log2, skipped fixed points)"),
+     "the step loop at the run's own length with the engine's arithmetic (GG1's action counts, exact subnormals, portable log2, the exact shortcuts)"),
     ("BM_HandWrittenLaLoop", "the update arithmetic alone"),
 ]
 
