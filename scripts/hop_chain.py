@@ -2,11 +2,14 @@
 """The hop chain of a lockstep step from LAMAS_HOP_TRACE files (common/net/hop_trace.hpp).
 
 Usage: LAMAS_HOP_TRACE=DIR lamas launch --mode lockstep ...; scripts/hop_chain.py DIR
+       LAMAS_HOP_TRACE=DIR lamas launch --mode async ...;    scripts/hop_chain.py --async DIR
 Prints, per segment of step t -> t+1, the median and p90 in microseconds over the run's steps:
 the referee's Transition(t) out, the agents' batches, the store's apply and shards (t+1), the
 agents' actions (t+1) back at the referee. A hop is one process's write to another's take; the
-hand-off rows are each sample's arrival on DDS's receive thread to the service's take of it."""
-import collections, glob, statistics, sys
+hand-off rows are each sample's arrival on DDS's receive thread to the service's take of it.
+Async (--max-staleness 0): shards carry no step, so each step's shard is the store's first one
+sent after the last agent sent its batch of the step before (what the agents wait for)."""
+import bisect, collections, glob, statistics, sys
 
 
 def load(directory):
@@ -26,8 +29,71 @@ def max_of(values):
     return None if any(v is None for v in values) else max(values)
 
 
+def print_segments(seg):
+    print("%-60s %8s %8s %6s" % ("segment", "p50 us", "p90 us", "n"))
+    for name in seg:
+        v = sorted(seg[name])
+        print("%-60s %8.0f %8.0f %6d" % (name, statistics.median(v), v[int(0.9 * (len(v) - 1))], len(v)))
+
+
+def async_chain(roles):
+    """Step t -> t+1 of an async run at --max-staleness 0: Tick(t) out, the agents' batches of
+    step t-1, the store's next shard, the agents' actions of step t, Tick(t+1) out."""
+    def times(d, event, topic):
+        return sorted(ns for (e, t, _), v in d.items() if e == event and t == topic for ns in v)
+
+    def by_step(d, event, topic):
+        return {s: min(v) for (e, t, s), v in d.items() if e == event and t == topic}
+
+    ref = next(v for k, v in roles.items() if k.startswith("lamas-referee"))
+    store = next(v for k, v in roles.items() if k.startswith("lamas-store"))
+    agents = [v for k, v in sorted(roles.items()) if k.startswith("lamas-agent")]
+    tick = by_step(ref, "send", "tick")
+    took_action = {s: max(v) for (e, t, s), v in ref.items() if e == "take" and t == "action"}
+    shard_send, shard_wrote = times(store, "send", "shard"), times(store, "write", "shard")
+    store_batches = times(store, "take", "reinforcement")
+    a_tick = [by_step(a, "take", "tick") for a in agents]
+    a_batch = [by_step(a, "send", "reinforcement") for a in agents]
+    a_action = [by_step(a, "send", "action") for a in agents]
+    a_shard = [times(a, "take", "shard") for a in agents]
+    seg = collections.defaultdict(list)
+    us = lambda a, b: (b - a) / 1000.0
+    steps = sorted(tick)
+    for t in steps[2:-2]:
+        try:
+            batch = max(b[t - 1] for b in a_batch)
+            i = bisect.bisect_left(shard_send, batch)
+            g = {
+                "tick": tick[t], "a_tick": max(a[t] for a in a_tick), "batch": batch,
+                "s_batch": store_batches[bisect.bisect_left(store_batches, batch)],
+                "shard": shard_send[i], "shard_wrote": shard_wrote[i],
+                "a_shard": max(a[bisect.bisect_left(a, shard_send[i])] for a in a_shard),
+                "action": max(a[t] for a in a_action), "r_action": took_action[t], "tick2": tick[t + 1],
+            }
+        except (KeyError, IndexError):
+            continue
+        chain = [
+            ("1 hop  referee sends Tick(t) -> last agent takes it", "tick", "a_tick"),
+            ("2 hop  last agent sends batch(t-1) -> store takes a batch", "batch", "s_batch"),
+            ("3 store: that batch -> sends the next shard", "s_batch", "shard"),
+            ("3' store: shard write", "shard", "shard_wrote"),
+            ("4 hop  store sends the shard -> last agent takes it", "shard", "a_shard"),
+            ("5 agent: shard taken -> sends action(t) (last agent)", "a_shard", "action"),
+            ("6 hop  last agent sends action(t) -> referee takes the last", "action", "r_action"),
+            ("7 referee: last action -> sends Tick(t+1) (Transition first)", "r_action", "tick2"),
+            ("= step: referee sends Tick(t) -> Tick(t+1)", "tick", "tick2"),
+        ]
+        for name, a, b in chain:
+            seg[name].append(us(g[a], g[b]))
+    print_segments(seg)
+
+
 def main():
-    roles = load(sys.argv[1])
+    args = sys.argv[1:]
+    if args and args[0] == "--async":
+        async_chain(load(args[1]))
+        return
+    roles = load(args[0])
     ref = next(v for k, v in roles.items() if k.startswith("lamas-referee"))
     store = next(v for k, v in roles.items() if k.startswith("lamas-store"))
     agents = [v for k, v in sorted(roles.items()) if k.startswith("lamas-agent")]
@@ -87,10 +153,7 @@ def main():
             taken = d.get(("take", topic, step))
             if taken:
                 seg["  hand-off, receive thread -> service thread: " + topic].append(us(min(times), min(taken)))
-    print("%-60s %8s %8s %6s" % ("segment", "p50 us", "p90 us", "n"))
-    for name in seg:
-        v = sorted(seg[name])
-        print("%-60s %8.0f %8.0f %6d" % (name, statistics.median(v), v[int(0.9 * (len(v) - 1))], len(v)))
+    print_segments(seg)
 
 
 if __name__ == "__main__":
