@@ -29,6 +29,14 @@ def max_of(values):
     return None if any(v is None for v in values) else max(values)
 
 
+def the_roles(roles):
+    """The referee's, the store's and the agents' (in name order) traces."""
+    ref = next(v for k, v in roles.items() if k.startswith("lamas-referee"))
+    store = next(v for k, v in roles.items() if k.startswith("lamas-store"))
+    agents = [v for k, v in sorted(roles.items()) if k.startswith("lamas-agent")]
+    return ref, store, agents
+
+
 def print_segments(seg):
     print("%-60s %8s %8s %6s" % ("segment", "p50 us", "p90 us", "n"))
     for name in seg:
@@ -45,9 +53,7 @@ def async_chain(roles):
     def by_step(d, event, topic):
         return {s: min(v) for (e, t, s), v in d.items() if e == event and t == topic}
 
-    ref = next(v for k, v in roles.items() if k.startswith("lamas-referee"))
-    store = next(v for k, v in roles.items() if k.startswith("lamas-store"))
-    agents = [v for k, v in sorted(roles.items()) if k.startswith("lamas-agent")]
+    ref, store, agents = the_roles(roles)
     tick = by_step(ref, "send", "tick")
     took_action = {s: max(v) for (e, t, s), v in ref.items() if e == "take" and t == "action"}
     shard_send, shard_wrote = times(store, "send", "shard"), times(store, "write", "shard")
@@ -94,9 +100,7 @@ def main():
         async_chain(load(args[1]))
         return
     roles = load(args[0])
-    ref = next(v for k, v in roles.items() if k.startswith("lamas-referee"))
-    store = next(v for k, v in roles.items() if k.startswith("lamas-store"))
-    agents = [v for k, v in sorted(roles.items()) if k.startswith("lamas-agent")]
+    ref, store, agents = the_roles(roles)
     walkers = [v for k, v in sorted(roles.items()) if "walker" in k]
     steps = sorted(s for (e, t, s) in ref if e == "write" and t == "transition")
     seg = collections.defaultdict(list)

@@ -13,7 +13,8 @@
 //
 //   std::optional<OutcomeCache> cache = OutcomeCache::Build(game);
 //   const std::int32_t e = cache->entry(s, joint);
-//   const int k = cache->pick(e, cache->needs_draw(e) ? u : 0.0);
+//   const int only = cache->only_outcome(e);
+//   const int k = only >= 0 ? only : cache->pick(e, u);
 //   const Outcome& o = cache->outcome(k);
 #pragma once
 
@@ -39,9 +40,9 @@ class OutcomeCache {
     for (int i = 0; i < num_agents_; ++i) e += joint[i] * stride[i];
     return e;
   }
-  // Whether the entry's outcome depends on the transition's uniform.
-  bool needs_draw(std::int32_t e) const { return first_outcome_[e + 1] - first_outcome_[e] > 1; }
-  // The entry's outcome index when it has only one (pick's for every u), else -1.
+  // The entry's outcome index when it has only one (pick's for every u), else
+  // -1: the outcome then depends on the transition's uniform. (Kept per entry:
+  // one load on the hot path.)
   std::int32_t only_outcome(std::int32_t e) const { return only_[e]; }
   int num_outcomes() const { return static_cast<int>(outcomes_.size()); }
   // The outcome index sample(s, joint, u) returns: the first whose cumulative

@@ -29,7 +29,10 @@ void ExpectCacheReplaysSample(const MarkovGame& game) {
     ForEachJointAction(game, s, [&](std::span<const int> joint) {
       const std::int32_t e = cache->entry(s, joint.data());
       game.outcomes(s, joint, all);
-      EXPECT_EQ(cache->needs_draw(e), all.size() > 1);
+      EXPECT_EQ(cache->only_outcome(e) < 0, all.size() > 1);
+      if (all.size() == 1) {
+        EXPECT_EQ(cache->only_outcome(e), cache->pick(e, 0.5));
+      }
       for (const double u : draws) {
         const int k = cache->pick(e, u);
         const std::string where = game.name() + " state " + std::to_string(s) + " u " + std::to_string(u);

@@ -143,33 +143,37 @@ MoveTable BuildGG1Moves() {
   return table;
 }
 
-// One L_R-I update of an automaton of R actions and its entropy, written for R.
-// kExactTiny: the engine's arithmetic (exact subnormals, the portable Log2 in
-// XLog2X, the skip of a proved fixed point); otherwise the FPU's and glibc's.
+// t * x and x log2 x: kExactTiny, the engine's arithmetic (exact subnormals,
+// the portable Log2); otherwise the FPU's and glibc's.
+template <bool kExactTiny>
+double Times(double t, double x) {
+  return kExactTiny ? lamas::TimesExactly(t, x) : t * x;
+}
+template <bool kExactTiny>
+double XLog2X(double x) {
+  return kExactTiny ? lamas::internal::XLog2X(x) : x * std::log2(x);
+}
+
+// One L_R-I update of an automaton of R actions and its entropy, written for R
+// (kExactTiny: with the engine's skip of a proved fixed point).
 template <bool kExactTiny, int R>
 void UpdateTight(double* q, int chosen, double beta, double& entropy) {
-  const auto times = [](double t, double x) {
-    return kExactTiny ? lamas::TimesExactly(t, x) : t * x;
-  };
-  const auto xlog2x = [](double x) {
-    return kExactTiny ? lamas::internal::XLog2X(x) : x * std::log2(x);
-  };
   const double reward = kA * (1.0 - beta);
   // The engine's proof that an update changes nothing (a certain chosen
   // action, the others subnormal fixed points): skipped, entropy kept.
   if (kExactTiny && lamas::internal::RewardInactionKeeps(q, R, chosen, reward)) return;
   double sum = 0.0;
   for (int j = 0; j < R; ++j) {
-    q[j] += j == chosen ? reward * (1.0 - q[j]) : -times(q[j], reward);
+    q[j] += j == chosen ? reward * (1.0 - q[j]) : -Times<kExactTiny>(q[j], reward);
     sum += q[j];
   }
   if (!kExactTiny || sum != 1.0) {  // q * (1 / 1) == q
     const double inverse = 1.0 / sum;
-    for (int j = 0; j < R; ++j) q[j] = times(q[j], inverse);
+    for (int j = 0; j < R; ++j) q[j] = Times<kExactTiny>(q[j], inverse);
   }
   double h = 0.0;
   for (int j = 0; j < R; ++j) {
-    if (q[j] > 0.0) h -= xlog2x(q[j]);
+    if (q[j] > 0.0) h -= XLog2X<kExactTiny>(q[j]);
   }
   entropy = h;
 }
@@ -187,9 +191,6 @@ void UpdateTight(double* q, int chosen, double beta, double& entropy) {
 template <bool kExactTiny>
 void HandWrittenLaStep(benchmark::State& state) {
   const auto kStepsPerRun = static_cast<std::uint64_t>(state.range(0));
-  const auto times = [](double t, double x) {
-    return kExactTiny ? lamas::TimesExactly(t, x) : t * x;
-  };
   const MoveTable moves = BuildGG1Moves();
   const int automata = moves.slots * 2;
   const lamas::EntropyScale scale(/*K=*/1.0);  // Hmax(r) = log2(r), Eq. (13)'s divisor
@@ -229,14 +230,14 @@ void HandWrittenLaStep(benchmark::State& state) {
       const MoveTable::Move& m = moves.moves[slot * 16 + joint[0] * 4 + joint[1]];
       for (int i = 0; i < 2; ++i) {
         double b = 0.0;
-        if (!m.goal[i]) {
-          const double h = m.next < 0 ? 0.0 : entropy[m.next * 2 + i];
+        if (!m.goal[i] && m.next < 0) {
+          b = m.rn[i];
+        } else if (!m.goal[i]) {
+          const double h = entropy[m.next * 2 + i];
           // The engine's L_R-I shortcut: a subnormal entropy gives a signal
           // that 1 - beta rounds away, so beta = 0 (la_learner.cpp).
-          if (m.next < 0) {
-            b = m.rn[i];
-          } else if (!kExactTiny || !lamas::internal::IsTinyNonNegative(h)) {
-            b = divide(times(h, m.rn[i]), moves.actions[m.next * 2 + i]);
+          if (!kExactTiny || !lamas::internal::IsTinyNonNegative(h)) {
+            b = divide(Times<kExactTiny>(h, m.rn[i]), moves.actions[m.next * 2 + i]);
           }
         }
         b = b > 1.0 ? 1.0 : b;
