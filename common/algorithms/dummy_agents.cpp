@@ -43,9 +43,13 @@ void DummyAgents::acting_groups(StateId real_state, std::vector<int>& out) {
   out.clear();
   blocked_.clear();
   if (mode_ == DummyMode::kAnchored) {
-    for (int g : by_state_) {
-      if (position_[g] != real_state) out.push_back(g);
-    }
+    // Anchored groups stand on distinct states in by_state_'s order: all of
+    // them but the one on the real agents' state (if any), copied in two spans.
+    auto at = std::lower_bound(by_state_.begin(), by_state_.end(), real_state,
+                               [this](int g, StateId s) { return position_[g] < s; });
+    out.assign(by_state_.begin(), at);
+    if (at != by_state_.end() && position_[*at] == real_state) ++at;
+    out.insert(out.end(), at, by_state_.end());
     return;
   }
   for (int g = 0; g < num_groups(); ++g) {

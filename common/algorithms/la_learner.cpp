@@ -32,7 +32,8 @@ LaLearner::LaLearner(GamePtr game, const RunConfig& config, LaVariant variant, s
       table_(*game_),
       dummies_(*game_, DummyGroupsFor(*game_, config, variant), config.dummy_mode, rng_),
       driver_(*game_, config_, rng_),
-      outcomes_(OutcomeCache::Build(*game_)) {
+      outcomes_(OutcomeCache::Build(*game_)),
+      fixed_point_(params_.scheme.a) {
   if (config.normalization == Normalization::kCumulative) history_.emplace(table_.num_automata());
   reward_inaction_ = params_.scheme.b == 0.0;
   if (outcomes_) {
@@ -62,29 +63,47 @@ void LaLearner::set_step_threads(int threads, int min_groups_per_thread) {
 }
 
 int LaLearner::play_cached(const StepDraws& draws, int actor, StateId from, RewardHistory* history,
-                           std::array<int, kMaxAgents>& joint, std::vector<PendingUpdate>& pending) {
+                           std::array<int, kMaxAgents>& joint, Lane& lane) {
+  std::vector<PendingUpdate>& pending = lane.pending;
   const int n = table_.num_agents();
   const AutomatonId first = table_.automaton(from, 0);
+  const std::int32_t* stride = outcomes_->strides(from);
+  std::int32_t entry =
+      outcomes_->first_entry(from);  // outcomes_->entry(from, joint), summed as drawn
   for (int i = 0; i < n; ++i) {
     joint[i] = SelectAction(table_.probabilities(first + i), draws.action[i].uniform(actor));
+    entry += joint[i] * stride[i];
   }
-  const std::int32_t entry = outcomes_->entry(from, joint.data());
   std::int32_t k = outcomes_->only_outcome(entry);
   if (k < 0) k = outcomes_->pick(entry, draws.transition.uniform(actor));
   const NextOf next = next_of_[k];
   const AutomatonId next_first = next.first;
   // As AppendReinforcements: terminal states are exactly the states without automata.
   const bool next_terminal = next_first == kNoAutomaton;
+  const double* rn = outcomes_->normalized_rewards(k);
   for (int i = 0; i < n; ++i) {
     const AutomatonId id = first + i;
     ReinforcementInput in;
     in.reached_own_goal = (next.goal_mask >> i) & 1u;
     in.next_terminal = next_terminal;
+    // (The cumulative normalisation's sums take every reward, an update skipped below or not.)
     in.normalized_reward =
         history == nullptr
-            ? outcomes_->normalized_reward(k, i)
+            ? rn[i]
             : NormalizeReward(history->add_and_mean(id, outcomes_->outcome(k).reward[i]),
                               params_.reward_bounds[i]);
+    // An L_R-I update that changes nothing for the largest reward a (beta =
+    // 0) changes nothing for any beta: m a(1 - beta) <= m a, rounded too
+    // (RewardInactionKeeps, here as RewardInactionFixedPoint for w = a).
+    // Half of a long GG1 run's updates are such fixed points; they are
+    // counted, and neither signalled nor queued.
+    if (reward_inaction_) {
+      const std::span<const double> p = table_.probabilities(id);
+      if (fixed_point_.keeps(p.data(), static_cast<int>(p.size()), joint[i])) {
+        ++lane.unchanged;
+        continue;
+      }
+    }
     in.use_entropy = params_.variant.use_entropy;
     if (!next_terminal && in.use_entropy) {
       in.next_entropy = table_.entropy(next_first + i);
@@ -110,6 +129,7 @@ ActorMove LaLearner::step(std::int64_t& updates, Play play) {
   params_.entropy.set_K(driver_.K());
   Lane& lane = lanes_[0];
   lane.pending.clear();
+  lane.unchanged = 0;
   RewardHistory* history = history_ ? &*history_ : nullptr;
   const StepDraws draws(rng_, t, table_.num_agents());
   ActorMove real;
@@ -124,7 +144,7 @@ ActorMove LaLearner::step(std::int64_t& updates, Play play) {
   }
   dummies_.restart_blocked(t);
   for (const PendingUpdate& u : lane.pending) table_.update_lazy(u.automaton, u.action, u.beta, params_.scheme);
-  updates = static_cast<std::int64_t>(lane.pending.size());
+  updates = static_cast<std::int64_t>(lane.pending.size()) + lane.unchanged;
   return real;
 }
 
@@ -154,6 +174,7 @@ ActorMove LaLearner::step_on_team(std::int64_t& updates, Play play) {
   team_->run([&](int member) {
     Lane& lane = lanes_[member];
     lane.pending.clear();
+    lane.unchanged = 0;
     if (member == 0) real.outcome = play(draws, /*actor=*/0, state, history, real.joint, lane);
     std::array<int, kMaxAgents> joint{};
     const auto k = static_cast<std::size_t>(member);
@@ -169,14 +190,16 @@ ActorMove LaLearner::step_on_team(std::int64_t& updates, Play play) {
     for (const PendingUpdate& u : lanes_[member].pending) table_.update(u.automaton, u.action, u.beta, params_.scheme);
   });
   updates = 0;
-  for (const Lane& lane : lanes_) updates += static_cast<std::int64_t>(lane.pending.size());
+  for (const Lane& lane : lanes_)
+    updates += static_cast<std::int64_t>(lane.pending.size()) + lane.unchanged;
   return real;
 }
 
 ActorMove LaLearner::step(std::int64_t& updates) {
-  const auto cached = [this](const StepDraws& draws, int actor, StateId from, RewardHistory* history,
-                             std::array<int, kMaxAgents>& joint, Lane& lane) -> const Outcome& {
-    return outcomes_->outcome(play_cached(draws, actor, from, history, joint, lane.pending));
+  const auto cached = [this](const StepDraws& draws, int actor, StateId from,
+                             RewardHistory* history, std::array<int, kMaxAgents>& joint,
+                             Lane& lane) -> const Outcome& {
+    return outcomes_->outcome(play_cached(draws, actor, from, history, joint, lane));
   };
   const auto sampled = [this](const StepDraws& draws, int actor, StateId from, RewardHistory* history,
                               std::array<int, kMaxAgents>& joint, Lane& lane) -> const Outcome& {

@@ -53,6 +53,9 @@ class LaLearner : public Learner {
 
   EpisodeMetrics run_episode(int episode) override;
   JointPolicy greedy_policy() const override;
+  int greedy_action(StateId s, int agent) const override {
+    return GreedyAction(table_.probabilities(table_.automaton(s, agent)));
+  }
   void hash_table(Sha256& sha) const override { table_.hash_into(sha); }
   void set_threads_per_run(int threads) override { set_step_threads(threads); }
 
@@ -76,6 +79,7 @@ class LaLearner : public Learner {
   // What one thread of a step writes: its actors' updates, and scratch.
   struct Lane {
     std::vector<PendingUpdate> pending;
+    std::int64_t unchanged = 0;  // updates proved to change nothing, not queued (play_cached)
     ActorMove move;  // the last move, for games without an OutcomeCache
   };
   // The step with play(draws, actor, from, history, joint, lane): one actor's
@@ -89,9 +93,11 @@ class LaLearner : public Learner {
   template <class Play>
   ActorMove step_on_team(std::int64_t& updates, Play play);
   // play for a game with an OutcomeCache: PlayActor and AppendReinforcements
-  // over the cache, the same draws, outcome and signals; returns the outcome index.
+  // over the cache, the same draws, outcome and signals (but for the L_R-I
+  // updates it proves to change nothing, counted in lane.unchanged); returns
+  // the outcome index.
   int play_cached(const StepDraws& draws, int actor, StateId from, RewardHistory* history,
-                  std::array<int, kMaxAgents>& joint, std::vector<PendingUpdate>& pending);
+                  std::array<int, kMaxAgents>& joint, Lane& lane);
 
   GamePtr game_;
   RunConfig config_;
@@ -103,6 +109,7 @@ class LaLearner : public Learner {
   EpisodeDriver driver_;  // the episode loop, shared with the networked referee
   std::optional<OutcomeCache> outcomes_;  // nullopt: a game too large to cache
   bool reward_inaction_ = false;          // L_R-I: an update reads beta only as 1 - beta
+  internal::RewardInactionFixedPoint fixed_point_;  // for the reward a: read when reward_inaction_
   // Per cached outcome, what play_cached reads of it and of the table's layout
   // in one place: the next state's first automaton (kNoAutomaton: terminal).
   struct NextOf {

@@ -36,6 +36,9 @@ class Learner {
   // Plays and learns episode `episode` (0-based).
   virtual EpisodeMetrics run_episode(int episode) = 0;
   virtual JointPolicy greedy_policy() const = 0;
+  // greedy_policy().action(s, agent) for non-terminal s, without building the
+  // policy (what NashPathJudge reads between the episodes that change it).
+  virtual int greedy_action(StateId s, int agent) const = 0;
   // Feeds the learner's table to `sha` (for LA: every automaton in order of state
   // then agent, each probability an IEEE-754 little-endian double).
   virtual void hash_table(Sha256& sha) const = 0;

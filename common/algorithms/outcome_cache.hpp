@@ -33,12 +33,18 @@ class OutcomeCache {
 
   static std::optional<OutcomeCache> Build(const MarkovGame& game);
 
-  // The entry of `joint` (one local action per agent) in non-terminal `s`.
+  // The entry of `joint` (one local action per agent) in non-terminal `s`:
+  // first_entry(s) plus joint[i] * strides(s)[i] for every agent i (which a
+  // caller drawing the actions one by one may add up as it goes).
   std::int32_t entry(StateId s, const int* joint) const {
-    const std::int32_t* stride = stride_.data() + static_cast<std::size_t>(s) * num_agents_;
-    std::int32_t e = first_entry_[s];
+    const std::int32_t* stride = strides(s);
+    std::int32_t e = first_entry(s);
     for (int i = 0; i < num_agents_; ++i) e += joint[i] * stride[i];
     return e;
+  }
+  std::int32_t first_entry(StateId s) const { return first_entry_[s]; }
+  const std::int32_t* strides(StateId s) const {
+    return stride_.data() + static_cast<std::size_t>(s) * num_agents_;
   }
   // The entry's outcome index when it has only one (pick's for every u), else
   // -1: the outcome then depends on the transition's uniform. (Kept per entry:
@@ -58,9 +64,11 @@ class OutcomeCache {
     return last;
   }
   const Outcome& outcome(int k) const { return outcomes_[k]; }
-  // NormalizeReward(outcome(k).reward[agent], game.reward_bounds(agent)).
-  double normalized_reward(int k, int agent) const {
-    return normalized_[static_cast<std::size_t>(k) * num_agents_ + agent];
+  // NormalizeReward(outcome(k).reward[agent], game.reward_bounds(agent)),
+  // and all agents' at once (normalized_rewards(k)[agent]).
+  double normalized_reward(int k, int agent) const { return normalized_rewards(k)[agent]; }
+  const double* normalized_rewards(int k) const {
+    return normalized_.data() + static_cast<std::size_t>(k) * num_agents_;
   }
 
  private:

@@ -17,6 +17,26 @@ std::string LinearScheme::name() const {
   return text.str();
 }
 
+namespace internal {
+
+RewardInactionFixedPoint::RewardInactionFixedPoint(double reward) {
+  // The least m in [0, 2^52] with fl(m reward) >= 0.49 (2^52 when there is
+  // none): fl(m reward) does not decrease as m grows, so a bisection finds it.
+  std::uint64_t low = 0;
+  std::uint64_t high = kMinNormalBits;
+  while (low < high) {
+    const std::uint64_t mid = low + (high - low) / 2;
+    if (static_cast<double>(mid) * reward >= 0.49) {
+      high = mid;
+    } else {
+      low = mid + 1;
+    }
+  }
+  bound_ = low;
+}
+
+}  // namespace internal
+
 void ValidateScheme(const LinearScheme& scheme) {
   if (!(scheme.a > 0.0 && scheme.a <= 1.0)) {
     throw ParameterError("a", "must be in (0, 1], got " + ShortestText(scheme.a));

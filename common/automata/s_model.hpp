@@ -80,6 +80,29 @@ inline bool RewardInactionKeeps(const double* p, int size, int chosen, double re
   return true;
 }
 
+// RewardInactionKeeps for one reward w fixed in advance (an engine's run: the
+// largest reward, a), the same answer with one compare per value and no
+// branch: the largest bit pattern of the other values must be below bound(),
+// the least m with fl(m w) >= 0.49 (at most the first normal's bits, so a -0,
+// whose sign bit is set, fails, as it does there).
+class RewardInactionFixedPoint {
+ public:
+  explicit RewardInactionFixedPoint(double reward);
+  std::uint64_t bound() const { return bound_; }
+  bool keeps(const double* p, int size, int chosen) const {
+    if (p[chosen] != 1.0) return false;
+    std::uint64_t most = 0;
+    for (int j = 0; j < size; ++j) {
+      const std::uint64_t m = j == chosen ? 0 : std::bit_cast<std::uint64_t>(p[j]);
+      most = m > most ? m : most;
+    }
+    return most < bound_;
+  }
+
+ private:
+  std::uint64_t bound_ = 0;
+};
+
 // Eq. (7) on p[0..r): the steps above in action order, summed in that order,
 // then the renormalisation. With kFixed > 0 (r == kFixed) the vector is
 // worked on in registers and stored once: the same operations in the same

@@ -58,6 +58,9 @@ class PerAgentLearner : public Learner {
 
   EpisodeMetrics run_episode(int episode) override;
   JointPolicy greedy_policy() const override;
+  int greedy_action(StateId s, int agent) const override {
+    return agents_[agent]->greedy_action(s);
+  }
   void hash_table(Sha256& sha) const override;
 
   const AgentRule& agent(int i) const { return *agents_[i]; }

@@ -67,6 +67,7 @@ std::vector<int> ShortestDistances(const GridSpec& spec) {
 }
 
 struct Rollout {
+  std::vector<StateId> states;                  // where the policy was read, in order
   std::vector<std::vector<int>> cells;          // per agent, from the start cell
   std::vector<std::vector<std::string>> moves;  // per agent, action names in order
   std::vector<bool> crossed_barrier;            // per agent
@@ -88,6 +89,7 @@ Rollout RollOut(const GridGame& game, const JointPolicy& policy, int max_steps) 
   for (int c : at) r.cells.push_back({c});
   std::vector<Outcome> out;
   while (!game.is_terminal(s) && r.steps < max_steps) {
+    r.states.push_back(s);
     std::vector<bool> attempted(n, false);
     for (int i = 0; i < n; ++i) {
       const int a = PolicyAction(game, policy, s, i);
@@ -124,12 +126,15 @@ Rollout RollOut(const GridGame& game, const JointPolicy& policy, int max_steps) 
 // Hu & Wellman's test on the barrier-success branch. When the agents' shortest
 // distances differ, the episode ends with the nearest agents' arrival, so only they
 // must be on their goals then (for GG1/GG2 all distances are equal).
-bool FollowsGridNashPath(const GridGame& game, const JointPolicy& policy) {
+// `read` (if given) receives the states whose actions the verdict depends on.
+bool FollowsGridNashPath(const GridGame& game, const JointPolicy& policy,
+                         std::vector<StateId>* read = nullptr) {
   const GridSpec& spec = game.spec();
   const std::vector<int> distance = ShortestDistances(spec);
   if (std::count(distance.begin(), distance.end(), -1) > 0) return false;
   const int arrival = *std::min_element(distance.begin(), distance.end());
   const Rollout r = RollOut(game, policy, kRolloutSteps);
+  if (read != nullptr) *read = r.states;
   if (r.collision || !r.ended || r.steps != arrival) return false;
   for (int i = 0; i < spec.num_agents; ++i) {
     if (distance[i] == arrival && r.cells[i].back() != spec.goals[i]) return false;
@@ -219,9 +224,37 @@ bool FollowsNashPath(const MarkovGame& game, const JointPolicy& policy) {
   return JudgePolicy(game, policy, game.start_state()).nash_conv <= kNashConvTolerance;
 }
 
+NashPathJudge::NashPathJudge(const MarkovGame& game)
+    : game_(&game), grid_(dynamic_cast<const GridGame*>(&game)) {}
+
 bool NashPathJudge::follows(const JointPolicy& policy) {
-  if (judged_ > 0 && policy == last_) return verdict_;
-  verdict_ = FollowsNashPath(*game_, policy);
+  if (judged_ > 0 && (grid_ != nullptr ? unchanged([&policy](StateId s, int agent) {
+        return policy.action(s, agent);
+      })
+                                       : policy == last_)) {
+    return verdict_;
+  }
+  return judge(policy);
+}
+
+bool NashPathJudge::follows(const PolicyLookup& lookup, const std::function<JointPolicy()>& build) {
+  if (grid_ == nullptr) return follows(build());
+  return judged_ > 0 && unchanged(lookup) ? verdict_ : judge(build());
+}
+
+bool NashPathJudge::unchanged(const PolicyLookup& lookup) const {
+  for (StateId s : read_) {
+    for (int i = 0; i < game_->num_agents(); ++i) {
+      if (lookup(s, i) != last_.action(s, i)) return false;
+    }
+  }
+  return true;
+}
+
+bool NashPathJudge::judge(const JointPolicy& policy) {
+  read_.clear();
+  verdict_ = grid_ != nullptr ? FollowsGridNashPath(*grid_, policy, &read_)
+                              : FollowsNashPath(*game_, policy);
   last_ = policy;
   ++judged_;
   return verdict_;

@@ -11,6 +11,7 @@
 //   state, i.e. NashConv <= 1e-9.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -19,24 +20,48 @@
 
 namespace lamas {
 
+class GridGame;
+
 bool FollowsNashPath(const MarkovGame& game, const JointPolicy& policy);
 
+// What a judge reads of a policy it need not build: the action of `agent` in
+// non-terminal state `s`.
+using PolicyLookup = std::function<int(StateId s, int agent)>;
+
 // FollowsNashPath for a sequence of policies (one per episode) that rarely
-// changes: the last verdict is kept and the policy is judged again only when it
-// differs from the last one judged. FollowsNashPath is a pure function of
-// (game, policy), so every verdict equals FollowsNashPath's.
+// changes where it matters: the last verdict is kept and a policy is judged
+// again only when it differs from the last one judged in a state that
+// judgment read. On a grid game those are the states its roll-out visited
+// (the verdict is a function of the policy there: the roll-out is
+// deterministic and reads no other state, nor does the rest of the test);
+// on any other game, every state. So every verdict equals FollowsNashPath's.
 //
 //   NashPathJudge judge(game);
 //   for (...) nash.push_back(judge.follows(learner.greedy_policy()));
+//   // or, building the policy only when it is judged again:
+//   for (...) nash.push_back(judge.follows_greedy(learner));
 class NashPathJudge {
  public:
-  explicit NashPathJudge(const MarkovGame& game) : game_(&game) {}
+  explicit NashPathJudge(const MarkovGame& game);
   bool follows(const JointPolicy& policy);
+  bool follows(const PolicyLookup& lookup, const std::function<JointPolicy()>& build);
+  // follows on the greedy policy of `learner` (its greedy_action(s, agent)
+  // and greedy_policy(), as a Learner has them).
+  template <class GreedySource>
+  bool follows_greedy(const GreedySource& learner) {
+    return follows([&learner](StateId s, int agent) { return learner.greedy_action(s, agent); },
+                   [&learner] { return learner.greedy_policy(); });
+  }
   int judged() const { return judged_; }  // how many policies FollowsNashPath saw
 
  private:
+  bool unchanged(const PolicyLookup& lookup) const;  // at every state the last judgment read
+  bool judge(const JointPolicy& policy);
+
   const MarkovGame* game_;
+  const GridGame* grid_;  // null: not a grid game
   JointPolicy last_;
+  std::vector<StateId> read_;  // grid games: the states the last roll-out visited
   bool verdict_ = false;
   int judged_ = 0;
 };

@@ -57,7 +57,7 @@ RunOutcome RunOne(const TrainRequest& request, int run) {
     outcome.episodes.push_back(learner->run_episode(e));
     outcome.la_updates += outcome.episodes.back().la_updates;
     if (request.track_nash) {
-      outcome.nash_after_episode.push_back(judge.follows(learner->greedy_policy()));
+      outcome.nash_after_episode.push_back(judge.follows_greedy(*learner));
     }
   }
   outcome.final_policy = learner->greedy_policy();

@@ -21,7 +21,7 @@ std::optional<std::vector<std::uint8_t>> ReplayNashJudgement(const RunSpec& spec
   nash.reserve(recorded.size());
   for (std::size_t e = 0; e < recorded.size(); ++e) {
     if (!SameEpisode(learner.run_episode(static_cast<int>(e)), recorded[e])) return std::nullopt;
-    nash.push_back(judge.follows(learner.greedy_policy()) ? 1 : 0);
+    nash.push_back(judge.follows_greedy(learner) ? 1 : 0);
   }
   return nash;
 }

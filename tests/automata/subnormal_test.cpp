@@ -269,6 +269,32 @@ TEST(SModel, UpdatesIntoAndThroughTheSubnormalsAreBitIdenticalToThePlainArithmet
   EXPECT_GT(subnormal_values_seen, 100'000);  // the regime the integer paths are for was reached
 }
 
+// r values at or near the L_R-I fixed point for reward w: the chosen action 1
+// (one time in 16 one ulp below), each other +0, a subnormal m units with m w
+// near 1/2, a few units, any subnormal, or one of the smallest normals.
+std::vector<double> DrawNearTheFixedPoint(std::mt19937_64& rng, int r, int chosen, double w) {
+  std::vector<double> p(r);
+  for (int j = 0; j < r; ++j) {
+    if (j == chosen) continue;
+    const int kind = static_cast<int>(rng() % 6);
+    double units = 0.0;
+    if (kind == 0) {
+      units = 0.0;
+    } else if (kind <= 2 && w > 0.0) {  // around the bound: m w near 1/2
+      units = std::floor(0.5 / w) + static_cast<double>(static_cast<int>(rng() % 5) - 2);
+    } else if (kind == 3) {
+      units = static_cast<double>(rng() % 16);
+    } else if (kind == 4) {
+      units = static_cast<double>(rng() >> 12);  // anywhere among the subnormals
+    } else {
+      units = static_cast<double>(internal::kMinNormalBits + rng() % 4);  // the smallest normals
+    }
+    p[j] = FromBits(static_cast<std::uint64_t>(units < 0.0 ? 0.0 : units));
+  }
+  p[chosen] = rng() % 16 == 0 ? std::nextafter(1.0, 0.0) : 1.0;
+  return p;
+}
+
 // UpdateSModel returns false only after proving that L_R-I changes nothing
 // (RewardInactionKeeps: a certain chosen action, the others +0 or subnormal
 // m units with fl(m w) < 0.49). Over vectors drawn at that fixed point and
@@ -291,25 +317,7 @@ TEST(SModel, AnUpdateProvedToChangeNothingIsTheIdentityOfThePlainArithmetic) {
     const double beta = pick == 0 ? 0.0 : (pick == 1 ? 1.0 : unit(rng));
     const double w = scheme.a * (1.0 - beta);
     const int chosen = static_cast<int>(rng() % r);
-    std::vector<double> p(r);
-    for (int j = 0; j < r; ++j) {
-      if (j == chosen) continue;
-      const int kind = static_cast<int>(rng() % 6);
-      double units = 0.0;
-      if (kind == 0) {
-        units = 0.0;
-      } else if (kind <= 2 && w > 0.0) {  // around the bound: m w near 1/2
-        units = std::floor(0.5 / w) + static_cast<double>(static_cast<int>(rng() % 5) - 2);
-      } else if (kind == 3) {
-        units = static_cast<double>(rng() % 16);
-      } else if (kind == 4) {
-        units = static_cast<double>(rng() >> 12);  // anywhere among the subnormals
-      } else {
-        units = static_cast<double>(internal::kMinNormalBits + rng() % 4);  // the smallest normals
-      }
-      p[j] = FromBits(static_cast<std::uint64_t>(units < 0.0 ? 0.0 : units));
-    }
-    p[chosen] = rng() % 16 == 0 ? std::nextafter(1.0, 0.0) : 1.0;
+    const std::vector<double> p = DrawNearTheFixedPoint(rng, r, chosen, w);
     std::vector<double> engine = p;
     std::vector<double> plain = p;
     const bool may_change = UpdateSModel(engine, chosen, beta, scheme);
@@ -334,9 +342,50 @@ TEST(SModel, AnUpdateProvedToChangeNothingIsTheIdentityOfThePlainArithmetic) {
   EXPECT_GT(declined_unchanged, 0);
 }
 
-// An L_R-I automaton rewarded for one action reaches the fixed point the
-// update skips, and stays there; a penalty scheme moves mass at every update
-// and is never skipped.
+// The engine proves an update's fixed point when the action is drawn, before
+// its signal, with RewardInactionFixedPoint for the largest reward a (beta =
+// 0): its bound is the least m with fl(m a) >= 0.49, its answer is
+// RewardInactionKeeps's for that reward (a -0, which the update turns into
+// +0, included), and what it keeps, the update with every beta keeps, bit
+// for bit. Both answers must occur.
+TEST(SModel, AFixedPointProvedForTheLargestRewardIsOneForEverySignal) {
+  std::mt19937_64 rng(77);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int kept = 0;
+  int declined = 0;
+  for (const double a : {0.05, 0.3, 1.0, 1e-3}) {
+    const internal::RewardInactionFixedPoint fixed(a);
+    ASSERT_GT(fixed.bound(), 0u);
+    EXPECT_LT(static_cast<double>(fixed.bound() - 1) * a, 0.49) << a;
+    if (fixed.bound() < internal::kMinNormalBits) {
+      EXPECT_GE(static_cast<double>(fixed.bound()) * a, 0.49) << a;
+    }
+    const LinearScheme scheme = LinearScheme::RewardInaction(a);
+    for (int trial = 0; trial < 50'000; ++trial) {
+      const int r = 2 + static_cast<int>(rng() % 5);
+      const int chosen = static_cast<int>(rng() % r);
+      std::vector<double> p = DrawNearTheFixedPoint(rng, r, chosen, a);
+      if (rng() % 32 == 0) p[(chosen + 1) % r] = -0.0;
+      const bool keeps = fixed.keeps(p.data(), r, chosen);
+      ASSERT_EQ(keeps, internal::RewardInactionKeeps(p.data(), r, chosen, a))
+          << "a " << a << " r " << r;
+      if (!keeps) {
+        ++declined;
+        continue;
+      }
+      ++kept;
+      for (const double beta : {0.0, unit(rng), 1.0}) {
+        std::vector<double> plain = p;
+        PlainUpdate(plain, chosen, beta, scheme);
+        for (int j = 0; j < r; ++j)
+          ASSERT_EQ(Bits(plain[j]), Bits(p[j])) << "a " << a << " beta " << beta;
+      }
+    }
+  }
+  EXPECT_GT(kept, 10'000);
+  EXPECT_GT(declined, 10'000);
+}
+
 // What lets the engine take an L_R-I signal of a subnormal next entropy as 0
 // (la_learner.cpp): the update reads beta only as a (1 - beta), and 1 - beta
 // rounds to 1 for every beta <= 2^-54, so every such beta gives the update of
@@ -383,6 +432,9 @@ TEST(SModel, ARewardInactionUpdateIsTheSameForEverySignalUpToTwoToTheMinus54) {
   EXPECT_GT(lrep_differs, 0);
 }
 
+// An L_R-I automaton rewarded for one action reaches the fixed point the
+// update skips, and stays there; a penalty scheme moves mass at every update
+// and is never skipped.
 TEST(SModel, AConvergedRewardInactionAutomatonReachesTheFixedPointAndAPenaltySchemeNever) {
   for (int r = 2; r <= 4; ++r) {
     std::vector<double> p(r, 1.0 / r);

@@ -185,5 +185,83 @@ TEST(NashPathJudge, VerdictsEqualFollowsNashPathAndOnlyChangedPoliciesAreJudged)
   EXPECT_EQ(judge.judged(), 5);  // nash, other, nash, idle, nash
 }
 
+// A state no agent pair of the policy's roll-out stands on together.
+StateId AStateOffThePath(const GridGame& game, const JointPolicy& policy) {
+  const std::vector<std::vector<int>> cells = PolicyPaths(game, policy);
+  for (StateId s = 0; s < game.num_states(); ++s) {
+    if (game.is_terminal(s)) continue;
+    const std::vector<int> at = game.positions(s);
+    bool on_path = false;
+    for (std::size_t t = 0; t < cells[0].size(); ++t)
+      on_path = on_path || (at[0] == cells[0][t] && at[1] == cells[1][t]);
+    if (!on_path) return s;
+  }
+  return kNoState;
+}
+
+JointPolicy WithAnotherAction(const MarkovGame& game, JointPolicy policy, StateId s, int agent) {
+  policy.set_action(s, agent, (policy.action(s, agent) + 1) % game.num_actions(s, agent));
+  return policy;
+}
+
+// A roll-out reads the policy only where it goes, so a change elsewhere
+// cannot change the verdict and is not judged; a change on the way is.
+TEST(NashPathJudge, APolicyChangedOnlyOffItsRollOutKeepsItsVerdictWithoutAJudgment) {
+  const GamePtr gg1 = MakeGG1();
+  const auto& grid = dynamic_cast<const GridGame&>(*gg1);
+  const JointPolicy nash = CellPolicy(gg1, {kGG1Agent1, kGG1Agent2});
+  const StateId off = AStateOffThePath(grid, nash);
+  ASSERT_NE(off, kNoState);
+  NashPathJudge judge(*gg1);
+  EXPECT_TRUE(judge.follows(nash));
+  const JointPolicy changed_off =
+      WithAnotherAction(*gg1, WithAnotherAction(*gg1, nash, off, 0), off, 1);
+  EXPECT_EQ(judge.follows(changed_off), FollowsNashPath(*gg1, changed_off));
+  EXPECT_EQ(judge.judged(), 1);
+  const JointPolicy changed_on = WithAnotherAction(*gg1, changed_off, gg1->start_state(), 1);
+  EXPECT_EQ(judge.follows(changed_on), FollowsNashPath(*gg1, changed_on));
+  EXPECT_EQ(judge.judged(), 2);
+}
+
+// What a learner gives the judge: its greedy actions one by one, and its
+// whole greedy policy, built (counted here) only for a judgment.
+struct CountingSource {
+  JointPolicy current;
+  mutable int built = 0;
+  int greedy_action(StateId s, int agent) const { return current.action(s, agent); }
+  JointPolicy greedy_policy() const {
+    ++built;
+    return current;
+  }
+};
+
+TEST(NashPathJudge, TheGreedyFormBuildsThePolicyOnlyForAJudgmentAndGivesFollowsNashPathsVerdicts) {
+  const GamePtr gg1 = MakeGG1();
+  const JointPolicy nash = CellPolicy(gg1, {kGG1Agent1, kGG1Agent2});
+  const StateId off = AStateOffThePath(dynamic_cast<const GridGame&>(*gg1), nash);
+  const JointPolicy changed_off = WithAnotherAction(*gg1, nash, off, 0);
+  const JointPolicy changed_on = WithAnotherAction(*gg1, nash, gg1->start_state(), 0);
+  NashPathJudge judge(*gg1);
+  CountingSource source;
+  for (const JointPolicy& policy : {nash, changed_off, nash, changed_on, changed_on, nash}) {
+    source.current = policy;
+    EXPECT_EQ(judge.follows_greedy(source), FollowsNashPath(*gg1, policy));
+  }
+  EXPECT_EQ(judge.judged(), 3);  // nash, changed_on, nash
+  EXPECT_EQ(source.built, 3);
+
+  // Any other game's verdict may read every state: the policy is built each
+  // time, and judged when it changed.
+  const ScriptedGame pd = PrisonersDilemma();
+  NashPathJudge pd_judge(pd);
+  CountingSource pd_source;
+  for (const JointPolicy& policy : {Pure(1, 1), Pure(1, 1), Pure(0, 1)}) {
+    pd_source.current = policy;
+    EXPECT_EQ(pd_judge.follows_greedy(pd_source), FollowsNashPath(pd, policy));
+  }
+  EXPECT_EQ(pd_judge.judged(), 2);
+  EXPECT_EQ(pd_source.built, 3);
+}
+
 }  // namespace
 }  // namespace lamas

@@ -44,6 +44,7 @@ RunTrace TraceOne(const CurveJob& job, int run) {
   std::unique_ptr<Learner> learner = MakeSpecLearner(job.game, job.spec, job.seed, run);
   const int episodes = job.spec.config.episodes;
   RunTrace trace;
+  NashPathJudge judge(*job.game);
   for (auto& v : trace.values) v.reserve(episodes);
   auto& values = trace.values;
   for (int e = 0; e < episodes; ++e) {
@@ -54,8 +55,8 @@ RunTrace TraceOne(const CurveJob& job, int run) {
     values[static_cast<int>(Metric::kGeneralEntropy)].push_back(m.general_entropy);
     values[static_cast<int>(Metric::kSteps)].push_back(m.steps);
     if (job.track_nash) {
-      values[static_cast<int>(Metric::kNashRate)].push_back(
-          FollowsNashPath(*job.game, learner->greedy_policy()) ? 1.0 : 0.0);
+      values[static_cast<int>(Metric::kNashRate)].push_back(judge.follows_greedy(*learner) ? 1.0
+                                                                                           : 0.0);
     }
   }
   RunRecord& r = trace.record;

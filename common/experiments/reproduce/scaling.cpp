@@ -128,6 +128,7 @@ ScalingRun RunOne(const ScalingGame& g, const ScalingVariant& v, const std::vect
   spec.config.episodes = g.episodes;
   std::unique_ptr<Learner> learner = MakeSpecLearner(game, spec, seed, run);
   const ProbabilityTable* table = AutomataOf(*learner);
+  NashPathJudge judge(*game);
   ScalingRun r;
   r.states = static_cast<int>(NonTerminalStates(*game).size());
   r.automata = table != nullptr ? table->num_automata() : r.states * game->num_agents();
@@ -157,7 +158,7 @@ ScalingRun RunOne(const ScalingGame& g, const ScalingVariant& v, const std::vect
     seconds_after[e + 1] = seconds_after[e] + (ThreadCpuSeconds() - start);
     updates += m.la_updates;
     entropy = table != nullptr ? m.general_entropy : 0.0;
-    if (g.grid) on_path[e] = FollowsNashPath(*game, learner->greedy_policy());
+    if (g.grid) on_path[e] = judge.follows_greedy(*learner);
   }
   const JointPolicy final_policy = learner->greedy_policy();
   r.final_nash_conv = r.nash_conv.back();
