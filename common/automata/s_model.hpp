@@ -16,6 +16,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <span>
 #include <string>
 
@@ -136,7 +137,9 @@ template <int kFixed>
       sum += q[j];
     }
   }
-  LAMAS_CHECK(std::isfinite(sum) && sum > 0.0, "probability vector degenerated");
+  // sum > 0 and finite (a NaN fails both compares).
+  LAMAS_CHECK(sum > 0.0 && sum < std::numeric_limits<double>::infinity(),
+              "probability vector degenerated");
   // sum == 1 (a converged vector, almost always): q * (1 / 1) == q for every
   // double, so the values are stored as they are, without the division.
   if (sum == 1.0) {
@@ -158,7 +161,8 @@ template <int kFixed>
 // may then keep the automaton's cached entropy. True may also mean no change.
 inline bool UpdateSModel(std::span<double> p, int chosen, double beta, const LinearScheme& scheme) {
   const int r = static_cast<int>(p.size());
-  LAMAS_CHECK(chosen >= 0 && chosen < r, "action out of range");
+  LAMAS_CHECK(static_cast<unsigned>(chosen) < static_cast<unsigned>(r),
+              "action out of range");  // and >= 0
   LAMAS_CHECK(beta >= 0.0 && beta <= 1.0, "beta outside [0, 1]");
   if (r == 1) return false;  // a single action is certain whatever the response
   switch (r) {
