@@ -2,7 +2,9 @@
 
 #include <charconv>
 #include <cmath>
-#include <cstdio>
+#include <system_error>
+
+#include "common/core/error.hpp"
 
 namespace lamas {
 
@@ -14,10 +16,16 @@ std::string ShortestText(double value) {
 
 std::string RoundedText(double value, int significant) {
   if (!std::isfinite(value)) return ShortestText(value);
-  char buffer[40];
-  std::snprintf(buffer, sizeof buffer, "%.*g", significant, value);
   // Through a double again, so the text is also the shortest form of what it says.
-  return ShortestText(*ParseDouble(buffer));
+  return ShortestText(*ParseDouble(GeneralText(value, significant)));
+}
+
+std::string GeneralText(double value, int precision) {
+  char buffer[400];  // %.17g of the longest double, with room for larger precisions' zeros
+  const auto result =
+      std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::general, precision);
+  LAMAS_CHECK(result.ec == std::errc(), "a precision too large for GeneralText");
+  return std::string(buffer, result.ptr);
 }
 
 std::optional<double> ParseDouble(std::string_view text) {

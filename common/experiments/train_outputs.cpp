@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "common/core/error.hpp"
+#include "common/core/number_text.hpp"
 #include "common/eval/nash_path.hpp"
 #include "common/experiments/json_writer.hpp"
 #include "common/experiments/policy_io.hpp"
@@ -129,15 +130,17 @@ std::string EpisodesCsv(const TrainReport& report) {
   out << "run,episode,steps";
   for (int i = 0; i < n; ++i) out << ",reward_" << i + 1;
   out << ",collisions,start_entropy,general_entropy,la_updates,nash_path\n";
-  out.precision(10);
+  // Ten significant digits (%.10g), by to_chars: printf's are a third of
+  // writing the outputs of a 20-run GG1 job.
+  const auto number = [](double x) { return GeneralText(x, 10); };
   for (std::size_t r = 0; r < report.runs.size(); ++r) {
     const RunOutcome& run = report.runs[r];
     for (std::size_t e = 0; e < run.episodes.size(); ++e) {
       const EpisodeMetrics& m = run.episodes[e];
       out << r << ',' << e + 1 << ',' << m.steps;
-      for (int i = 0; i < n; ++i) out << ',' << m.reward[i];
-      out << ',' << m.collisions << ',' << m.start_entropy << ',' << m.general_entropy << ','
-          << m.la_updates << ',';
+      for (int i = 0; i < n; ++i) out << ',' << number(m.reward[i]);
+      out << ',' << m.collisions << ',' << number(m.start_entropy) << ','
+          << number(m.general_entropy) << ',' << m.la_updates << ',';
       if (e < run.nash_after_episode.size()) out << int{run.nash_after_episode[e]};
       out << '\n';
     }
