@@ -67,9 +67,9 @@ int LaLearner::play_cached(const StepDraws& draws, int actor, StateId from, Rewa
   std::vector<PendingUpdate>& pending = lane.pending;
   const int n = table_.num_agents();
   const AutomatonId first = table_.automaton(from, 0);
+  // outcomes_->entry(from, joint), summed as the actions are drawn.
   const std::int32_t* stride = outcomes_->strides(from);
-  std::int32_t entry =
-      outcomes_->first_entry(from);  // outcomes_->entry(from, joint), summed as drawn
+  std::int32_t entry = outcomes_->first_entry(from);
   for (int i = 0; i < n; ++i) {
     joint[i] = SelectAction(table_.probabilities(first + i), draws.action[i].uniform(actor));
     entry += joint[i] * stride[i];

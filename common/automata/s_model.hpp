@@ -82,10 +82,10 @@ inline bool RewardInactionKeeps(const double* p, int size, int chosen, double re
 }
 
 // RewardInactionKeeps for one reward w fixed in advance (an engine's run: the
-// largest reward, a), the same answer with one compare per value and no
-// branch: the largest bit pattern of the other values must be below bound(),
-// the least m with fl(m w) >= 0.49 (at most the first normal's bits, so a -0,
-// whose sign bit is set, fails, as it does there).
+// largest reward, a), the same answer in fewer instructions: the largest bit
+// pattern of the other values must be below bound(), the least m with
+// fl(m w) >= 0.49 (at most the first normal's bits, so a -0, whose sign bit
+// is set, fails, as it does there).
 class RewardInactionFixedPoint {
  public:
   explicit RewardInactionFixedPoint(double reward);
