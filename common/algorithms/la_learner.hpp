@@ -45,6 +45,11 @@ inline constexpr int kMinGroupsPerThread = 256;
 // nullopt for a name that is not one of the four.
 std::optional<LaVariant> LaVariantByName(const std::string& name);
 
+// GreedyPolicy(game, table).action(s, agent) for non-terminal s, alone.
+inline int GreedyAction(const ProbabilityTable& table, StateId s, int agent) {
+  return GreedyAction(table.probabilities(table.automaton(s, agent)));
+}
+
 class LaLearner : public Learner {
  public:
   LaLearner(GamePtr game, const RunConfig& config, LaVariant variant, std::uint64_t seed, int run);
@@ -53,9 +58,7 @@ class LaLearner : public Learner {
 
   EpisodeMetrics run_episode(int episode) override;
   JointPolicy greedy_policy() const override;
-  int greedy_action(StateId s, int agent) const override {
-    return GreedyAction(table_.probabilities(table_.automaton(s, agent)));
-  }
+  int greedy_action(StateId s, int agent) const override { return GreedyAction(table_, s, agent); }
   void hash_table(Sha256& sha) const override { table_.hash_into(sha); }
   void set_threads_per_run(int threads) override { set_step_threads(threads); }
 

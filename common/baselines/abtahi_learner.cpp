@@ -61,4 +61,8 @@ EpisodeMetrics AbtahiLearner::run_episode(int /*episode*/) {
 
 JointPolicy AbtahiLearner::greedy_policy() const { return GreedyPolicy(*game_, table_); }
 
+int AbtahiLearner::greedy_action(StateId s, int agent) const {
+  return GreedyAction(table_, s, agent);
+}
+
 }  // namespace lamas

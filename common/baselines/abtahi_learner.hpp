@@ -60,9 +60,7 @@ class AbtahiLearner : public Learner {
 
   EpisodeMetrics run_episode(int episode) override;
   JointPolicy greedy_policy() const override;
-  int greedy_action(StateId s, int agent) const override {
-    return GreedyAction(table_.probabilities(table_.automaton(s, agent)));
-  }
+  int greedy_action(StateId s, int agent) const override;
   void hash_table(Sha256& sha) const override { table_.hash_into(sha); }
 
   const ProbabilityTable& table() const { return table_; }

@@ -215,25 +215,26 @@ std::string RenderStates(const MarkovGame& game, const JointPolicy& policy) {
   return text.str();
 }
 
+// FollowsNashPath, `grid` the game as a grid game (null: not one); on a grid
+// `read` (if given) receives the states the verdict depends on.
+bool Judge(const MarkovGame& game, const GridGame* grid, const JointPolicy& policy,
+           std::vector<StateId>* read) {
+  if (grid != nullptr) return FollowsGridNashPath(*grid, policy, read);
+  return JudgePolicy(game, policy, game.start_state()).nash_conv <= kNashConvTolerance;
+}
+
 }  // namespace
 
 bool FollowsNashPath(const MarkovGame& game, const JointPolicy& policy) {
-  if (const auto* grid = dynamic_cast<const GridGame*>(&game)) {
-    return FollowsGridNashPath(*grid, policy);
-  }
-  return JudgePolicy(game, policy, game.start_state()).nash_conv <= kNashConvTolerance;
+  return Judge(game, dynamic_cast<const GridGame*>(&game), policy, nullptr);
 }
 
 NashPathJudge::NashPathJudge(const MarkovGame& game)
     : game_(&game), grid_(dynamic_cast<const GridGame*>(&game)) {}
 
 bool NashPathJudge::follows(const JointPolicy& policy) {
-  if (judged_ > 0 && (grid_ != nullptr ? unchanged([&policy](StateId s, int agent) {
-        return policy.action(s, agent);
-      })
-                                       : policy == last_)) {
-    return verdict_;
-  }
+  const auto action = [&policy](StateId s, int agent) { return policy.action(s, agent); };
+  if (judged_ > 0 && (grid_ != nullptr ? unchanged(action) : policy == last_)) return verdict_;
   return judge(policy);
 }
 
@@ -253,8 +254,7 @@ bool NashPathJudge::unchanged(const PolicyLookup& lookup) const {
 
 bool NashPathJudge::judge(const JointPolicy& policy) {
   read_.clear();
-  verdict_ = grid_ != nullptr ? FollowsGridNashPath(*grid_, policy, &read_)
-                              : FollowsNashPath(*game_, policy);
+  verdict_ = Judge(*game_, grid_, policy, &read_);
   last_ = policy;
   ++judged_;
   return verdict_;
