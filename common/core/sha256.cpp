@@ -1,5 +1,6 @@
 #include "common/core/sha256.hpp"
 
+#include <algorithm>
 #include <bit>
 #include <cstring>
 #if defined(__x86_64__)
@@ -20,31 +21,38 @@ constexpr std::array<std::uint32_t, 64> kRound = {
     0x748f82ee, 0x78a5636f, 0x84c87814, 0x8cc70208, 0x90befffa, 0xa4506ceb, 0xbef9a3f7, 0xc67178f2};
 
 #if defined(__x86_64__)
-// One block with the x86 SHA extensions (the same function: sha256_test's
+// `blocks` consecutive blocks with the x86 SHA extensions (the same function: sha256_test's
 // vectors run through whichever path the CPU has). Lanes hold ABEF and CDGH.
-__attribute__((target("sha,sse4.1"))) void CompressShaNi(std::uint32_t* h, const std::uint8_t* block) {
+__attribute__((target("sha,sse4.1"))) void CompressShaNi(std::uint32_t* h,
+                                                         const std::uint8_t* block,
+                                                         std::size_t blocks) {
   const __m128i mask = _mm_set_epi64x(0x0c0d0e0f08090a0bLL, 0x0405060700010203LL);
   __m128i tmp = _mm_shuffle_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(h)), 0xB1);  // CDAB
   __m128i state1 = _mm_shuffle_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(h + 4)), 0x1B);  // EFGH
   __m128i state0 = _mm_alignr_epi8(tmp, state1, 8);       // ABEF
   state1 = _mm_blend_epi16(state1, tmp, 0xF0);            // CDGH
-  const __m128i abef = state0;
-  const __m128i cdgh = state1;
-  __m128i m[4];
-  for (int i = 0; i < 16; ++i) {
-    if (i < 4) m[i] = _mm_shuffle_epi8(_mm_loadu_si128(reinterpret_cast<const __m128i*>(block + 16 * i)), mask);
-    __m128i msg = _mm_add_epi32(m[i & 3], _mm_loadu_si128(reinterpret_cast<const __m128i*>(kRound.data() + 4 * i)));
-    state1 = _mm_sha256rnds2_epu32(state1, state0, msg);
-    if (i >= 3 && i <= 14) {
-      const __m128i carry = _mm_alignr_epi8(m[i & 3], m[(i - 1) & 3], 4);
-      m[(i + 1) & 3] = _mm_sha256msg2_epu32(_mm_add_epi32(m[(i + 1) & 3], carry), m[i & 3]);
+  for (; blocks > 0; --blocks, block += 64) {  // the state stays in its lanes between blocks
+    const __m128i abef = state0;
+    const __m128i cdgh = state1;
+    __m128i m[4];
+    for (int i = 0; i < 16; ++i) {
+      if (i < 4)
+        m[i] = _mm_shuffle_epi8(_mm_loadu_si128(reinterpret_cast<const __m128i*>(block + 16 * i)),
+                                mask);
+      __m128i msg = _mm_add_epi32(
+          m[i & 3], _mm_loadu_si128(reinterpret_cast<const __m128i*>(kRound.data() + 4 * i)));
+      state1 = _mm_sha256rnds2_epu32(state1, state0, msg);
+      if (i >= 3 && i <= 14) {
+        const __m128i carry = _mm_alignr_epi8(m[i & 3], m[(i - 1) & 3], 4);
+        m[(i + 1) & 3] = _mm_sha256msg2_epu32(_mm_add_epi32(m[(i + 1) & 3], carry), m[i & 3]);
+      }
+      msg = _mm_shuffle_epi32(msg, 0x0E);
+      state0 = _mm_sha256rnds2_epu32(state0, state1, msg);
+      if (i >= 1 && i <= 12) m[(i - 1) & 3] = _mm_sha256msg1_epu32(m[(i - 1) & 3], m[i & 3]);
     }
-    msg = _mm_shuffle_epi32(msg, 0x0E);
-    state0 = _mm_sha256rnds2_epu32(state0, state1, msg);
-    if (i >= 1 && i <= 12) m[(i - 1) & 3] = _mm_sha256msg1_epu32(m[(i - 1) & 3], m[i & 3]);
+    state0 = _mm_add_epi32(state0, abef);
+    state1 = _mm_add_epi32(state1, cdgh);
   }
-  state0 = _mm_add_epi32(state0, abef);
-  state1 = _mm_add_epi32(state1, cdgh);
   tmp = _mm_shuffle_epi32(state0, 0x1B);                  // FEBA
   state1 = _mm_shuffle_epi32(state1, 0xB1);               // DCHG
   state0 = _mm_blend_epi16(tmp, state1, 0xF0);            // DCBA
@@ -65,10 +73,14 @@ Sha256::Sha256()
     : h_{0x6a09e667, 0xbb67ae85, 0x3c6ef372, 0xa54ff53a,
          0x510e527f, 0x9b05688c, 0x1f83d9ab, 0x5be0cd19} {}
 
-void Sha256::compress(const std::uint8_t* block) {
+void Sha256::compress(const std::uint8_t* block, std::size_t blocks) {
 #if defined(__x86_64__)
-  if (HasShaNi()) return CompressShaNi(h_.data(), block);
+  if (HasShaNi()) return CompressShaNi(h_.data(), block, blocks);
 #endif
+  for (; blocks > 0; --blocks, block += 64) compress_portable(block);
+}
+
+void Sha256::compress_portable(const std::uint8_t* block) {
   std::array<std::uint32_t, 64> w{};
   for (int i = 0; i < 16; ++i) {
     w[i] = (std::uint32_t{block[4 * i]} << 24) | (std::uint32_t{block[4 * i + 1]} << 16) |
@@ -99,14 +111,26 @@ void Sha256::compress(const std::uint8_t* block) {
 }
 
 void Sha256::update(std::span<const std::uint8_t> bytes) {
+  if (bytes.empty()) return;
   total_bytes_ += bytes.size();
-  for (std::uint8_t byte : bytes) {
-    buffer_[buffered_++] = byte;
-    if (buffered_ == buffer_.size()) {
-      compress(buffer_.data());
-      buffered_ = 0;
-    }
+  const std::uint8_t* in = bytes.data();
+  std::size_t left = bytes.size();
+  if (buffered_ > 0) {  // first complete the block an earlier call began
+    const std::size_t take = std::min(left, buffer_.size() - buffered_);
+    std::memcpy(buffer_.data() + buffered_, in, take);
+    buffered_ += take;
+    in += take;
+    left -= take;
+    if (buffered_ < buffer_.size()) return;
+    compress(buffer_.data(), 1);
+    buffered_ = 0;
   }
+  const std::size_t whole = left / buffer_.size();  // straight from the input
+  compress(in, whole);
+  in += whole * buffer_.size();
+  left -= whole * buffer_.size();
+  if (left > 0) std::memcpy(buffer_.data(), in, left);  // waits for more bytes or the padding
+  buffered_ = left;
 }
 
 void Sha256::update(const std::string& text) {

@@ -23,7 +23,9 @@ class Sha256 {
   std::string hex_digest();
 
  private:
-  void compress(const std::uint8_t* block);
+  // `blocks` consecutive 64-byte blocks.
+  void compress(const std::uint8_t* block, std::size_t blocks);
+  void compress_portable(const std::uint8_t* block);
 
   std::array<std::uint32_t, 8> h_;
   std::array<std::uint8_t, 64> buffer_{};

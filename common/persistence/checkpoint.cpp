@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cstring>
+#include <limits>
 #include <span>
 #include <utility>
 
@@ -53,15 +54,18 @@ std::string TryLoad(const std::string& path, const std::string& episode_log,
 }  // namespace
 
 std::string EncodeCheckpoint(const proto::StoreCheckpoint& checkpoint) {
-  std::string payload;
-  LAMAS_CHECK(checkpoint.SerializeToString(&payload), "checkpoint too large to encode");
+  const std::size_t size = checkpoint.ByteSizeLong();
+  LAMAS_CHECK(size <= static_cast<std::size_t>(std::numeric_limits<int>::max()),
+              "checkpoint too large to encode");
   std::string out(kMagic, sizeof kMagic);
-  out.reserve(kCheckpointHeaderSize + payload.size());
   PutLittleEndian(out, kCheckpointFormatVersion, 4);
-  PutLittleEndian(out, payload.size(), 8);
-  const auto digest = Sha256Digest(payload);
-  out.append(reinterpret_cast<const char*>(digest.data()), digest.size());
-  out += payload;
+  PutLittleEndian(out, size, 8);
+  out.resize(kCheckpointHeaderSize + size);  // the checksum's place, then the payload's
+  char* payload = out.data() + kCheckpointHeaderSize;
+  LAMAS_CHECK(checkpoint.SerializeToArray(payload, static_cast<int>(size)),
+              "checkpoint too large to encode");
+  const auto digest = Sha256Digest(std::string_view(payload, size));
+  std::memcpy(out.data() + kChecksumAt, digest.data(), digest.size());
   return out;
 }
 

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <sstream>
+#include <vector>
 
 #include "common/core/error.hpp"
 #include "common/persistence/checkpoint.hpp"
@@ -63,14 +64,15 @@ std::string CheckState(std::int64_t state, const MarkovGame& game, const std::st
 }
 
 std::string LayoutSha256(const ProbabilityTable& table) {
-  Sha256 sha;
-  for (const std::int32_t offset : table.offsets()) {
+  std::vector<std::uint8_t> bytes;
+  bytes.reserve(4 * table.offsets().size());
+  for (const std::int32_t offset : table.offsets()) {  // each offset little-endian
     const auto u = static_cast<std::uint32_t>(offset);
-    const std::uint8_t bytes[4] = {static_cast<std::uint8_t>(u), static_cast<std::uint8_t>(u >> 8),
-                                   static_cast<std::uint8_t>(u >> 16),
-                                   static_cast<std::uint8_t>(u >> 24)};
-    sha.update(bytes);
+    for (int shift = 0; shift < 32; shift += 8)
+      bytes.push_back(static_cast<std::uint8_t>(u >> shift));
   }
+  Sha256 sha;
+  sha.update(bytes);
   return sha.hex_digest();
 }
 

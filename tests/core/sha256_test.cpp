@@ -19,6 +19,41 @@ TEST(Sha256, IncrementalUpdatesEqualOneShot) {
   EXPECT_EQ(sha.hex_digest(), Sha256Hex(text));
 }
 
+// Long inputs go through the block loop in one call (FIPS 180-2's third
+// example, 15,625 blocks, and its two-block message).
+TEST(Sha256, MatchesTheFipsVectorsOfManyBlocks) {
+  EXPECT_EQ(Sha256Hex(std::string(1000000, 'a')),
+            "cdc76e5c9914fb9281a1c7e284d73e67f1809a48a497200e046d39ccc7112cd0");
+  EXPECT_EQ(Sha256Hex("abcdefghbcdefghicdefghijdefghijkefghijklfghijklmghijklmnhijklmnoijklmnopjklm"
+                      "nopqklmnopqrlmnopqrsm"
+                      "nopqrstnopqrstu"),
+            "cf5b16a778af8380036ce59e7b0492370b249b11e8f07a51afac45037afee9d1");
+}
+
+// A message cut into three pieces at every pair of places (blocks completed
+// from the buffer, whole blocks from the input, tails) hashes as in one piece.
+TEST(Sha256, EveryCutIntoThreePiecesEqualsOneShot) {
+  std::string text(200, '\0');
+  std::uint32_t x = 12345;
+  for (char& c : text) {
+    x = x * 1664525u + 1013904223u;
+    c = static_cast<char>(x >> 24);
+  }
+  const std::string whole = Sha256Hex(text);
+  int checked = 0;
+  for (std::size_t i = 0; i <= text.size(); ++i) {
+    for (std::size_t j = i; j <= text.size(); ++j) {
+      Sha256 sha;
+      sha.update(text.substr(0, i));
+      sha.update(text.substr(i, j - i));
+      sha.update(text.substr(j));
+      ASSERT_EQ(sha.hex_digest(), whole) << "cut at " << i << " and " << j;
+      ++checked;
+    }
+  }
+  EXPECT_EQ(checked, 201 * 202 / 2);
+}
+
 TEST(Sha256, DoublesAreHashedAsLittleEndianBytes) {
   const double one = 1.0;  // 0x3ff0000000000000
   Sha256 sha;

@@ -64,6 +64,32 @@ void BM_Write(benchmark::State& state) {
   Describe(state, f);
 }
 
+// The message into the file's bytes (frame, SHA-256 of the payload).
+void BM_Encode(benchmark::State& state) {
+  const Fixture& f = Get(static_cast<int>(state.range(0)));
+  for (auto _ : state) benchmark::DoNotOptimize(EncodeCheckpoint(f.checkpoint));
+  Describe(state, f);
+}
+
+// What an async store spends on most of its checkpoints: written, not synced
+// (it syncs every --checkpoint-sync-seconds).
+void BM_WriteUnsynced(benchmark::State& state) {
+  const Fixture& f = Get(static_cast<int>(state.range(0)));
+  testing::ScratchDir dir("ckpt-bench");
+  CheckpointWriter writer(dir.file("store.ckpt"));
+  for (auto _ : state) writer.write(f.checkpoint, /*sync=*/false);
+  Describe(state, f);
+}
+
+// The table's fingerprint (table_sha256), which every full checkpoint carries.
+void BM_TableSha256(benchmark::State& state) {
+  const Fixture& f = Get(static_cast<int>(state.range(0)));
+  for (auto _ : state) benchmark::DoNotOptimize(f.table->sha256());
+  state.SetBytesProcessed(state.iterations() *
+                          static_cast<std::int64_t>(f.table->values().size_bytes()));
+  Describe(state, f);
+}
+
 void BM_Load(benchmark::State& state) {
   const Fixture& f = Get(static_cast<int>(state.range(0)));
   testing::ScratchDir dir("ckpt-bench");
@@ -83,6 +109,9 @@ void BM_Load(benchmark::State& state) {
 
 BENCHMARK(BM_Capture)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Write)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Encode)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_WriteUnsynced)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TableSha256)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Load)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace

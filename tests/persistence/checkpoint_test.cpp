@@ -12,6 +12,7 @@
 #include <fstream>
 
 #include "common/core/error.hpp"
+#include "common/core/sha256.hpp"
 #include "common/games/game_file.hpp"
 #include "common/games/grid_games.hpp"
 #include "common/persistence/atomic_file.hpp"
@@ -73,6 +74,28 @@ TEST_F(CheckpointTest, RestoredTableIsBitIdenticalAndEveryFieldSurvives) {
   }
   // The table's entropy sum is a running sum, so only its rounding may differ.
   EXPECT_NEAR(restored.mean_entropy(), table_.mean_entropy(), 1e-12);
+}
+
+// The frame is magic, format version, payload length, the payload's SHA-256,
+// then the message as protobuf serialises it: the file's bytes do not depend
+// on how the encoder fills its buffer (files written before and after load).
+TEST_F(CheckpointTest, TheFileIsTheFrameOfTheSerializedMessage) {
+  const proto::StoreCheckpoint c = at(42);
+  const std::string payload = c.SerializeAsString();
+  ASSERT_GT(payload.size(), 1000u);
+  const std::string encoded = EncodeCheckpoint(c);
+  ASSERT_EQ(encoded.size(), kCheckpointHeaderSize + payload.size());
+  EXPECT_EQ(encoded.substr(0, 8), std::string("LAMASCKP", 8));
+  std::string version_and_length;
+  for (int k = 0; k < 4; ++k)
+    version_and_length += static_cast<char>((kCheckpointFormatVersion >> (8 * k)) & 0xff);
+  for (int k = 0; k < 8; ++k)
+    version_and_length += static_cast<char>((payload.size() >> (8 * k)) & 0xff);
+  EXPECT_EQ(encoded.substr(8, 12), version_and_length);
+  const auto digest = Sha256Digest(payload);
+  EXPECT_EQ(encoded.substr(20, 32),
+            std::string(reinterpret_cast<const char*>(digest.data()), digest.size()));
+  EXPECT_EQ(encoded.substr(kCheckpointHeaderSize), payload);
 }
 
 TEST_F(CheckpointTest, NoFileMeansAFreshStartWithNoComplaint) {
