@@ -1,12 +1,18 @@
 #include "common/net/dummy_walker.hpp"
 
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
 #include <iostream>
+#include <string>
 
 #include "common/cli/range_checks.hpp"
+#include "common/core/error.hpp"
 #include "common/net/net_node.hpp"
-#include "common/net/run_directory.hpp"
 #include "common/net/role_host.hpp"
 #include "common/net/role_metrics.hpp"
+#include "common/net/run_directory.hpp"
 #include "common/protocol/machines.hpp"
 
 namespace lamas::protocol {}
@@ -29,6 +35,11 @@ void AddWalkerFlags(CLI::App& app, WalkerOptions& options) {
                  "async: at most this many sweeps over the groups per real step (0: no cap)")
       ->capture_default_str()
       ->check(AtLeast(0));
+  app.add_option("--nice", options.nice,
+                 "lower this process's CPU priority by N at start (nice(2); lamas launch gives "
+                 "async walkers 10)")
+      ->capture_default_str()
+      ->check(InRange(0, 19));
   app.add_flag("--verbose", options.verbose, "log assignments");
 }
 
@@ -37,6 +48,13 @@ DummyWalker::DummyWalker(WalkerOptions options, StopSource& stop) : options_(std
 }
 
 RunEnd DummyWalker::run() {
+  if (options_.nice > 0) {
+    errno = 0;
+    if (::nice(options_.nice) == -1 && errno != 0) {
+      throw RuntimeFailure("lamas-walker: --nice " + std::to_string(options_.nice) + ": " +
+                           std::strerror(errno));
+    }
+  }
   // The metrics port first: one in use is refused before waiting for a run.
   MetricsEndpoint endpoint(options_.metrics);
   if (options_.node.run.empty()) options_.node.run = JoinOnlyRun(options_.node, stop_, "lamas-walker " + options_.id);

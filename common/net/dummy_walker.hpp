@@ -17,6 +17,9 @@
 //             (1: as many dummy updates as in process, which keeps learning
 //             quality; 0: no cap, for ingest throughput)
 // It heartbeats every `heartbeat_ms`, so the assigner sees it join and leave.
+// `nice` lowers its CPU priority at start: an async walker's work is off the
+// step's critical path (referee -> agents -> store -> agents), so on cores it
+// shares with those roles it should wait for them, not they for it.
 //
 //   DummyWalker walker(options, stop);
 //   RunEnd end = walker.run();   // until the final EpisodeReport
@@ -42,6 +45,7 @@ struct WalkerOptions {
   int heartbeat_ms = 200;
   int batch = 2048;               // async: reinforcements per sample (~32 KB)
   double sweeps_per_step = 1.0;   // async: 0 = no cap
+  int nice = 0;                   // added to the process's niceness at start (nice(2))
   bool verbose = false;
 };
 

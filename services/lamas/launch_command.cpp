@@ -106,6 +106,8 @@ std::vector<ChildCommand> LaunchPlan(const LaunchOptions& o, int num_agents) {
   }
   std::vector<std::string> walker = node;
   if (o.walker_pace != 1.0) walker.insert(walker.end(), {"--sweeps-per-step", Number(o.walker_pace)});
+  const int nice = o.walker_nice >= 0 ? o.walker_nice : (o.mode == "async" ? kAsyncWalkerNice : 0);
+  if (nice > 0) walker.insert(walker.end(), {"--nice", std::to_string(nice)});
   for (int w = 0; w < o.walkers; ++w) plan.push_back({"walker-" + std::to_string(w), "lamas-walker", walker});
   if (o.metrics_port > 0) AssignMetricsPorts(plan, o.metrics_port, o.metrics_address);
   return plan;
@@ -389,6 +391,11 @@ CLI::Option* AddLaunchFlags(CLI::App* launch, const std::shared_ptr<LaunchOption
                      "async: sweeps over its groups each walker may make per real step (0: no cap)")
       ->capture_default_str()
       ->check(AtLeast(0));
+  launch
+      ->add_option("--walker-nice", o->walker_nice,
+                   "the walkers' CPU priority, lowered by N (nice(2); default: async " +
+                       std::to_string(kAsyncWalkerNice) + ", lockstep 0)")
+      ->check(InRange(0, 19));
   launch->add_option("--domain", o->domain, "DDS domain id")->capture_default_str()->check(InRange(0, 232));
   launch->add_option("--run", o->run_name, "the run's name on the domain, its DDS partition (default: a fresh one)")
       ->type_name("NAME");

@@ -9,7 +9,8 @@
 //   lamas-referee  --domain D --mode M <run flags> --out DIR --resume-from DIR/store.ckpt
 //                  --quiet [--wait-walkers N]   (step 0: whichever walkers are there, or N)
 //   lamas-agent    --domain D --agent i [--max-staleness S]   (one per real agent)
-//   lamas-walker   --domain D [--sweeps-per-step R] (W of them; R only when not 1)
+//   lamas-walker   --domain D [--sweeps-per-step R] [--nice N] (W of them; R only when
+//                  not 1; N: --walker-nice, by default kAsyncWalkerNice in async, none in lockstep)
 // With --stores K > 1 the stores are `--checkpoint DIR/store-P.ckpt --partition P/K`
 // and the referee `--stores K --resume-from DIR/store-0.ckpt` (partition 0
 // follows the run position).
@@ -43,6 +44,14 @@
 
 namespace lamas {
 
+// The niceness `lamas launch` gives async walkers: their work is off the
+// step's critical path, and on shared cores the store, referee and agents
+// then run first. Measured on 2 cores (21 Dec 2026, docs/engine-speed.md): the
+// 16x16 grid's 6 async episodes 52.6 -> 36.1 s with all dummy work applied,
+// GG1 at --max-staleness 0 926-951 -> 1,046-1,053 steps/s; lockstep walkers
+// are on the critical path (1,174-1,183 -> 1,014-1,082 steps/s niced), so 0.
+inline constexpr int kAsyncWalkerNice = 10;
+
 struct LaunchOptions {
   RunFlags run;
   std::string mode = "lockstep";
@@ -51,6 +60,7 @@ struct LaunchOptions {
   int wait_walkers = 0;      // the referee's --wait-walkers (0: whoever is there after its start grace)
   double start_grace_s = -1; // the referee's --start-grace (-1: its default, 2 s)
   double walker_pace = 1.0;  // async: walkers' --sweeps-per-step (0: no cap)
+  int walker_nice = -1;      // walkers' --nice (-1: kAsyncWalkerNice in async, 0 in lockstep)
   int domain = 0;
   std::string run_name;  // --run: the run's name on the domain ("" = a fresh one)
   std::string profile;  // "" = the services' default (loopback)

@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "services/lamas/launch_command.hpp"
 #include "tests/dds/support.hpp"
 #include "tests/support/command_runner.hpp"
 
@@ -163,6 +164,36 @@ TEST(LaunchCli, StoresKStartsAStoreProcessPerPartition) {
   EXPECT_NE(referee.find(" --stores 3 --resume-from /o/store-0.ckpt --quiet"), std::string::npos) << referee;
 }
 
+// Async walkers yield the CPU to the step's critical path by default; lockstep
+// walkers are on it and keep theirs; --walker-nice says otherwise in either mode.
+TEST(LaunchCli, AsyncWalkersRunNicedByDefaultAndLockstepWalkersDoNot) {
+  const auto walker_lines = [](const std::string& args) {
+    const auto r = RunCommand(kLamas + " launch --dry-run --walkers 2 " + args);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    std::vector<std::string> lines;
+    std::istringstream out(r.out);
+    for (std::string line; std::getline(out, line);) {
+      if (line.rfind("lamas-walker ", 0) == 0) lines.push_back(line);
+    }
+    EXPECT_EQ(lines.size(), 2u) << r.out;
+    return lines;
+  };
+  for (const std::string& line : walker_lines("--mode async")) {
+    EXPECT_NE(line.find(" --nice " + std::to_string(kAsyncWalkerNice)), std::string::npos) << line;
+  }
+  for (const std::string& line : walker_lines("--mode lockstep"))
+    EXPECT_EQ(line.find("--nice"), std::string::npos) << line;
+  for (const std::string& line : walker_lines("--mode async --walker-nice 0")) {
+    EXPECT_EQ(line.find("--nice"), std::string::npos) << line;
+  }
+  for (const std::string& line : walker_lines("--mode lockstep --walker-nice 3")) {
+    EXPECT_NE(line.find(" --nice 3"), std::string::npos) << line;
+  }
+  const auto refused = RunCommand(kLamas + " launch --dry-run --walker-nice 20");
+  EXPECT_EQ(refused.exit_code, 2);
+  EXPECT_NE(refused.err.find("--walker-nice"), std::string::npos) << refused.err;
+}
+
 TEST(LaunchCli, WaitWalkersAboveTheLaunchedWalkersWarnsThatStepZeroWaitsForOthers) {
   const auto r = RunCommand(kLamas + " launch --dry-run --walkers 1 --wait-walkers 2");
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -186,6 +217,7 @@ TEST(RoleServices, ANumberOutOfRangeIsOneLineNamingTheBoundAndExitCode2) {
       {"lamas-referee --retick-ms 0", "--retick-ms: must be > 0, got 0"},
       {"lamas-agent --agent -2", "--agent: must be >= 0, got -2"},
       {"lamas-walker --sweeps-per-step -1", "--sweeps-per-step: must be >= 0, got -1"},
+      {"lamas-walker --nice 20", "--nice: must be in [0, 19], got 20"},
   };
   for (const auto& [command, refusal] : cases) {
     const std::string service = command.substr(0, command.find(' '));

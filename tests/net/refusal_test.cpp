@@ -2,6 +2,13 @@
 // referee's GameSpec and refuse, with exit code 2 and a one-line message, a
 // run whose protocol version or game hash they do not match (issue 4, Contract).
 #include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+#include <thread>
 
 #include "common/dds/writer.hpp"
 #include "common/games/registry.hpp"
@@ -60,6 +67,41 @@ TEST(GameSpecRefusal, AgentAndWalkerRefuseAGameHashThatIsNotTheGamesSha256) {
   spec.game_hash(PayloadHash(EncodeGame(*LoadGame("gg2"))));
   writer.write(spec);
   ExpectAgentAndWalkerRefuse(t, {}, "is not the SHA-256 of the game definition");
+}
+
+// The niceness of process `pid` (field 19 of /proc/PID/stat), or -100 when it
+// cannot be read.
+int NicenessOf(pid_t pid) {
+  std::ifstream in("/proc/" + std::to_string(pid) + "/stat");
+  std::string stat((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::size_t after_name = stat.rfind(')');  // the name may hold spaces
+  if (after_name == std::string::npos) return -100;
+  std::istringstream fields(stat.substr(after_name + 2));
+  std::string field;
+  for (int k = 3; k <= 19 && fields >> field; ++k) {
+    if (k == 19) return std::stoi(field);
+  }
+  return -100;
+}
+
+// `lamas-walker --nice N` lowers its own CPU priority as it starts, before it
+// has a run (lamas launch passes it to async walkers, kAsyncWalkerNice).
+TEST(WalkerPriority, NiceLowersTheWalkersCpuPriorityByNAsItStarts) {
+  Topology t;
+  const int own = NicenessOf(::getpid());
+  ASSERT_GE(own, 0);
+  const int expected = std::min(19, own + 7);
+  t.start_walker("w-nice", {"--nice", "7"});
+  t.start_walker("w-plain");
+  const pid_t niced = t.group().pid_of("w-nice");
+  const auto deadline = std::chrono::steady_clock::now() + 20s;
+  int seen = NicenessOf(niced);
+  while (seen != expected && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::yield();
+    seen = NicenessOf(niced);
+  }
+  EXPECT_EQ(seen, expected) << t.log("w-nice");
+  EXPECT_EQ(NicenessOf(t.group().pid_of("w-plain")), own);
 }
 
 }  // namespace
