@@ -51,8 +51,7 @@ RunEnd DummyWalker::run() {
   if (options_.nice > 0) {
     errno = 0;
     if (::nice(options_.nice) == -1 && errno != 0) {
-      throw RuntimeFailure("lamas-walker: --nice " + std::to_string(options_.nice) + ": " +
-                           std::strerror(errno));
+      throw RuntimeFailure("--nice " + std::to_string(options_.nice) + ": " + std::strerror(errno));
     }
   }
   // The metrics port first: one in use is refused before waiting for a run.
