@@ -69,6 +69,10 @@ SummaryFigures FiguresOf(const JsonObject& s) {
   return out;
 }
 
+// An async store that applied less than this share of the updates the steps
+// call for was not fed by its walkers in time.
+constexpr double kKeptUpShare = 0.99;
+
 std::string Milliseconds(double us) { return RoundedText(us / 1e3, 3) + " ms"; }
 
 // "store 1, walker-0 2", or "none".
@@ -143,6 +147,18 @@ std::string LaunchHumanSummary(const LaunchSummaryInput& in) {
   }
   text << SummaryLabel("walkers") << static_cast<int>(dds.number("walkers_max")) << " took part ("
        << in.walkers_asked << " asked for); restarts: " << Restarts(in.restarts) << "\n";
+  // Async: the steps call for la_updates; the walkers may not keep up (lockstep
+  // computes every one, the store itself when no walker holds a group).
+  if (dds.text("mode") == "async" && figures.figures.la_updates > 0) {
+    const double applied = dds.number("store_applied");
+    const double called_for = static_cast<double>(figures.figures.la_updates);
+    text << SummaryLabel("applied") << RoundedText(applied / 1e6, 3) << " M of the "
+         << RoundedText(called_for / 1e6, 3) << " M updates the steps call for ("
+         << RoundedText(100.0 * applied / called_for, 3) << "%)"
+         << (applied < kKeptUpShare * called_for ? ": the walkers did not keep up with the steps"
+                                                 : "")
+         << "\n";
+  }
   if (dds.has_number("resumed_at_step") && dds.number("resumed_at_step") >= 0) {
     const bool replayed = dds.flag("resumed_episodes_replayed");
     text << SummaryLabel("resumed") << "at step " << static_cast<long long>(dds.number("resumed_at_step"))

@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "common/core/number_text.hpp"
 #include "services/lamas/launch_command.hpp"
 #include "tests/dds/support.hpp"
 #include "tests/support/command_runner.hpp"
@@ -194,6 +195,29 @@ TEST(LaunchCli, AsyncWalkersRunNicedByDefaultAndLockstepWalkersDoNot) {
   EXPECT_NE(refused.err.find("--walker-nice"), std::string::npos) << refused.err;
 }
 
+// Async: the summary says how many of the updates the steps call for the
+// store applied, which is how a user learns whether the walkers kept up.
+TEST(LaunchCli, AnAsyncSummarySaysHowManyOfTheStepsUpdatesTheStoreApplied) {
+  TempDir dir;
+  const std::string domain = std::to_string(dds::testing::ProcessDomain());
+  const auto r =
+      RunCommand(kLamas + " launch --domain " + domain +
+                 " --mode async --walkers 1 --game gg1 --seed 4 --episodes 20 --out " + dir.path());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::size_t line = r.out.find("\napplied      ");
+  ASSERT_NE(line, std::string::npos) << r.out;
+  const std::string text = r.out.substr(line + 1, r.out.find('\n', line + 1) - line - 1);
+  EXPECT_NE(text.find(" M updates the steps call for ("), std::string::npos) << text;
+  const std::string summary = ReadText(dir.path() + "/summary.json");
+  const double applied = std::stod(JsonField(summary, "store_applied"));
+  const double called_for = std::stod(JsonField(summary, "la_updates"));
+  ASSERT_GT(applied, 0.0) << summary;
+  EXPECT_NE(text.find(" M of the " + RoundedText(called_for / 1e6, 3) + " M "), std::string::npos)
+      << text;
+  EXPECT_NE(text.find("(" + RoundedText(100.0 * applied / called_for, 3) + "%)"), std::string::npos)
+      << text;
+}
+
 TEST(LaunchCli, WaitWalkersAboveTheLaunchedWalkersWarnsThatStepZeroWaitsForOthers) {
   const auto r = RunCommand(kLamas + " launch --dry-run --walkers 1 --wait-walkers 2");
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -254,6 +278,8 @@ TEST(LaunchCli, LaunchEndsWithAHumanSummaryOfTheNetworkedRun) {
     EXPECT_NE(r.out.find(line), std::string::npos) << line << " in\n" << r.out;
   }
   EXPECT_NE(r.out.find("\noutputs      " + dir.path() + " (episodes.csv, summary.json"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("\napplied"), std::string::npos) << "lockstep applies every update:\n"
+                                                        << r.out;
   // summary.json: every process's CPU seconds, the store's above zero (it applied every update).
   const std::string summary = ReadText(dir.path() + "/summary.json");
   std::size_t cpu_fields = 0;
