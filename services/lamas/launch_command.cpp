@@ -106,7 +106,8 @@ std::vector<ChildCommand> LaunchPlan(const LaunchOptions& o, int num_agents) {
   }
   std::vector<std::string> walker = node;
   if (o.walker_pace != 1.0) walker.insert(walker.end(), {"--sweeps-per-step", Number(o.walker_pace)});
-  const int nice = o.walker_nice >= 0 ? o.walker_nice : (o.mode == "async" ? kAsyncWalkerNice : 0);
+  const bool async = protocol::ParseMode(o.mode, "--mode") == protocol::RunMode::kAsync;
+  const int nice = o.walker_nice >= 0 ? o.walker_nice : (async ? kAsyncWalkerNice : 0);
   if (nice > 0) walker.insert(walker.end(), {"--nice", std::to_string(nice)});
   for (int w = 0; w < o.walkers; ++w) plan.push_back({"walker-" + std::to_string(w), "lamas-walker", walker});
   if (o.metrics_port > 0) AssignMetricsPorts(plan, o.metrics_port, o.metrics_address);

@@ -10,6 +10,7 @@
 
 #include "common/core/error.hpp"
 #include "common/core/number_text.hpp"
+#include "common/protocol/run_spec.hpp"
 #include "services/lamas/train_summary.hpp"
 
 namespace lamas {
@@ -149,7 +150,8 @@ std::string LaunchHumanSummary(const LaunchSummaryInput& in) {
        << in.walkers_asked << " asked for); restarts: " << Restarts(in.restarts) << "\n";
   // Async: the steps call for la_updates; the walkers may not keep up (lockstep
   // computes every one, the store itself when no walker holds a group).
-  if (dds.text("mode") == "async" && figures.figures.la_updates > 0) {
+  if (dds.text("mode") == protocol::ModeName(protocol::RunMode::kAsync) &&
+      figures.figures.la_updates > 0) {
     const double applied = dds.number("store_applied");
     const double called_for = static_cast<double>(figures.figures.la_updates);
     text << SummaryLabel("applied") << RoundedText(applied / 1e6, 3) << " M of the "

@@ -2,12 +2,11 @@
 // referee's GameSpec and refuse, with exit code 2 and a one-line message, a
 // run whose protocol version or game hash they do not match (issue 4, Contract).
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <algorithm>
-#include <fstream>
-#include <iterator>
-#include <sstream>
+#include <cerrno>
 #include <thread>
 
 #include "common/dds/writer.hpp"
@@ -69,19 +68,11 @@ TEST(GameSpecRefusal, AgentAndWalkerRefuseAGameHashThatIsNotTheGamesSha256) {
   ExpectAgentAndWalkerRefuse(t, {}, "is not the SHA-256 of the game definition");
 }
 
-// The niceness of process `pid` (field 19 of /proc/PID/stat), or -100 when it
-// cannot be read.
+// The niceness of process `pid`, or -100 when it cannot be read.
 int NicenessOf(pid_t pid) {
-  std::ifstream in("/proc/" + std::to_string(pid) + "/stat");
-  std::string stat((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const std::size_t after_name = stat.rfind(')');  // the name may hold spaces
-  if (after_name == std::string::npos) return -100;
-  std::istringstream fields(stat.substr(after_name + 2));
-  std::string field;
-  for (int k = 3; k <= 19 && fields >> field; ++k) {
-    if (k == 19) return std::stoi(field);
-  }
-  return -100;
+  errno = 0;
+  const int nice = ::getpriority(PRIO_PROCESS, static_cast<id_t>(pid));
+  return nice == -1 && errno != 0 ? -100 : nice;
 }
 
 // `lamas-walker --nice N` lowers its own CPU priority as it starts, before it
