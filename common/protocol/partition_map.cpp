@@ -8,11 +8,13 @@
 
 namespace lamas::protocol {
 
-std::uint32_t PartitionedShardSize(std::uint32_t total_automata, int num_agents, int partitions) {
-  if (partitions <= 1) return kDefaultShardSize;
+std::uint32_t PartitionedShardSize(std::uint32_t total_automata, int num_agents, int partitions,
+                                   int max_actions) {
+  const std::uint32_t widest = ShardSizeFor(max_actions);
+  if (partitions <= 1) return widest;
   const auto agents = static_cast<std::uint32_t>(std::max(1, num_agents));
   const auto k = static_cast<std::uint32_t>(partitions);
-  std::uint32_t size = std::min(kDefaultShardSize, (total_automata + k - 1) / k);
+  std::uint32_t size = std::min(widest, (total_automata + k - 1) / k);
   size = std::max(agents, size / agents * agents);
   if (ShardCount(total_automata, size) < k) {
     throw UsageError("--stores " + std::to_string(partitions) + ": the game has " + std::to_string(total_automata / agents) +

@@ -35,10 +35,11 @@ struct ShardSpan {
   std::uint32_t end = 0;
 };
 
-// The shard size a run of `partitions` partitions uses: the default for one
-// partition; otherwise at most the default, small enough that every partition
+// The shard size a run of `partitions` partitions uses: ShardSizeFor(max_actions)
+// for one partition; otherwise at most that, small enough that every partition
 // gets a shard, and a multiple of the agents so shards hold whole states.
-std::uint32_t PartitionedShardSize(std::uint32_t total_automata, int num_agents, int partitions);
+std::uint32_t PartitionedShardSize(std::uint32_t total_automata, int num_agents, int partitions,
+                                   int max_actions);
 
 class PartitionMap {
  public:

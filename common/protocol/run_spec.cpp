@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstring>
 #include <deque>
@@ -14,10 +15,10 @@
 #include "common/core/counter_rng.hpp"
 #include "common/core/error.hpp"
 #include "common/core/sha256.hpp"
-#include "common/protocol/shard_view.hpp"
 #include "common/games/game_file.hpp"
 #include "common/games/grid_game.hpp"
 #include "common/proto/markov_game.pb.h"
+#include "common/protocol/shard_view.hpp"
 
 namespace lamas::protocol {
 namespace {
@@ -27,8 +28,14 @@ std::vector<std::uint8_t> Bytes(const std::string& text) { return {text.begin(),
 void FillDerived(RunSpec& spec) {
   const int groups = ResolveDummyStates(*spec.game, spec.config.dummy_states);
   spec.dummy_groups = spec.variant.use_dummies ? groups : 0;
-  spec.total_automata = static_cast<std::uint32_t>(ProbabilityTable(*spec.game).num_automata());
-  spec.shard_size = PartitionedShardSize(spec.total_automata, spec.game->num_agents(), spec.partitions);
+  const ProbabilityTable table(*spec.game);
+  spec.total_automata = static_cast<std::uint32_t>(table.num_automata());
+  int max_actions = 1;
+  for (AutomatonId a = 0; a < static_cast<AutomatonId>(table.num_automata()); ++a) {
+    max_actions = std::max(max_actions, table.num_actions(a));
+  }
+  spec.shard_size = PartitionedShardSize(spec.total_automata, spec.game->num_agents(),
+                                         spec.partitions, max_actions);
 }
 
 LaVariant RequireLaVariant(const std::string& algorithm) {

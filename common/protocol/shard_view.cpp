@@ -12,6 +12,12 @@ std::uint32_t ShardCount(std::uint32_t total, std::uint32_t shard_size) {
   return total / shard_size + (total % shard_size != 0 ? 1 : 0);
 }
 
+std::uint32_t ShardSizeFor(int max_actions) {
+  LAMAS_CHECK(max_actions >= 1, "an automaton has at least one action");
+  const std::uint64_t per_automaton = ShardPayloadBytes(1, static_cast<std::uint64_t>(max_actions));
+  return static_cast<std::uint32_t>(std::max<std::uint64_t>(1, kShardBudgetBytes / per_automaton));
+}
+
 ShardRange RangeOfShard(std::uint32_t shard, std::uint32_t total, std::uint32_t shard_size) {
   LAMAS_CHECK(shard < ShardCount(total, shard_size), "shard index within the table");
   const std::uint32_t first = shard * shard_size;

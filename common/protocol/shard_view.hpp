@@ -19,8 +19,6 @@
 
 namespace lamas::protocol {
 
-inline constexpr std::uint32_t kDefaultShardSize = 1024;
-
 struct ShardRange {
   std::uint32_t first = 0;
   std::uint32_t count = 0;
@@ -34,6 +32,17 @@ std::uint32_t ShardCount(std::uint32_t total, std::uint32_t shard_size);
 inline std::uint64_t ShardPayloadBytes(std::uint64_t automata, std::uint64_t probabilities) {
   return automata + 8 * probabilities;
 }
+// A shard is one sample, and it holds as many automata as fit one UDP
+// datagram: Fast DDS 2.9.1 sends a sample of up to 65,500 bytes, headers
+// included, in one datagram and a larger one in fragments of a datagram each,
+// and a whole-table publication costs the store mostly per datagram and
+// reader (docs/dds-figures.md, "Shards that fill a datagram"). This is the
+// automata's share of the datagram (ShardPayloadBytes); the sample's other
+// fields (at most 200 bytes) and the RTPS headers fit in the rest.
+inline constexpr std::uint64_t kShardBudgetBytes = 62'000;
+// Automata per shard of a table whose widest automaton has `max_actions`
+// actions (>= 1): 1,878 for four actions.
+std::uint32_t ShardSizeFor(int max_actions);
 // The automata of shard `shard`; requires shard < ShardCount(total, shard_size).
 ShardRange RangeOfShard(std::uint32_t shard, std::uint32_t total, std::uint32_t shard_size);
 

@@ -13,6 +13,7 @@ lamas_add_test(NAME dds_test
        waitset_loop_test.cpp loopback_profile_test.cpp shm_cleanup_test.cpp
        two_process_test.cpp profiles_test.cpp fresh_identity_test.cpp
        zombie_shm_test.cpp lossy_transport_test.cpp socket_buffers_test.cpp batch_type_test.cpp
+       shard_datagram_test.cpp
   DEPS lamas_dds_test_support lamas_test_support
   LABELS dds)
 add_dependencies(dds_test dds_test_peer)

@@ -41,7 +41,7 @@ TEST(KeyedTopics, TwoParticipantsExchangeFiftyShardInstancesWithTheirProbabiliti
   ASSERT_EQ(ShardIds(got).size(), kShards);
   for (const auto& shard : got) {
     const protocol::ShardView view(shard);
-    EXPECT_EQ(view.first(), shard.shard() * protocol::kDefaultShardSize);
+    EXPECT_EQ(view.first(), shard.shard() * testing::kTestShardSize);
     EXPECT_EQ(view.probabilities(view.first() + 7)[0],
               testing::ExpectedFirstProbability(shard.shard(), 1));
   }

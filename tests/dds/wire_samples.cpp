@@ -14,12 +14,12 @@ wire::AutomatonShard MakeShard(std::uint32_t shard, std::uint64_t version) {
   sample.run_id(42);
   sample.game_hash("test");
   sample.version(version);
-  sample.first_automaton(shard * protocol::kDefaultShardSize);
-  sample.count(protocol::kDefaultShardSize);
-  sample.num_actions(std::vector<std::uint8_t>(protocol::kDefaultShardSize, kTestActions));
+  sample.first_automaton(shard * kTestShardSize);
+  sample.count(kTestShardSize);
+  sample.num_actions(std::vector<std::uint8_t>(kTestShardSize, kTestActions));
   const double w = ExpectedFirstProbability(shard, version);
   auto& p = sample.probabilities();
-  for (std::uint32_t k = 0; k < protocol::kDefaultShardSize; ++k) p.insert(p.end(), {w, w, w, 1.0 - 3 * w});
+  for (std::uint32_t k = 0; k < kTestShardSize; ++k) p.insert(p.end(), {w, w, w, 1.0 - 3 * w});
   return sample;
 }
 
@@ -39,7 +39,7 @@ wire::GameSpec MakeGameSpec(std::uint64_t run_id) {
   }
   spec.mode(wire::RUN_MODE_LOCKSTEP);
   spec.total_automata(142);
-  spec.shard_size(protocol::kDefaultShardSize);
+  spec.shard_size(kTestShardSize);
   return spec;
 }
 

@@ -1,6 +1,6 @@
 // File: wire_samples.hpp
 // Deterministic wire samples for the DDS tests: shard s of a table of 4-action
-// automata, kDefaultShardSize automata per shard, every probability derived
+// automata, kTestShardSize automata per shard, every probability derived
 // from (shard, version) so a receiver can check it got the right sample.
 //
 //   wire::AutomatonShard shard = MakeShard(/*shard=*/3, /*version=*/2);
@@ -13,6 +13,8 @@
 namespace lamas::dds::testing {
 
 inline constexpr std::uint32_t kTestActions = 4;
+// What a run of 4-action automata uses.
+inline const std::uint32_t kTestShardSize = protocol::ShardSizeFor(kTestActions);
 
 // Automaton k's probabilities are {w, w, w, 1 - 3w} with w = 0.25 / (1 + version + shard).
 wire::AutomatonShard MakeShard(std::uint32_t shard, std::uint64_t version);

@@ -49,15 +49,17 @@ TEST(PartitionMap, ShardsHoldWholeStatesAndThePartitionsCoverTheTableInOrder) {
   }
 }
 
-TEST(PartitionMap, OnePartitionKeepsTheDefaultShardSizeAndThreeAgentsGetWholeStateShards) {
-  EXPECT_EQ(PartitionedShardSize(200000, 2, 1), kDefaultShardSize);
-  EXPECT_EQ(PartitionedShardSize(200000, 3, 2), 1023u);
-  EXPECT_EQ(PartitionedShardSize(120, 2, 4), 30u);
+TEST(PartitionMap, OnePartitionKeepsTheDatagramShardSizeAndFiveAgentsGetWholeStateShards) {
+  EXPECT_EQ(PartitionedShardSize(200000, 2, 1, 4), ShardSizeFor(4));
+  EXPECT_EQ(PartitionedShardSize(200000, 5, 2, 4), 1875u);  // 1,878 rounded down to whole states
+  EXPECT_EQ(PartitionedShardSize(120, 2, 4, 4), 30u);
+  EXPECT_EQ(PartitionedShardSize(200000, 2, 1, 9), ShardSizeFor(9));
 }
 
 TEST(PartitionMap, MorePartitionsThanStatesAreRefusedByTheStoresFlag) {
   try {
-    PartitionedShardSize(/*total_automata=*/4, /*num_agents=*/2, /*partitions=*/3);
+    PartitionedShardSize(/*total_automata=*/4, /*num_agents=*/2, /*partitions=*/3,
+                         /*max_actions=*/4);
     FAIL() << "three partitions of two states";
   } catch (const UsageError& e) {
     EXPECT_NE(std::string(e.what()).find("--stores 3"), std::string::npos) << e.what();

@@ -62,7 +62,7 @@ TEST(ShardView, AnAutomatonWithNoActionsIsRejected) {
 TEST(ShardView, TheTestShardsAreWellFormed) {
   const auto shard = dds::testing::MakeShard(3, 1);
   const ShardView view(shard);
-  EXPECT_EQ(view.first(), 3 * kDefaultShardSize);
+  EXPECT_EQ(view.first(), 3 * dds::testing::kTestShardSize);
   EXPECT_EQ(view.probabilities(view.first()).size(), dds::testing::kTestActions);
 }
 
