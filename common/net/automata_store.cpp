@@ -99,6 +99,17 @@ void AddStoreFlags(CLI::App& app, StoreOptions& options) {
                  "drop a walker silent this long (liveliness loss drops it sooner)")
       ->capture_default_str()
       ->check(Above(0));
+  app.add_option(
+         "--max-walker-lag", options.max_walker_lag,
+         "async: an agent's update of step t waits (at most 250 ms) until the walkers' dummy work "
+         "of the steps before t + 1 - N is in (-1: never waits)")
+      ->capture_default_str()
+      ->check(AtLeast(-1));
+  app.add_option("--walker-pace", options.walker_pace,
+                 "async: the walkers' --sweeps-per-step, the dummy work a step calls for (0: no "
+                 "cap, no waiting)")
+      ->capture_default_str()
+      ->check(AtLeast(0));
   app.add_flag("--verbose", options.verbose, "log walker reassignments");
   app.add_option("--partition", options.partition,
                  "serve partition i of K (i/K, from 0): the run's table is split by state over K stores "
@@ -154,6 +165,8 @@ RunEnd AutomataStore::run() {
   config.publish_period = std::chrono::milliseconds(options_.publish_ms);
   config.stats_period = std::chrono::milliseconds(options_.stats_ms);
   config.walker_timeout = std::chrono::milliseconds(options_.walker_timeout_ms);
+  config.max_walker_lag = options_.max_walker_lag;
+  config.walker_pace = options_.walker_pace;
   config.checkpoint = !options_.checkpoint.empty();
   config.checkpoint_every_steps = options_.checkpoint_every_steps;
   config.checkpoint_every_seconds = options_.checkpoint_every_seconds;

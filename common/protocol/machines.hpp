@@ -19,17 +19,18 @@
 #pragma once
 
 #include <chrono>
-#include <map>
-#include <utility>
-#include <vector>
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "common/automata/probability_table.hpp"
 #include "common/protocol/role.hpp"
 #include "common/protocol/run_spec.hpp"
+#include "common/protocol/store_core.hpp"
 
 namespace lamas::protocol {
 
@@ -64,6 +65,10 @@ inline constexpr std::int64_t kFullCheckpointEverySteps = 256;
 // 256 records would be a 1 GB log that a restart reads and replays whole.
 inline constexpr std::int64_t kStepLogMaxValues = std::int64_t{1} << 23;
 
+// Async: how many steps of dummy work the table may lack when an agent's
+// update goes in (StoreConfig::max_walker_lag; docs/protocol.md, "Async").
+inline constexpr int kMaxWalkerLag = 16;
+
 struct StoreConfig {
   int partition = 0;                  // this store's partition of the table ...
   int partitions = 1;                 // ... of this many (the run's GameSpec must agree)
@@ -80,6 +85,13 @@ struct StoreConfig {
   // steps, a StepRecord for each step between them (1: full every time).
   std::int64_t full_checkpoint_every_steps = kFullCheckpointEverySteps;
   std::int64_t step_log_max_values = kStepLogMaxValues;  // ... or once the log holds this many
+  // Async: an agent's batch of step t is applied only once the table holds
+  // the live walkers' dummy work of the steps before t + 1 - max_walker_lag
+  // (counted in sweeps of every dummy group at walker_pace sweeps per step),
+  // or after walker_lag_wait; -1 (or walker_pace 0): never held.
+  int max_walker_lag = kMaxWalkerLag;
+  double walker_pace = 1.0;
+  Time walker_lag_wait = milliseconds(250);
   bool verbose = false;               // log every reassignment of the walkers
   std::optional<Resumed> resume;      // the checkpoint found at start, if any
 };
@@ -156,6 +168,7 @@ class StoreMachine : public Role {
   const RunSpec* spec() const;
   const ProbabilityTable* table() const;
   std::uint64_t updates_applied() const;  // every reinforcement applied to the table
+  const StoreCounters& counters() const;
   std::uint64_t updates_rejected() const;
   // Lockstep: dummy updates it computed itself because no walker was live.
   std::uint64_t own_dummy_updates() const;

@@ -26,6 +26,8 @@ const std::vector<CounterField>& CounterFields() {
       {"duplicates", &C::duplicates, false},
       {"conflicts", &C::conflicts, false},
       {"own_dummy_updates", &C::own_dummy_updates, false},
+      {"walker_waits", &C::walker_waits, false},
+      {"walker_wait_timeouts", &C::walker_wait_timeouts, false},
   };
   return fields;
 }

@@ -50,6 +50,8 @@ struct StoreCounters {
   std::uint64_t duplicates = 0;  // lockstep: already held, or of a step already applied
   std::uint64_t conflicts = 0;   // a duplicate with different values (a bug somewhere)
   std::uint64_t own_dummy_updates = 0;  // lockstep: computed by the store (no walker live)
+  std::uint64_t walker_waits = 0;  // async: agents' batches held for the walkers (max_walker_lag)
+  std::uint64_t walker_wait_timeouts = 0;  // ... and let in after walker_lag_wait without them
 
   std::uint64_t rejected() const;
 };

@@ -30,16 +30,17 @@
 // partition recovers its own part of the table. The others, and every async
 // partition, keep only their part and their pending step.
 #include <algorithm>
+#include <deque>
 #include <map>
 #include <optional>
 #include <set>
 #include <utility>
 
 #include "common/algorithms/episode_driver.hpp"
+#include "common/core/error.hpp"
 #include "common/persistence/checkpoint_schedule.hpp"
 #include "common/persistence/checkpoint_table.hpp"
 #include "common/protocol/assignment.hpp"
-#include "common/core/error.hpp"
 #include "common/protocol/machines.hpp"
 #include "common/protocol/run_position.hpp"
 #include "common/protocol/spec_gate.hpp"
@@ -151,7 +152,7 @@ class StoreMachine::Impl {
       return;
     }
     if (const auto* batch = SampleOf<wire::ReinforcementBatch>(input)) {
-      take_batch(*batch);
+      take_batch(now, *batch);
       last_batch_ = now;
     } else if (const auto* stats = SampleOf<wire::StoreStats>(input)) {
       take_peer_stats(*stats);
@@ -194,6 +195,7 @@ class StoreMachine::Impl {
       next = std::min(next, next_publish_);
       // The agents' updates of a new step are in: they wait for that shard.
       if (agent_steps_ > published_agent_steps_) next = std::min(next, next_prompt_publish_);
+      if (!held_.empty()) next = std::min(next, held_.front().since + config_.walker_lag_wait);
       if (final_seen_) next = std::min(next, drain_deadline());
       if (schedule_) next = std::min(next, now_ + std::chrono::milliseconds(100));
     } else if (collector_->step() == stalled_step_) {
@@ -240,8 +242,15 @@ class StoreMachine::Impl {
     changed_.assign(NumShards(spec()), 0);
     agent_next_step_.assign(static_cast<std::size_t>(spec().game->num_agents()), 0);
     group_partition_.resize(layout_->num_groups());
+    int own_groups = 0;
     for (int g = 0; g < layout_->num_groups(); ++g) {
       group_partition_[g] = map_->owner(static_cast<std::uint32_t>(table_->automaton(layout_->position(g), 0)));
+      if (group_partition_[g] == config_.partition) ++own_groups;
+    }
+    // A sweep skips the group on the real agents' state.
+    if (spec().dummy_groups > 0 && own_groups > 1) {
+      sweep_updates_ = static_cast<std::uint64_t>(own_groups - 1) *
+                       static_cast<std::uint64_t>(spec().game->num_agents());
     }
     roster_.emplace(std::chrono::duration_cast<std::chrono::milliseconds>(config_.walker_timeout));
     if (config_.checkpoint) {
@@ -295,7 +304,7 @@ class StoreMachine::Impl {
 
   // --- inputs -------------------------------------------------------------
 
-  void take_batch(const wire::ReinforcementBatch& batch) {
+  void take_batch(Time now, const wire::ReinforcementBatch& batch) {
     if (lockstep()) {
       collector_->on_batch(batch, counters_);
       return;
@@ -305,7 +314,81 @@ class StoreMachine::Impl {
       counters_.duplicates += batch.reinforcements().size();
       return;
     }
-    if (ApplyBatch(spec(), seat_, batch, *table_, counters_, changed_) > 0) note_agent_batch(batch);
+    if (walkers_behind(batch)) {
+      ++counters_.walker_waits;
+      held_.push_back(HeldBatch{batch, now});
+      return;
+    }
+    apply_async(batch);
+  }
+
+  void apply_async(const wire::ReinforcementBatch& batch) {
+    const std::uint64_t applied = ApplyBatch(spec(), seat_, batch, *table_, counters_, changed_);
+    if (applied == 0) return;
+    if (batch.role() == wire::SOURCE_ROLE_WALKER) walker_applied_ += applied;
+    note_agent_batch(batch);
+  }
+
+  // --- async: the walkers' dummy work keeps pace with the agents' steps ---
+  //
+  // The walkers' sweeps this partition's table holds, counted from the
+  // updates applied: one sweep of every dummy group is one step's dummy work
+  // at the walkers' pace (walker_pace sweeps per step). Counted from the
+  // agents' progress when the roster last changed, since a walker joining
+  // mid-run starts at the current step and the groups of a lost one go
+  // unswept until they are reassigned (the walkers' pace cap never lets them
+  // make up a sweep they missed); and from where a held batch stopped
+  // waiting, for the same reason.
+  std::uint64_t walker_sweeps() const {
+    const double sweeps = static_cast<double>(walker_applied_ - sweeps_from_applied_) /
+                          (static_cast<double>(sweep_updates_) * config_.walker_pace);
+    return sweeps_from_step_ + static_cast<std::uint64_t>(sweeps);
+  }
+
+  bool short_of_sweeps(std::uint64_t step) const {
+    return step + 1 > walker_sweeps() + static_cast<std::uint64_t>(config_.max_walker_lag);
+  }
+
+  // An agent's batch of step t goes in once the table holds the walkers'
+  // sweeps of the steps before t - max_walker_lag + 1; while it waits, so do
+  // the agents (at --max-staleness 0, for their own update), so a walker
+  // that cannot keep up slows the steps instead of missing their dummy work.
+  bool walkers_behind(const wire::ReinforcementBatch& batch) const {
+    if (!walker_paced() || batch.role() != wire::SOURCE_ROLE_AGENT) return false;
+    return !held_.empty() || short_of_sweeps(batch.step());  // held ones first: arrival order
+  }
+
+  void count_sweeps_from(std::uint64_t step) {
+    sweeps_from_applied_ = walker_applied_;
+    sweeps_from_step_ = step;
+  }
+
+  bool walker_paced() const {
+    return config_.max_walker_lag >= 0 && config_.walker_pace > 0 && sweep_updates_ > 0 &&
+           walkers_live_;
+  }
+
+  // Held batches go in once the walkers have caught up, or after
+  // walker_lag_wait (a walker that is alive but stuck), or when no walker is
+  // left or the run ends.
+  void release_held(Time now) {
+    if (lockstep()) return;
+    const bool live = !roster_->live().empty();
+    if (live && !walkers_live_) count_sweeps_from(agent_steps_);
+    walkers_live_ = live;
+    while (!held_.empty()) {
+      const HeldBatch& front = held_.front();
+      const bool waited_out = now - front.since >= config_.walker_lag_wait;
+      if (walker_paced() && !final_seen_ && !waited_out && short_of_sweeps(front.batch.step()))
+        break;
+      if (walker_paced() && waited_out) {
+        ++counters_.walker_wait_timeouts;
+        const auto lag = static_cast<std::uint64_t>(config_.max_walker_lag);
+        count_sweeps_from(front.batch.step() + 1 > lag ? front.batch.step() + 1 - lag : 0);
+      }
+      apply_async(front.batch);
+      held_.pop_front();
+    }
   }
 
   // Async: the agents' progress, for agents acting on tables that hold their
@@ -381,6 +464,7 @@ class StoreMachine::Impl {
       }
       report_wait(now, out);
     } else {
+      release_held(now);
       follow_async();
       if (schedule_ && schedule_->due(run_step(), AsTimePoint(now))) checkpoint(now, out);
       if (publish_due(now)) publish_changed(now, out);
@@ -789,6 +873,7 @@ class StoreMachine::Impl {
   // the others only watch the roster (a live walker means the dummy groups
   // are computed).
   void reassign(Time now) {
+    if (!lockstep()) count_sweeps_from(agent_steps_);
     if (config_.partition != 0) return;
     reassign_at_ = std::min(reassign_at_, now + kReassignDelay);
   }
@@ -848,6 +933,16 @@ class StoreMachine::Impl {
   // Async: per real agent, (its last step applied here) + 1, 0 for none yet
   // (AutomatonShard.agent_next_steps).
   std::vector<std::uint64_t> agent_next_step_;
+  struct HeldBatch {
+    wire::ReinforcementBatch batch;
+    Time since;
+  };
+  std::deque<HeldBatch> held_;             // async: agents' batches waiting for the walkers
+  std::uint64_t sweep_updates_ = 0;        // this partition's updates in one sweep of every group
+  std::uint64_t walker_applied_ = 0;       // walkers' updates applied
+  std::uint64_t sweeps_from_applied_ = 0;  // ... when the sweeps were last counted from
+  std::uint64_t sweeps_from_step_ = 0;     // ... this step
+  bool walkers_live_ = false;
   std::uint64_t agent_steps_ = 0;
   std::uint64_t published_agent_steps_ = 0;
   std::uint64_t epoch_ = 0;
@@ -884,6 +979,7 @@ bool StoreMachine::finished() const { return impl_->finished(); }
 const RunSpec* StoreMachine::spec() const { return impl_->spec_or_null(); }
 const ProbabilityTable* StoreMachine::table() const { return impl_->table(); }
 std::uint64_t StoreMachine::updates_applied() const { return impl_->counters().applied; }
+const StoreCounters& StoreMachine::counters() const { return impl_->counters(); }
 std::uint64_t StoreMachine::updates_rejected() const { return impl_->counters().rejected(); }
 std::uint64_t StoreMachine::own_dummy_updates() const { return impl_->counters().own_dummy_updates; }
 std::size_t StoreMachine::walkers_live() const { return impl_->walkers_live(); }

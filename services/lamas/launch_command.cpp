@@ -87,6 +87,10 @@ std::vector<ChildCommand> LaunchPlan(const LaunchOptions& o, int num_agents) {
       store.insert(store.end(), {"--full-checkpoint-every-steps",
                                  std::to_string(o.full_checkpoint_every_steps)});
     }
+    if (o.max_walker_lag != protocol::kMaxWalkerLag) {
+      store.insert(store.end(), {"--max-walker-lag", std::to_string(o.max_walker_lag)});
+    }
+    if (o.walker_pace != 1.0) store.insert(store.end(), {"--walker-pace", Number(o.walker_pace)});
     plan.push_back({o.stores == 1 ? "store" : "store-" + std::to_string(p), "lamas-store", store});
   }
   std::vector<std::string> referee = {"--mode", o.mode};
@@ -265,6 +269,9 @@ void RunLaunch(LaunchOptions o) {
   if (mode == protocol::RunMode::kLockstep && o.max_staleness >= 0) {
     warnings.push_back("--max-staleness has no effect with --mode lockstep");
   }
+  if (mode == protocol::RunMode::kLockstep && o.max_walker_lag != protocol::kMaxWalkerLag) {
+    warnings.push_back("--max-walker-lag has no effect with --mode lockstep");
+  }
   if (mode == protocol::RunMode::kLockstep && o.walker_pace != 1.0) {
     warnings.push_back("--walker-pace has no effect with --mode lockstep");
   }
@@ -388,6 +395,13 @@ CLI::Option* AddLaunchFlags(CLI::App* launch, const std::shared_ptr<LaunchOption
                    "async: steps the store's table may lag behind the agents, whose own updates "
                    "are always in theirs (default 0)")
       ->check(AtLeast(0));
+  launch
+      ->add_option(
+          "--max-walker-lag", o->max_walker_lag,
+          "async: steps of dummy work the store's table may lack when an agent's update goes in: "
+          "the agents' update waits (at most 250 ms) for slower walkers (-1: never waits)")
+      ->capture_default_str()
+      ->check(AtLeast(-1));
   launch->add_option("--walker-pace", o->walker_pace,
                      "async: sweeps over its groups each walker may make per real step (0: no cap)")
       ->capture_default_str()

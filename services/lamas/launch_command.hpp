@@ -40,6 +40,7 @@
 #include <vector>
 
 #include "common/net/process_group.hpp"
+#include "common/protocol/machines.hpp"
 #include "services/lamas/run_flags.hpp"
 
 namespace lamas {
@@ -77,6 +78,7 @@ struct LaunchOptions {
   double checkpoint_sync_seconds = -1;  // -1: the store's default
   std::int64_t full_checkpoint_every_steps = -1;  // -1: the store's default
   int max_staleness = -1;               // -1: the agents' default
+  int max_walker_lag = protocol::kMaxWalkerLag;  // async: the store's --max-walker-lag (-1: off)
   int metrics_port = 0;                 // 0: none; else the store's, the others after (launch_metrics.hpp)
   std::string metrics_address;          // "" = the services' default (127.0.0.1)
   std::string resume;                   // --resume DIR (launch_resume.hpp)

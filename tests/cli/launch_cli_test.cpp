@@ -195,6 +195,30 @@ TEST(LaunchCli, AsyncWalkersRunNicedByDefaultAndLockstepWalkersDoNot) {
   EXPECT_NE(refused.err.find("--walker-nice"), std::string::npos) << refused.err;
 }
 
+// The store paces the walkers (--max-walker-lag) and must know their pace.
+TEST(LaunchCli, TheWalkersLagAndPaceReachTheStoreAndTheLagIsRefusedBelowMinusOne) {
+  const auto store_line = [](const std::string& args) {
+    const auto r = RunCommand(kLamas + " launch --dry-run --walkers 2 " + args);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    std::istringstream out(r.out);
+    for (std::string line; std::getline(out, line);) {
+      if (line.rfind("lamas-store ", 0) == 0) return line;
+    }
+    ADD_FAILURE() << "no store in " << r.out;
+    return std::string();
+  };
+  EXPECT_EQ(store_line("--mode async").find("--max-walker-lag"), std::string::npos)
+      << "the default is the store's";
+  EXPECT_NE(store_line("--mode async --max-walker-lag 3").find(" --max-walker-lag 3"),
+            std::string::npos);
+  EXPECT_NE(store_line("--mode async --max-walker-lag -1").find(" --max-walker-lag -1"),
+            std::string::npos);
+  EXPECT_NE(store_line("--mode async --walker-pace 2").find(" --walker-pace 2"), std::string::npos);
+  const auto refused = RunCommand(kLamas + " launch --dry-run --max-walker-lag -2");
+  EXPECT_EQ(refused.exit_code, 2);
+  EXPECT_NE(refused.err.find("--max-walker-lag"), std::string::npos) << refused.err;
+}
+
 // Async: the summary says how many of the updates the steps call for the
 // store applied, which is how a user learns whether the walkers kept up.
 TEST(LaunchCli, AnAsyncSummarySaysHowManyOfTheStepsUpdatesTheStoreApplied) {

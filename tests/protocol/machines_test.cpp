@@ -611,6 +611,131 @@ TEST_F(AsyncStore, TheAgentsUpdatesOfANewStepGoOutWhenTheSpacingAllowsWithoutAno
   EXPECT_EQ(last_agent_steps_, 1u);
 }
 
+// The walkers' dummy work keeps pace with the agents (StoreConfig::
+// max_walker_lag, L = kMaxWalkerLag by default): an agent's update of step t
+// goes in once the table holds the walkers' sweeps of the steps before t + 1 - L.
+class PacedAsyncStore : public AsyncStore {
+ protected:
+  static constexpr std::uint64_t kLag = kMaxWalkerLag;
+  PacedAsyncStore() {
+    wire::WalkerHeartbeat beat;
+    beat.walker("walker-a");
+    beat.run_id(spec_.run_id);
+    feed(beat);
+  }
+  // One sweep of every dummy group but the one on the agents' state.
+  void sweep() {
+    wire::ReinforcementBatch b =
+        batch("walker-a", wire::SOURCE_ROLE_WALKER, 0, 11, walker_batches_++, 0);
+    const auto updates = static_cast<std::size_t>((spec_.dummy_groups - 1) * 2);
+    b.reinforcements().resize(updates, b.reinforcements().front());
+    feed(b);
+  }
+  void agents_reinforce(std::uint64_t step) {
+    feed(batch("agent-0", wire::SOURCE_ROLE_AGENT, 0, 2, step, step));
+    feed(batch("agent-1", wire::SOURCE_ROLE_AGENT, 1, 2, step, step));
+  }
+  std::uint64_t walker_batches_ = 0;
+};
+
+TEST_F(PacedAsyncStore, AnAgentsUpdateWaitsForTheWalkersSweepsOfTheStepsBeforeItLessTheLag) {
+  ASSERT_GT(spec_.dummy_groups, 1);
+  for (std::uint64_t step = 0; step < kLag; ++step) agents_reinforce(step);
+  advance(1);
+  EXPECT_EQ(store_.counters().walker_waits, 0u)
+      << "steps 0 to L - 1 are within the lag of no sweep";
+  agents_reinforce(kLag);      // needs sweep 0
+  agents_reinforce(kLag + 1);  // needs sweeps 0 and 1
+  advance(1);
+  EXPECT_EQ(store_.counters().walker_waits, 4u);
+  const std::uint64_t before = store_.updates_applied();
+  EXPECT_EQ(before, 2 * kLag) << "steps 0 to L - 1 applied, L and L + 1 held";
+  sweep();
+  const std::uint64_t one_sweep = store_.updates_applied() - before;
+  EXPECT_EQ(one_sweep, static_cast<std::uint64_t>((spec_.dummy_groups - 1) * 2) + 2)
+      << "the sweep and step L's two updates, not step L + 1's";
+  sweep();
+  EXPECT_EQ(store_.updates_applied() - before, 2 * one_sweep) << "then step L + 1's";
+  advance(25);
+  EXPECT_EQ(last_agent_steps_, kLag + 2);
+  EXPECT_EQ(store_.counters().walker_wait_timeouts, 0u);
+}
+
+TEST_F(PacedAsyncStore, AHeldUpdateGoesInAfterTheWaitWhenTheWalkersDoNotCatchUp) {
+  for (std::uint64_t step = 0; step <= kLag; ++step) agents_reinforce(step);
+  ASSERT_EQ(store_.counters().walker_waits, 2u);
+  const Time held_at = now_;
+  EXPECT_LE(store_.next_timer(), held_at + StoreConfig{}.walker_lag_wait)
+      << "the store wakes itself for it";
+  advance(249);
+  EXPECT_EQ(store_.updates_applied(), 2 * kLag);
+  advance(1);
+  EXPECT_EQ(store_.updates_applied(), 2 * kLag + 2);
+  EXPECT_EQ(store_.counters().walker_wait_timeouts, 2u);
+}
+
+// The walkers' pace cap never lets them make up a sweep they missed (a lost
+// walker's groups until they are reassigned; a walker that could not keep up
+// for the whole wait), so the count starts again from there.
+TEST_F(PacedAsyncStore, AfterAWaitRunsOutTheSweepsAreCountedFromThatStep) {
+  for (std::uint64_t step = 0; step <= kLag; ++step) agents_reinforce(step);
+  advance(250);
+  ASSERT_EQ(store_.counters().walker_wait_timeouts, 2u);
+  sweep();
+  agents_reinforce(kLag + 1);  // one sweep after the step that waited
+  EXPECT_EQ(store_.counters().walker_waits, 2u)
+      << "held again for the sweeps missed before the wait ran out";
+  EXPECT_EQ(store_.updates_applied(),
+            2 * (kLag + 2) + static_cast<std::uint64_t>((spec_.dummy_groups - 1) * 2));
+}
+
+TEST_F(PacedAsyncStore, AWalkerJoiningStartsTheCountAtTheAgentsStep) {
+  for (std::uint64_t step = 0; step < kLag; ++step) agents_reinforce(step);
+  wire::WalkerHeartbeat beat;
+  beat.walker("walker-b");
+  beat.run_id(spec_.run_id);
+  feed(beat);  // joins at step L, from where it sweeps
+  agents_reinforce(kLag);
+  agents_reinforce(kLag + 1);
+  EXPECT_EQ(store_.counters().walker_waits, 0u)
+      << "held for sweeps of steps before the walker joined";
+}
+
+TEST(AsyncStorePacing, AMaxWalkerLagOfMinusOneNeverHoldsAnUpdate) {
+  const RunSpec spec = MakeRunSpec(LoadGame("gg1"), Proposed(10), 1, RunMode::kAsync, /*run_id=*/5);
+  StoreConfig config;
+  config.max_walker_lag = -1;
+  StoreMachine store(config);
+  const auto feed = [&](const Payload& p) {
+    Outbox out;
+    store.on_input(Time{0}, Delivery{&p, 1}, out);
+  };
+  feed(ToGameSpec(spec));
+  wire::WalkerHeartbeat beat;
+  beat.walker("walker-a");
+  beat.run_id(spec.run_id);
+  feed(beat);
+  for (std::uint32_t step = 0; step < 40; ++step) {
+    wire::ReinforcementBatch b;
+    b.source("agent-0");
+    b.role(wire::SOURCE_ROLE_AGENT);
+    b.agent(0);
+    b.incarnation(2);
+    b.run_id(spec.run_id);
+    b.game_hash(spec.game_hash);
+    b.step(step);
+    b.batch(step);
+    wire::Reinforcement r;
+    r.automaton(3);
+    r.action(0);
+    r.beta(0.25);
+    b.reinforcements().push_back(r);
+    feed(b);
+  }
+  EXPECT_EQ(store.updates_applied(), 40u);
+  EXPECT_EQ(store.counters().walker_waits, 0u);
+}
+
 TEST_F(AsyncStore, AWalkerNamedLikeAnAgentDoesNotAdvanceTheAgentsProgress) {
   feed(batch("agent-7", wire::SOURCE_ROLE_WALKER, 7, 1, 0, 40));
   feed(batch("agent-0", wire::SOURCE_ROLE_WALKER, 0, 1, 0, 40));
