@@ -513,7 +513,9 @@ TEST(RoleMachines, AnAsyncAgentWaitsWhileTheStoresTableLagsMoreThanMaxStalenessS
 
 class AsyncStore : public ::testing::Test {
  protected:
-  AsyncStore() : spec_(MakeRunSpec(LoadGame("gg1"), Proposed(10), 1, RunMode::kAsync, /*run_id=*/5)) {
+  explicit AsyncStore(StoreConfig config = {})
+      : spec_(MakeRunSpec(LoadGame("gg1"), Proposed(10), 1, RunMode::kAsync, /*run_id=*/5)),
+        store_(std::move(config)) {
     const Payload game_spec = ToGameSpec(spec_);
     feed(game_spec);
     shards_ = 0;  // the fresh table's publication at the start
@@ -566,7 +568,7 @@ class AsyncStore : public ::testing::Test {
   }
 
   RunSpec spec_;
-  StoreMachine store_{StoreConfig{}};
+  StoreMachine store_;
   Time now_{0};
   std::uint64_t last_agent_steps_ = ~0ull;
   int shards_ = 0;
@@ -617,7 +619,7 @@ TEST_F(AsyncStore, TheAgentsUpdatesOfANewStepGoOutWhenTheSpacingAllowsWithoutAno
 class PacedAsyncStore : public AsyncStore {
  protected:
   static constexpr std::uint64_t kLag = kMaxWalkerLag;
-  PacedAsyncStore() {
+  explicit PacedAsyncStore(StoreConfig config = {}) : AsyncStore(std::move(config)) {
     wire::WalkerHeartbeat beat;
     beat.walker("walker-a");
     beat.run_id(spec_.run_id);
@@ -701,39 +703,20 @@ TEST_F(PacedAsyncStore, AWalkerJoiningStartsTheCountAtTheAgentsStep) {
       << "held for sweeps of steps before the walker joined";
 }
 
-TEST(AsyncStorePacing, AMaxWalkerLagOfMinusOneNeverHoldsAnUpdate) {
-  const RunSpec spec = MakeRunSpec(LoadGame("gg1"), Proposed(10), 1, RunMode::kAsync, /*run_id=*/5);
-  StoreConfig config;
-  config.max_walker_lag = -1;
-  StoreMachine store(config);
-  const auto feed = [&](const Payload& p) {
-    Outbox out;
-    store.on_input(Time{0}, Delivery{&p, 1}, out);
-  };
-  feed(ToGameSpec(spec));
-  wire::WalkerHeartbeat beat;
-  beat.walker("walker-a");
-  beat.run_id(spec.run_id);
-  feed(beat);
-  for (std::uint32_t step = 0; step < 40; ++step) {
-    wire::ReinforcementBatch b;
-    b.source("agent-0");
-    b.role(wire::SOURCE_ROLE_AGENT);
-    b.agent(0);
-    b.incarnation(2);
-    b.run_id(spec.run_id);
-    b.game_hash(spec.game_hash);
-    b.step(step);
-    b.batch(step);
-    wire::Reinforcement r;
-    r.automaton(3);
-    r.action(0);
-    r.beta(0.25);
-    b.reinforcements().push_back(r);
-    feed(b);
+class UnpacedAsyncStore : public PacedAsyncStore {
+ protected:
+  UnpacedAsyncStore() : PacedAsyncStore(NoLag()) {}
+  static StoreConfig NoLag() {
+    StoreConfig config;
+    config.max_walker_lag = -1;
+    return config;
   }
-  EXPECT_EQ(store.updates_applied(), 40u);
-  EXPECT_EQ(store.counters().walker_waits, 0u);
+};
+
+TEST_F(UnpacedAsyncStore, AMaxWalkerLagOfMinusOneNeverHoldsAnUpdate) {
+  for (std::uint64_t step = 0; step < 4 * kLag; ++step) agents_reinforce(step);
+  EXPECT_EQ(store_.updates_applied(), 8 * kLag);
+  EXPECT_EQ(store_.counters().walker_waits, 0u);
 }
 
 TEST_F(AsyncStore, AWalkerNamedLikeAnAgentDoesNotAdvanceTheAgentsProgress) {
