@@ -99,10 +99,11 @@ void AddStoreFlags(CLI::App& app, StoreOptions& options) {
                  "drop a walker silent this long (liveliness loss drops it sooner)")
       ->capture_default_str()
       ->check(Above(0));
-  app.add_option(
-         "--max-walker-lag", options.max_walker_lag,
-         "async: an agent's update of step t waits (at most 250 ms) until the walkers' dummy work "
-         "of the steps before t + 1 - N is in (-1: never waits)")
+  app.add_option("--max-walker-lag", options.max_walker_lag,
+                 "async: an agent's update of step t waits (at most " +
+                     protocol::WalkerLagWaitText() +
+                     ") until the walkers' dummy work of the steps before t + 1 - N is in (-1: "
+                     "never waits)")
       ->capture_default_str()
       ->check(AtLeast(-1));
   app.add_option("--walker-pace", options.walker_pace,

@@ -68,6 +68,14 @@ inline constexpr std::int64_t kStepLogMaxValues = std::int64_t{1} << 23;
 // Async: how many steps of dummy work the table may lack when an agent's
 // update goes in (StoreConfig::max_walker_lag; docs/protocol.md, "Async").
 inline constexpr int kMaxWalkerLag = 16;
+// ... and the longest an agent's update waits for them.
+inline constexpr Time kWalkerLagWait = std::chrono::milliseconds(250);
+// "250 ms", for the flags' help.
+inline std::string WalkerLagWaitText() {
+  return std::to_string(
+             std::chrono::duration_cast<std::chrono::milliseconds>(kWalkerLagWait).count()) +
+         " ms";
+}
 
 struct StoreConfig {
   int partition = 0;                  // this store's partition of the table ...
@@ -91,7 +99,7 @@ struct StoreConfig {
   // or after walker_lag_wait; -1 (or walker_pace 0): never held.
   int max_walker_lag = kMaxWalkerLag;
   double walker_pace = 1.0;
-  Time walker_lag_wait = milliseconds(250);
+  Time walker_lag_wait = kWalkerLagWait;
   bool verbose = false;               // log every reassignment of the walkers
   std::optional<Resumed> resume;      // the checkpoint found at start, if any
 };

@@ -399,7 +399,8 @@ CLI::Option* AddLaunchFlags(CLI::App* launch, const std::shared_ptr<LaunchOption
       ->add_option(
           "--max-walker-lag", o->max_walker_lag,
           "async: steps of dummy work the store's table may lack when an agent's update goes in: "
-          "the agents' update waits (at most 250 ms) for slower walkers (-1: never waits)")
+          "the agents' update waits (at most " +
+              protocol::WalkerLagWaitText() + ") for slower walkers (-1: never waits)")
       ->capture_default_str()
       ->check(AtLeast(-1));
   launch->add_option("--walker-pace", o->walker_pace,
