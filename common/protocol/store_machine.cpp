@@ -334,7 +334,7 @@ class StoreMachine::Impl {
   // The walkers' sweeps this partition's table holds, counted from the
   // updates applied: one sweep of every dummy group is one step's dummy work
   // at the walkers' pace (walker_pace sweeps per step). Counted from the
-  // agents' progress when the roster last changed, since a walker joining
+  // agents' progress when the roster last changed (reassign), since a walker joining
   // mid-run starts at the current step and the groups of a lost one go
   // unswept until they are reassigned (the walkers' pace cap never lets them
   // make up a sweep they missed); and from where a held batch stopped
@@ -365,17 +365,13 @@ class StoreMachine::Impl {
 
   bool walker_paced() const {
     return config_.max_walker_lag >= 0 && config_.walker_pace > 0 && sweep_updates_ > 0 &&
-           walkers_live_;
+           roster_->size() > 0;
   }
 
   // Held batches go in once the walkers have caught up, or after
   // walker_lag_wait (a walker that is alive but stuck), or when no walker is
   // left or the run ends.
   void release_held(Time now) {
-    if (lockstep()) return;
-    const bool live = !roster_->live().empty();
-    if (live && !walkers_live_) count_sweeps_from(agent_steps_);
-    walkers_live_ = live;
     while (!held_.empty()) {
       const HeldBatch& front = held_.front();
       const bool waited_out = now - front.since >= config_.walker_lag_wait;
@@ -942,7 +938,6 @@ class StoreMachine::Impl {
   std::uint64_t walker_applied_ = 0;       // walkers' updates applied
   std::uint64_t sweeps_from_applied_ = 0;  // ... when the sweeps were last counted from
   std::uint64_t sweeps_from_step_ = 0;     // ... this step
-  bool walkers_live_ = false;
   std::uint64_t agent_steps_ = 0;
   std::uint64_t published_agent_steps_ = 0;
   std::uint64_t epoch_ = 0;
