@@ -27,10 +27,12 @@ void AddWalkerFlags(CLI::App& app, WalkerOptions& options) {
                  "refuse a run whose game has another SHA-256");
   app.add_option("--heartbeat-ms", options.heartbeat_ms, "heartbeat period")
       ->capture_default_str()
-      ->check(CLI::Range(10, 1000));
-  app.add_option("--batch", options.batch, "async: reinforcements per batch sample")
+      ->check(InRange(10, 1000));
+  app.add_option("--batch", options.batch,
+                 "async: reinforcements per batch sample (the default fills one UDP datagram; "
+                 "a larger sample would travel in fragments)")
       ->capture_default_str()
-      ->check(CLI::Range(8, 4000));
+      ->check(InRange(8, protocol::kWalkerBatchSize));
   app.add_option("--sweeps-per-step", options.sweeps_per_step,
                  "async: at most this many sweeps over the groups per real step (0: no cap)")
       ->capture_default_str()

@@ -33,6 +33,7 @@
 
 #include "common/net/metrics_endpoint.hpp"
 #include "common/net/service.hpp"
+#include "common/protocol/shard_view.hpp"
 
 namespace lamas::net {
 
@@ -43,7 +44,7 @@ struct WalkerOptions {
   std::uint64_t run_id = 0;
   std::string expect_game_hash;
   int heartbeat_ms = 200;
-  int batch = 2048;               // async: reinforcements per sample (~32 KB)
+  int batch = protocol::kWalkerBatchSize;  // async: reinforcements per sample (one datagram)
   double sweeps_per_step = 1.0;   // async: 0 = no cap
   int nice = 0;                   // added to the process's niceness at start (nice(2))
   bool verbose = false;

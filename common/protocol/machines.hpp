@@ -30,6 +30,7 @@
 #include "common/automata/probability_table.hpp"
 #include "common/protocol/role.hpp"
 #include "common/protocol/run_spec.hpp"
+#include "common/protocol/shard_view.hpp"
 #include "common/protocol/store_core.hpp"
 
 namespace lamas::protocol {
@@ -118,7 +119,7 @@ struct WalkerConfig {
   std::uint64_t run_id = 0;           // 0: the first run seen
   std::string expect_game_hash;
   Time heartbeat = milliseconds(200);
-  int batch = 2048;                   // async: reinforcements per batch
+  int batch = kWalkerBatchSize;       // async: reinforcements per batch (one datagram)
   double sweeps_per_step = 1.0;       // async: pace cap (0: none)
   std::uint64_t incarnation = 0;      // fresh per process start (batches are deduplicated by it)
   bool verbose = false;               // log every assignment taken

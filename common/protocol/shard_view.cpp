@@ -15,7 +15,8 @@ std::uint32_t ShardCount(std::uint32_t total, std::uint32_t shard_size) {
 std::uint32_t ShardSizeFor(int max_actions) {
   LAMAS_CHECK(max_actions >= 1, "an automaton has at least one action");
   const std::uint64_t per_automaton = ShardPayloadBytes(1, static_cast<std::uint64_t>(max_actions));
-  return static_cast<std::uint32_t>(std::max<std::uint64_t>(1, kShardBudgetBytes / per_automaton));
+  return static_cast<std::uint32_t>(
+      std::max<std::uint64_t>(1, kDatagramBudgetBytes / per_automaton));
 }
 
 ShardRange RangeOfShard(std::uint32_t shard, std::uint32_t total, std::uint32_t shard_size) {

@@ -37,9 +37,16 @@ inline std::uint64_t ShardPayloadBytes(std::uint64_t automata, std::uint64_t pro
 // included, in one datagram and a larger one in fragments of a datagram each,
 // and a whole-table publication costs the store mostly per datagram and
 // reader (docs/dds-figures.md, "Shards that fill a datagram"). This is the
-// automata's share of the datagram (ShardPayloadBytes); the sample's other
-// fields (at most 200 bytes) and the RTPS headers fit in the rest.
-inline constexpr std::uint64_t kShardBudgetBytes = 62'000;
+// share of the datagram for a sample's array (the automata, ShardPayloadBytes;
+// a batch's reinforcements); the sample's other fields (at most 200 bytes)
+// and the RTPS headers fit in the rest.
+inline constexpr std::uint64_t kDatagramBudgetBytes = 62'000;
+// An async walker's batch fills a datagram too, since the store pays mostly
+// per sample received: a Reinforcement is 16 bytes of CDR (the automaton, the
+// action, 3 bytes of padding, beta), so 3,875 of them.
+inline constexpr std::uint64_t kReinforcementWireBytes = 16;
+inline constexpr int kWalkerBatchSize =
+    static_cast<int>(kDatagramBudgetBytes / kReinforcementWireBytes);
 // Automata per shard of a table whose widest automaton has `max_actions`
 // actions (>= 1): 1,878 for four actions.
 std::uint32_t ShardSizeFor(int max_actions);

@@ -93,9 +93,9 @@ struct StoreSeat {
 StoreSeat SeatOf(const RunSpec& spec, int partition);
 
 // The most reinforcements one batch may carry: a lockstep batch holds at most
-// one per automaton, an async walker sends --batch (default 2048) at a time, so
-// anything past max(4096, 4 * automata) is hostile or broken. It keeps one
-// sample from monopolising the store.
+// one per automaton, an async walker sends --batch (default kWalkerBatchSize,
+// 3,875) at a time, so anything past max(4096, 4 * automata) is hostile or
+// broken. It keeps one sample from monopolising the store.
 std::size_t BatchLimit(const RunSpec& spec);
 
 // False (and the matching counter incremented) when the batch is of another

@@ -266,6 +266,10 @@ TEST(RoleServices, ANumberOutOfRangeIsOneLineNamingTheBoundAndExitCode2) {
       {"lamas-agent --agent -2", "--agent: must be >= 0, got -2"},
       {"lamas-walker --sweeps-per-step -1", "--sweeps-per-step: must be >= 0, got -1"},
       {"lamas-walker --nice 20", "--nice: must be in [0, 19], got 20"},
+      {"lamas-walker --batch 3876", "--batch: must be in [8, 3875], got 3876"},
+      {"lamas-walker --heartbeat-ms 5", "--heartbeat-ms: must be in [10, 1000], got 5"},
+      {"lamas-store --max-walker-lag -2", "--max-walker-lag: must be >= -1, got -2"},
+      {"lamas-store --walker-pace -0.5", "--walker-pace: must be >= 0, got -0.5"},
   };
   for (const auto& [command, refusal] : cases) {
     const std::string service = command.substr(0, command.find(' '));

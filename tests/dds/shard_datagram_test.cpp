@@ -1,6 +1,7 @@
 // A shard is sized to travel in one UDP datagram (common/protocol/shard_view.hpp,
-// ShardSizeFor): Fast DDS 2.9.1 sends a sample of up to 65,500 bytes, RTPS
-// headers included, in one datagram, and a larger one in fragments.
+// ShardSizeFor), and so is an async walker's batch (kWalkerBatchSize): Fast
+// DDS 2.9.1 sends a sample of up to 65,500 bytes, RTPS headers included, in
+// one datagram, and a larger one in fragments.
 #include <fastdds/rtps/common/SerializedPayload.h>
 #include <gtest/gtest.h>
 
@@ -35,11 +36,38 @@ wire::AutomatonShard WidestShard(int actions) {
   return shard;
 }
 
-std::uint32_t SerializedBytes(wire::AutomatonShard& shard) {
-  wire::AutomatonShardPubSubType type;
-  eprosima::fastrtps::rtps::SerializedPayload_t payload(type.getSerializedSizeProvider(&shard)());
-  EXPECT_TRUE(type.serialize(&shard, &payload));
+// A full walker batch with every other field at its largest: 64-character
+// source and game hash.
+wire::ReinforcementBatch WidestBatch() {
+  wire::ReinforcementBatch batch;
+  batch.source(std::string(64, 'w'));
+  batch.role(wire::SOURCE_ROLE_WALKER);
+  batch.agent(~0U);
+  batch.incarnation(~0ULL);
+  batch.run_id(~0ULL);
+  batch.game_hash(std::string(64, 'f'));
+  batch.step(~0ULL);
+  batch.batch(~0ULL);
+  batch.partition(~0U);
+  wire::Reinforcement r;
+  r.automaton(~0U);
+  r.action(255);
+  r.beta(1.0);
+  batch.reinforcements(
+      std::vector<wire::Reinforcement>(static_cast<std::size_t>(kWalkerBatchSize), r));
+  return batch;
+}
+
+template <class PubSubType, class T>
+std::uint32_t SerializedBytes(T& sample) {
+  PubSubType type;
+  eprosima::fastrtps::rtps::SerializedPayload_t payload(type.getSerializedSizeProvider(&sample)());
+  EXPECT_TRUE(type.serialize(&sample, &payload));
   return payload.length;
+}
+
+std::uint32_t SerializedBytes(wire::AutomatonShard& shard) {
+  return SerializedBytes<wire::AutomatonShardPubSubType>(shard);
 }
 
 TEST(ShardSize, AFullShardOfTheWidestAutomataFitsOneDatagramWithItsHeaders) {
@@ -55,6 +83,20 @@ TEST(ShardSize, AShardOfFourActionAutomataFillsMostOfItsDatagram) {
   wire::AutomatonShard shard = WidestShard(4);
   EXPECT_GE(SerializedBytes(shard), kDatagramBytes * 9 / 10);
   EXPECT_EQ(ShardSizeFor(4), 1878u);
+}
+
+TEST(WalkerBatch, AFullWalkerBatchFitsOneDatagramWithItsHeaders) {
+  wire::ReinforcementBatch batch = WidestBatch();
+  EXPECT_LE(SerializedBytes<wire::ReinforcementBatchPubSubType>(batch) + kRtpsHeaderBytes,
+            kDatagramBytes);
+}
+
+TEST(WalkerBatch, AFullWalkerBatchFillsMostOfItsDatagram) {
+  // The store pays mostly per sample received (docs/dds-figures.md, "Walker
+  // batches that fill a datagram"): half this size doubles its samples.
+  wire::ReinforcementBatch batch = WidestBatch();
+  EXPECT_GE(SerializedBytes<wire::ReinforcementBatchPubSubType>(batch), kDatagramBytes * 9 / 10);
+  EXPECT_EQ(kWalkerBatchSize, 3875);
 }
 
 }  // namespace
