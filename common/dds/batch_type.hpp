@@ -5,9 +5,10 @@
 // such readers), so a reader finds a received batch's instance by decoding the
 // whole sample into its history's key object, on the receive thread, before
 // take() decodes it again: 11% of the store's CPU on the 16x16 grid, where a
-// batch holds 2048 reinforcements. Here the key object (the one sample the
-// history makes with createData) gets only the key, `source`, the IDL's
-// first member; every other sample decodes as generated.
+// batch then held 2048 reinforcements (kWalkerBatchSize now). Here the key
+// object (the one sample the history makes with createData) gets only the
+// key, `source`, the IDL's first member; every other sample decodes as
+// generated.
 #pragma once
 
 #include <mutex>
