@@ -38,6 +38,7 @@
 
 #include "common/algorithms/episode_driver.hpp"
 #include "common/core/error.hpp"
+#include "common/core/number_text.hpp"
 #include "common/persistence/checkpoint_schedule.hpp"
 #include "common/persistence/checkpoint_table.hpp"
 #include "common/protocol/assignment.hpp"
@@ -371,7 +372,7 @@ class StoreMachine::Impl {
   // Held batches go in once the walkers have caught up, or after
   // walker_lag_wait (a walker that is alive but stuck), or when no walker is
   // left or the run ends.
-  void release_held(Time now) {
+  void release_held(Time now, Outbox& out) {
     while (!held_.empty()) {
       const HeldBatch& front = held_.front();
       const bool waited_out = now - front.since >= config_.walker_lag_wait;
@@ -379,12 +380,29 @@ class StoreMachine::Impl {
         break;
       if (walker_paced() && waited_out) {
         ++counters_.walker_wait_timeouts;
+        log_wait_ran_out(front.batch.step(), out);
         const auto lag = static_cast<std::uint64_t>(config_.max_walker_lag);
         count_sweeps_from(front.batch.step() + 1 > lag ? front.batch.step() + 1 - lag : 0);
       }
       apply_async(front.batch);
       held_.pop_front();
     }
+  }
+
+  // Each wait that runs out stalls the agents for walker_lag_wait: said at the
+  // 1st, 10th, 100th, ... with what to change when it keeps happening.
+  void log_wait_ran_out(std::uint64_t step, Outbox& out) const {
+    std::uint64_t count = counters_.walker_wait_timeouts;
+    while (count % 10 == 0) count /= 10;
+    if (count != 1) return;
+    out.log(
+        "an agent's update of step " + std::to_string(step) + " waited " + WalkerLagWaitText() +
+        " for the walkers' dummy work (" + std::to_string(counters_.walker_wait_timeouts) +
+        (counters_.walker_wait_timeouts == 1 ? " such wait" : " such waits") +
+        " so far): the walkers sweep slower than --walker-pace " +
+        ShortestText(config_.walker_pace) +
+        " per step or are stuck; if they run a lower --sweeps-per-step, give the store the same "
+        "--walker-pace");
   }
 
   // Async: the agents' progress, for agents acting on tables that hold their
@@ -460,7 +478,7 @@ class StoreMachine::Impl {
       }
       report_wait(now, out);
     } else {
-      release_held(now);
+      release_held(now, out);
       follow_async();
       if (schedule_ && schedule_->due(run_step(), AsTimePoint(now))) checkpoint(now, out);
       if (publish_due(now)) publish_changed(now, out);

@@ -544,6 +544,8 @@ class AsyncStore : public ::testing::Test {
       if (auto* shard = std::get_if<wire::AutomatonShard>(std::get_if<Payload>(&e))) {
         last_agent_steps_ = shard->agent_steps();
         ++shards_;
+      } else if (const auto* line = std::get_if<LogLine>(&e)) {
+        logs_.push_back(line->text);
       }
     }
   }
@@ -572,6 +574,7 @@ class AsyncStore : public ::testing::Test {
   Time now_{0};
   std::uint64_t last_agent_steps_ = ~0ull;
   int shards_ = 0;
+  std::vector<std::string> logs_;
 };
 
 TEST_F(AsyncStore, AMeasuredWriteCostSpacesThePublicationsByFourTimesIt) {
@@ -674,6 +677,35 @@ TEST_F(PacedAsyncStore, AHeldUpdateGoesInAfterTheWaitWhenTheWalkersDoNotCatchUp)
   advance(1);
   EXPECT_EQ(store_.updates_applied(), 2 * kLag + 2);
   EXPECT_EQ(store_.counters().walker_wait_timeouts, 2u);
+}
+
+// A wait that runs out stalls the agents for 250 ms: the store says so at the
+// 1st, 10th, 100th, ... and names the flags that fix a pace mismatch.
+TEST_F(PacedAsyncStore, AWaitThatRunsOutIsLoggedAtTheFirstAndEveryTenfoldCount) {
+  std::uint64_t step = 0;
+  for (; step <= kLag; ++step) agents_reinforce(step);
+  logs_.clear();
+  advance(250);
+  ASSERT_EQ(store_.counters().walker_wait_timeouts, 2u);
+  ASSERT_EQ(logs_.size(), 1u);
+  EXPECT_EQ(
+      logs_[0],
+      "an agent's update of step " + std::to_string(kLag) + " waited " + WalkerLagWaitText() +
+          " for the walkers' dummy work (1 such wait so far): the walkers sweep slower than "
+          "--walker-pace 1 per step or are stuck; if they run a lower --sweeps-per-step, give "
+          "the store the same --walker-pace");
+  for (std::uint64_t beat = 1; beat < 20 && store_.counters().walker_wait_timeouts < 10; ++beat) {
+    wire::WalkerHeartbeat alive;  // the walker stays in the roster, only slow
+    alive.walker("walker-a");
+    alive.run_id(spec_.run_id);
+    alive.beat(beat);
+    feed(alive);
+    agents_reinforce(step++);
+    advance(250);
+  }
+  ASSERT_EQ(store_.counters().walker_wait_timeouts, 10u);
+  ASSERT_EQ(logs_.size(), 2u) << "one line for the 1st and one for the 10th, none between";
+  EXPECT_NE(logs_[1].find("(10 such waits so far)"), std::string::npos) << logs_[1];
 }
 
 // The walkers' pace cap never lets them make up a sweep they missed (a lost
