@@ -10,6 +10,7 @@
 
 #include "common/core/error.hpp"
 #include "common/core/number_text.hpp"
+#include "common/protocol/machines.hpp"
 #include "common/protocol/run_spec.hpp"
 #include "services/lamas/train_summary.hpp"
 
@@ -158,8 +159,14 @@ std::string LaunchHumanSummary(const LaunchSummaryInput& in) {
          << RoundedText(called_for / 1e6, 3) << " M updates the steps call for ("
          << RoundedText(100.0 * applied / called_for, 3) << "%)"
          << (applied < kKeptUpShare * called_for ? ": the walkers did not keep up with the steps"
-                                                 : "")
-         << "\n";
+                                                 : "");
+    // Each wait that ran out stalled the agents (StoreConfig::walker_lag_wait).
+    if (const double waits = dds.number("store_walker_wait_timeouts"); waits > 0) {
+      text << "; " << static_cast<long long>(waits)
+           << (waits == 1 ? " agent update" : " agent updates") << " waited the whole "
+           << protocol::WalkerLagWaitText() << " for the walkers (see the store's log)";
+    }
+    text << "\n";
   }
   if (dds.has_number("resumed_at_step") && dds.number("resumed_at_step") >= 0) {
     const bool replayed = dds.flag("resumed_episodes_replayed");

@@ -14,9 +14,10 @@ if(LAMAS_WITH_DDS)
   add_dependencies(lamas_cli_test lamas-walker)
 endif()
 
-# The field table and the supervisor's decisions, in process.
+# The field table, the supervisor's decisions and the launch summary, in process.
 if(LAMAS_WITH_DDS)
   lamas_add_test(NAME lamas_cli_unit_test SRCS run_config_test.cpp supervision_test.cpp launch_checks_test.cpp
+    launch_summary_test.cpp
     DEPS lamas_cli lamas::test_support)
   target_compile_definitions(lamas_cli_unit_test PRIVATE LAMAS_DEPLOY_DIR="${PROJECT_SOURCE_DIR}/deploy")
 endif()
