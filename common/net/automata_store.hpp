@@ -30,7 +30,8 @@ struct StoreOptions {
   int stats_ms = 500;              // StoreStats period
   int walker_timeout_ms = 1000;    // a walker silent this long is dropped (issue 5: ~1 s)
   int max_walker_lag = protocol::kMaxWalkerLag;  // async: StoreConfig::max_walker_lag (-1: off)
-  double walker_pace = 1.0;  // async: the walkers' --sweeps-per-step (0: no cap, no pacing)
+  // async: the walkers' --sweeps-per-step (0: no cap, no pacing)
+  double walker_pace = protocol::kWalkerPace;
   bool verbose = false;
   std::string partition = "0/1";   // --partition i/K: this store's part of the table (issue 14)
   // Checkpoints (issue 5): "" = none. Written before the version they hold is

@@ -33,6 +33,7 @@
 
 #include "common/net/metrics_endpoint.hpp"
 #include "common/net/service.hpp"
+#include "common/protocol/machines.hpp"
 #include "common/protocol/shard_view.hpp"
 
 namespace lamas::net {
@@ -45,7 +46,7 @@ struct WalkerOptions {
   std::string expect_game_hash;
   int heartbeat_ms = 200;
   int batch = protocol::kWalkerBatchSize;  // async: reinforcements per sample (one datagram)
-  double sweeps_per_step = 1.0;   // async: 0 = no cap
+  double sweeps_per_step = protocol::kWalkerPace;  // async: 0 = no cap
   int nice = 0;                   // added to the process's niceness at start (nice(2))
   bool verbose = false;
 };

@@ -71,12 +71,16 @@ inline constexpr std::int64_t kStepLogMaxValues = std::int64_t{1} << 23;
 inline constexpr int kMaxWalkerLag = 16;
 // ... and the longest an agent's update waits for them.
 inline constexpr Time kWalkerLagWait = std::chrono::milliseconds(250);
-// "250 ms", for the flags' help.
-inline std::string WalkerLagWaitText() {
-  return std::to_string(
-             std::chrono::duration_cast<std::chrono::milliseconds>(kWalkerLagWait).count()) +
+// "250 ms", for the flags' help and the store's log.
+inline std::string WalkerLagWaitText(Time wait = kWalkerLagWait) {
+  return std::to_string(std::chrono::duration_cast<std::chrono::milliseconds>(wait).count()) +
          " ms";
 }
+// Async: the sweeps over its dummy groups a walker makes per real step
+// (lamas-walker --sweeps-per-step), and so the dummy work the store holds an
+// agent's update for (lamas-store --walker-pace); lamas launch's --walker-pace
+// sets both.
+inline constexpr double kWalkerPace = 1.0;
 
 struct StoreConfig {
   int partition = 0;                  // this store's partition of the table ...
@@ -99,7 +103,7 @@ struct StoreConfig {
   // (counted in sweeps of every dummy group at walker_pace sweeps per step),
   // or after walker_lag_wait; -1 (or walker_pace 0): never held.
   int max_walker_lag = kMaxWalkerLag;
-  double walker_pace = 1.0;
+  double walker_pace = kWalkerPace;
   Time walker_lag_wait = kWalkerLagWait;
   bool verbose = false;               // log every reassignment of the walkers
   std::optional<Resumed> resume;      // the checkpoint found at start, if any
@@ -120,7 +124,7 @@ struct WalkerConfig {
   std::string expect_game_hash;
   Time heartbeat = milliseconds(200);
   int batch = kWalkerBatchSize;       // async: reinforcements per batch (one datagram)
-  double sweeps_per_step = 1.0;       // async: pace cap (0: none)
+  double sweeps_per_step = kWalkerPace;  // async: pace cap (0: none)
   std::uint64_t incarnation = 0;      // fresh per process start (batches are deduplicated by it)
   bool verbose = false;               // log every assignment taken
 };

@@ -395,11 +395,9 @@ class StoreMachine::Impl {
     std::uint64_t count = counters_.walker_wait_timeouts;
     while (count % 10 == 0) count /= 10;
     if (count != 1) return;
-    const auto wait =
-        std::chrono::duration_cast<std::chrono::milliseconds>(config_.walker_lag_wait);
     out.log(
         "an agent's update of step " + std::to_string(step) + " waited " +
-        std::to_string(wait.count()) + " ms" + " for the walkers' dummy work (" +
+        WalkerLagWaitText(config_.walker_lag_wait) + " for the walkers' dummy work (" +
         std::to_string(counters_.walker_wait_timeouts) +
         (counters_.walker_wait_timeouts == 1 ? " such wait" : " such waits") +
         " so far): the walkers sweep slower than --walker-pace " +

@@ -90,7 +90,8 @@ std::vector<ChildCommand> LaunchPlan(const LaunchOptions& o, int num_agents) {
     if (o.max_walker_lag != protocol::kMaxWalkerLag) {
       store.insert(store.end(), {"--max-walker-lag", std::to_string(o.max_walker_lag)});
     }
-    if (o.walker_pace != 1.0) store.insert(store.end(), {"--walker-pace", Number(o.walker_pace)});
+    if (o.walker_pace != protocol::kWalkerPace)
+      store.insert(store.end(), {"--walker-pace", Number(o.walker_pace)});
     plan.push_back({o.stores == 1 ? "store" : "store-" + std::to_string(p), "lamas-store", store});
   }
   std::vector<std::string> referee = {"--mode", o.mode};
@@ -109,7 +110,8 @@ std::vector<ChildCommand> LaunchPlan(const LaunchOptions& o, int num_agents) {
     plan.push_back({"agent-" + std::to_string(i), "lamas-agent", with_node(agent)});
   }
   std::vector<std::string> walker = node;
-  if (o.walker_pace != 1.0) walker.insert(walker.end(), {"--sweeps-per-step", Number(o.walker_pace)});
+  if (o.walker_pace != protocol::kWalkerPace)
+    walker.insert(walker.end(), {"--sweeps-per-step", Number(o.walker_pace)});
   const bool async = protocol::ParseMode(o.mode, "--mode") == protocol::RunMode::kAsync;
   const int nice = o.walker_nice >= 0 ? o.walker_nice : (async ? kAsyncWalkerNice : 0);
   if (nice > 0) walker.insert(walker.end(), {"--nice", std::to_string(nice)});
@@ -272,7 +274,7 @@ void RunLaunch(LaunchOptions o) {
   if (mode == protocol::RunMode::kLockstep && o.max_walker_lag != protocol::kMaxWalkerLag) {
     warnings.push_back("--max-walker-lag has no effect with --mode lockstep");
   }
-  if (mode == protocol::RunMode::kLockstep && o.walker_pace != 1.0) {
+  if (mode == protocol::RunMode::kLockstep && o.walker_pace != protocol::kWalkerPace) {
     warnings.push_back("--walker-pace has no effect with --mode lockstep");
   }
   if (o.wait_walkers > o.walkers) {

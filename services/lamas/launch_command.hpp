@@ -60,7 +60,7 @@ struct LaunchOptions {
   int stores = 1;            // store partitions (lamas-store --partition i/K each)
   int wait_walkers = 0;      // the referee's --wait-walkers (0: whoever is there after its start grace)
   double start_grace_s = -1; // the referee's --start-grace (-1: its default, 2 s)
-  double walker_pace = 1.0;  // async: walkers' --sweeps-per-step (0: no cap)
+  double walker_pace = protocol::kWalkerPace;  // async: walkers' --sweeps-per-step (0: no cap)
   int walker_nice = -1;      // walkers' --nice (-1: kAsyncWalkerNice in async, 0 in lockstep)
   int domain = 0;
   std::string run_name;  // --run: the run's name on the domain ("" = a fresh one)
