@@ -7,7 +7,8 @@
 //   | lamas/game_spec           | GameSpec           | referee -> all (durable)       |
 //   | lamas/tick                | Tick               | referee -> all                 |
 //   | lamas/action              | AgentAction        | agents -> referee              |
-//   | lamas/transition          | Transition         | referee -> agents              |
+//   | lamas/transition          | Transition         | referee -> agents, store,      |
+//   |                           | (+ the next Tick)  | walkers (role.hpp)             |
 //   | lamas/reinforcement       | ReinforcementBatch | agents, walkers -> store (0)   |
 //   | lamas/reinforcement/P     | ReinforcementBatch | ... -> store partition P > 0   |
 //   | lamas/automaton_shard     | AutomatonShard     | store -> all (durable)         |

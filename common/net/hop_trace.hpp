@@ -38,8 +38,16 @@ class HopTrace {
     if (enabled()) record(event, -1, 0, 0);
   }
   // `at`: when it happened, if not now (kArrive: on DDS's receive thread).
+  // A Transition carrying the next Tick is also that Tick's event, at the same time.
   void note(Event event, const protocol::Payload& payload, std::int64_t at = 0) {
-    if (enabled()) record(event, static_cast<int>(protocol::TopicOf(payload)), StepOf(payload), at);
+    if (!enabled()) return;
+    if (at == 0) at = Now();
+    record(event, static_cast<int>(protocol::TopicOf(payload)), StepOf(payload), at);
+    const auto* transition = std::get_if<wire::Transition>(&payload);
+    if (transition != nullptr && !transition->next_tick().empty()) {
+      record(event, static_cast<int>(protocol::Topic::kTick),
+             transition->next_tick().front().step(), at);
+    }
   }
 
  private:

@@ -235,7 +235,9 @@ class AgentMachine::Impl {
 AgentMachine::AgentMachine(AgentConfig config) : impl_(std::make_unique<Impl>(std::move(config))) {}
 AgentMachine::~AgentMachine() = default;
 void AgentMachine::start(Time, Outbox&) {}
-void AgentMachine::on_input(Time now, const Input& input, Outbox& out) { impl_->on_input(now, input, out); }
+void AgentMachine::on_input(Time now, const Input& input, Outbox& out) {
+  ForEachUnfolded(input, [&](const Input& in) { impl_->on_input(now, in, out); });
+}
 void AgentMachine::on_timer(Time now, Outbox& out) { impl_->on_timer(now, out); }
 Time AgentMachine::next_timer() const { return impl_->next_timer(); }
 bool AgentMachine::finished() const { return impl_->finished(); }

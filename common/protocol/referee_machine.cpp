@@ -5,10 +5,10 @@
 // kTransition, actor 0) (step_rules.hpp), the driver advanced; an episode ends
 // on the driver's rule and is judged on the table after its last step.
 //   lockstep  step t + 1 is played only on the whole table at version t + 1,
-//             i.e. after every update of step t; its Tick goes out with
-//             Transition(t), ahead of that table (agents and walkers hold it
-//             until the table arrives), except after an episode's last step,
-//             whose table the episode is judged on
+//             i.e. after every update of step t; its Tick goes out in
+//             Transition(t) (FoldNextTicks, role.hpp), ahead of that table
+//             (agents and walkers hold it until the table arrives), except
+//             after an episode's last step, whose table the episode is judged on
 //   async     steps follow one another as soon as the actions are in; the run
 //             ends on the store's final table
 // A stalled step is announced again every `retick`; an agent that does not
@@ -598,9 +598,22 @@ class RefereeMachine::Impl {
 
 RefereeMachine::RefereeMachine(RefereeConfig config) : impl_(std::make_unique<Impl>(*this, std::move(config))) {}
 RefereeMachine::~RefereeMachine() = default;
-void RefereeMachine::start(Time now, Outbox& out) { impl_->start(now, out); }
-void RefereeMachine::on_input(Time now, const Input& input, Outbox& out) { impl_->on_input(now, input, out); }
-void RefereeMachine::on_timer(Time now, Outbox& out) { impl_->on_timer(now, out); }
+// Every entry folds the Ticks it publishes into the Transitions before them.
+void RefereeMachine::start(Time now, Outbox& out) {
+  const std::size_t from = out.effects.size();
+  impl_->start(now, out);
+  FoldNextTicks(out, from);
+}
+void RefereeMachine::on_input(Time now, const Input& input, Outbox& out) {
+  const std::size_t from = out.effects.size();
+  impl_->on_input(now, input, out);
+  FoldNextTicks(out, from);
+}
+void RefereeMachine::on_timer(Time now, Outbox& out) {
+  const std::size_t from = out.effects.size();
+  impl_->on_timer(now, out);
+  FoldNextTicks(out, from);
+}
 Time RefereeMachine::next_timer() const { return impl_->next_timer(); }
 bool RefereeMachine::finished() const { return impl_->finished(); }
 const RunSpec& RefereeMachine::spec() const { return impl_->spec(); }

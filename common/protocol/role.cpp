@@ -11,6 +11,28 @@ const char* TopicName(Topic topic) {
   return kNames[static_cast<std::size_t>(topic)];
 }
 
+void FoldNextTicks(Outbox& out, std::size_t from) {
+  std::vector<Effect>& effects = out.effects;
+  wire::Transition* open = nullptr;  // the last Transition that holds no Tick yet
+  std::size_t kept = from;
+  for (std::size_t i = from; i < effects.size(); ++i) {
+    auto* payload = std::get_if<Payload>(&effects[i]);
+    auto* tick = payload != nullptr ? std::get_if<wire::Tick>(payload) : nullptr;
+    if (tick != nullptr && open != nullptr && open->run_id() == tick->run_id() &&
+        open->step() + 1 == tick->step()) {
+      open->next_tick().push_back(std::move(*tick));
+      open = nullptr;
+      continue;  // folded: the effect goes
+    }
+    if (kept != i) effects[kept] = std::move(effects[i]);
+    auto* moved = std::get_if<Payload>(&effects[kept]);
+    auto* transition = moved != nullptr ? std::get_if<wire::Transition>(moved) : nullptr;
+    if (transition != nullptr) open = transition->next_tick().empty() ? transition : nullptr;
+    ++kept;
+  }
+  effects.erase(effects.begin() + static_cast<std::ptrdiff_t>(kept), effects.end());
+}
+
 const char* RoleName(RoleKind kind) {
   switch (kind) {
     case RoleKind::kReferee: return "referee";
@@ -29,8 +51,9 @@ std::vector<Topic> TopicsReadBy(RoleKind kind, int partitions) {
                                             T::kEpisodeReport, T::kTransition};
   static const std::vector<Topic> kAgent = {T::kGameSpec, T::kTick, T::kTransition, T::kShard,
                                             T::kEpisodeReport};
-  static const std::vector<Topic> kWalker = {T::kGameSpec, T::kTick, T::kShard, T::kAssignment,
-                                             T::kEpisodeReport};
+  // Walkers read Transitions for the Ticks they carry (FoldNextTicks).
+  static const std::vector<Topic> kWalker = {T::kGameSpec, T::kTick,       T::kTransition,
+                                             T::kShard,    T::kAssignment, T::kEpisodeReport};
   static const std::vector<Topic> kMonitor = {T::kGameSpec, T::kEpisodeReport, T::kStoreStats};
   switch (kind) {
     case RoleKind::kReferee: return kReferee;

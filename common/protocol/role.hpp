@@ -142,6 +142,30 @@ struct Outbox {
   void log(std::string text) { effects.emplace_back(LogLine{std::move(text)}); }
 };
 
+// The referee's Tick(t + 1) rides in Transition(t) when both go out in the
+// same effects (wire version 6, Transition.next_tick): each reader of the step
+// wakes once, not twice, and the referee sends one sample to each fewer.
+// FoldNextTicks folds every Tick of out.effects[from, end) into the last
+// earlier Transition there of the step before it and the same run that holds
+// no Tick yet; other Ticks stay as they are (an episode's first step, a step
+// announced again without its predecessor).
+void FoldNextTicks(Outbox& out, std::size_t from = 0);
+
+// What a reader's role takes a delivery as: a Transition carrying a Tick is
+// the Transition and then that Tick (from the same writer), anything else
+// itself. `handle` is called with each, in that order.
+template <class Handle>
+void ForEachUnfolded(const Input& input, Handle&& handle) {
+  const auto* delivery = std::get_if<Delivery>(&input);
+  const auto* transition = delivery != nullptr && delivery->payload != nullptr
+                               ? std::get_if<wire::Transition>(delivery->payload)
+                               : nullptr;
+  handle(input);
+  if (transition == nullptr || transition->next_tick().empty()) return;
+  const Payload tick(std::in_place_type<wire::Tick>, transition->next_tick().front());
+  handle(Input(Delivery{&tick, delivery->writer}));
+}
+
 class Role {
  public:
   virtual ~Role() = default;

@@ -986,7 +986,9 @@ class StoreMachine::Impl {
 StoreMachine::StoreMachine(StoreConfig config) : impl_(std::make_unique<Impl>(*this, std::move(config))) {}
 StoreMachine::~StoreMachine() = default;
 void StoreMachine::start(Time, Outbox&) {}
-void StoreMachine::on_input(Time now, const Input& input, Outbox& out) { impl_->on_input(now, input, out); }
+void StoreMachine::on_input(Time now, const Input& input, Outbox& out) {
+  ForEachUnfolded(input, [&](const Input& in) { impl_->on_input(now, in, out); });
+}
 void StoreMachine::on_timer(Time now, Outbox& out) { impl_->on_timer(now, out); }
 Time StoreMachine::next_timer() const { return impl_->next_timer(); }
 bool StoreMachine::finished() const { return impl_->finished(); }

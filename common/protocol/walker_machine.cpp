@@ -260,7 +260,9 @@ class WalkerMachine::Impl {
 WalkerMachine::WalkerMachine(WalkerConfig config) : impl_(std::make_unique<Impl>(*this, std::move(config))) {}
 WalkerMachine::~WalkerMachine() = default;
 void WalkerMachine::start(Time, Outbox&) {}
-void WalkerMachine::on_input(Time now, const Input& input, Outbox& out) { impl_->on_input(now, input, out); }
+void WalkerMachine::on_input(Time now, const Input& input, Outbox& out) {
+  ForEachUnfolded(input, [&](const Input& in) { impl_->on_input(now, in, out); });
+}
 void WalkerMachine::on_timer(Time now, Outbox& out) { impl_->on_timer(now, out); }
 Time WalkerMachine::next_timer() const { return impl_->next_timer(); }
 bool WalkerMachine::finished() const { return impl_->finished(); }

@@ -54,10 +54,16 @@ protocol::Payload RogueNode::sample() {
     case 1: {
       wire::Tick tick;
       tick.run_id(other_.run_id);
-      tick.step(rng_.below(1000));
+      tick.step(1 + rng_.below(1000));
       tick.old_state(0);
       tick.dummies_act(true);
-      return tick;
+      if (rng_.chance(0.5)) return tick;
+      // The same Tick inside another run's Transition (wire version 6).
+      wire::Transition transition;
+      transition.run_id(other_.run_id);
+      transition.step(tick.step() - 1);
+      transition.next_tick().push_back(tick);
+      return transition;
     }
     default:
       return protocol::MakeShard(other_, *table_, 0, 1 + rng_.below(1000), 0);

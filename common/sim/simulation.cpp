@@ -209,9 +209,13 @@ class Schedule : public ClusterHooks {
       return std::make_unique<MonitorSink>([this](const wire::EpisodeReport& r) { reports_.received(r); });
     });
     if (plan_.rogue) {
-      rogue_ = add("rogue", RoleKind::kMonitor, [this](std::uint32_t) {
-        return std::make_unique<RogueNode>(spec_, layout_, rng_.split(), Ms(150), [this] { return !finished_; });
-      }, MaskOf({Topic::kReinforcement, Topic::kTick, Topic::kShard}));
+      rogue_ = add(
+          "rogue", RoleKind::kMonitor,
+          [this](std::uint32_t) {
+            return std::make_unique<RogueNode>(spec_, layout_, rng_.split(), Ms(150),
+                                               [this] { return !finished_; });
+          },
+          MaskOf({Topic::kReinforcement, Topic::kTick, Topic::kTransition, Topic::kShard}));
     }
     if (config_.wan_max > Time(0)) {
       Network& net = cluster_.network();

@@ -12,7 +12,8 @@
  *       least once. A volatile stream (Tick, Transition, AgentAction) is seen
  *       from the moment that writer matched this reader: DDS keeps no history
  *       for late readers there. Steps are counted once each: the referee
- *       re-announces a stalled step's Tick and Transition.
+ *       re-announces a stalled step's Tick and Transition. A Tick is seen on
+ *       its own topic or inside the Transition of the step before it.
  *   cyclone_peer inject DOMAIN TIMEOUT_S BATCHES
  *       waits for the run's GameSpec and the store's reinforcement reader, then
  *       writes BATCHES ReinforcementBatches with a wrong run id, and ends once
@@ -23,8 +24,9 @@
  * error, 3 timed out.
  *
  * Only members present in every protocol-3 layout are read (run ids, hashes,
- * sizes, sequences); StoreStats' rejections are its name/value counters
- * other than duplicates and conflicts (common/protocol/store_core.cpp). */
+ * sizes, sequences), and protocol 6's Transition.next_tick; StoreStats'
+ * rejections are its name/value counters other than duplicates and conflicts
+ * (common/protocol/store_core.cpp). */
 #include <inttypes.h>
 #include <math.h>
 #include <stdarg.h>
@@ -181,6 +183,20 @@ static void OnSample(enum Topic topic, const void* sample) {
              s->rewards._length);
       }
       SeeIndex(&g.transition_steps, s->step);
+      /* Protocol 6: the next step's Tick may ride in the Transition. */
+      if (s->next_tick._length > 1)
+        Fail("Transition %" PRIu64 ": %" PRIu32 " next ticks", s->step, s->next_tick._length);
+      if (s->next_tick._length == 1) {
+        const lamas_wire_Tick* t = &s->next_tick._buffer[0];
+        SeeRunId(kTick, t->run_id);
+        if (t->step != s->step + 1)
+          Fail("Transition %" PRIu64 ": carries Tick %" PRIu64, s->step, t->step);
+        if (t->episode == s->episode && t->old_state != s->new_state) {
+          Fail("Transition %" PRIu64 ": ends in %" PRId32 ", its Tick starts in %" PRId32, s->step,
+               s->new_state, t->old_state);
+        }
+        SeeIndex(&g.tick_steps, t->step);
+      }
       break;
     }
     case kReinforcement: {

@@ -70,6 +70,8 @@ class InstantWire {
 
   std::vector<RunFinished> finished;
   std::vector<CheckpointWrite> checkpoints;  // the store's, in order
+  int ticks_alone = 0;                       // Ticks published on their own
+  int ticks_folded = 0;                      // Ticks published inside the Transition before them
 
  private:
   struct Node {
@@ -84,7 +86,13 @@ class InstantWire {
 
   void collect(std::size_t from, Outbox& out) {
     for (Effect& e : out.effects) {
-      if (auto* p = std::get_if<Payload>(&e)) queue_.push_back({from, std::move(*p)});
+      if (auto* p = std::get_if<Payload>(&e)) {
+        ticks_alone += std::holds_alternative<wire::Tick>(*p) ? 1 : 0;
+        const auto* transition = std::get_if<wire::Transition>(p);
+        ticks_folded +=
+            transition != nullptr ? static_cast<int>(transition->next_tick().size()) : 0;
+        queue_.push_back({from, std::move(*p)});
+      }
       if (auto* f = std::get_if<RunFinished>(&e)) finished.push_back(std::move(*f));
       if (auto* w = std::get_if<CheckpointWrite>(&e)) checkpoints.push_back(std::move(*w));
     }
@@ -151,6 +159,12 @@ void ExpectLockstepRunMatchesTrain(int walkers) {
   ASSERT_EQ(wire.finished.size(), 1u);
   EXPECT_EQ(wire.finished[0].episodes.size(), 30u);
   EXPECT_EQ(wire.finished[0].table_sha256, InProcessTableHash(game, config, 4)) << walkers << " walker(s)";
+  // Every step but an episode's first announced its Tick inside the step
+  // before's Transition (wire version 6), read by the walkers too.
+  int steps = 0;
+  for (const EpisodeMetrics& e : wire.finished[0].episodes) steps += e.steps;
+  EXPECT_EQ(wire.ticks_alone, 30);
+  EXPECT_EQ(wire.ticks_folded, steps - 30);
 }
 
 // The store's CheckpointWrites of a 30-episode lockstep run with two walkers
@@ -302,7 +316,7 @@ TEST(RoleMachines, LockstepRunWithNoWalkerEndsWithTheSameTable) { ExpectLockstep
 // Lockstep: Tick(t + 1) comes with Transition(t); the agent answers it from
 // version t and its reinforcement of step t, before the store publishes
 // version t + 1, with the action version t + 1 gives.
-TEST(RoleMachines, ALockstepAgentAnswersTheNextTickBeforeTheStorePublishesItsTable) {
+void ExpectTheAgentAnswersTheNextTickFromVersionT(bool folded) {
   const RunSpec spec = MakeRunSpec(LoadGame("gg1"), Proposed(5), /*seed=*/2, RunMode::kLockstep, /*run_id=*/7);
   const MarkovGame& game = *spec.game;
   AgentMachine agent(AgentConfig{});
@@ -345,12 +359,27 @@ TEST(RoleMachines, ALockstepAgentAnswersTheNextTickBeforeTheStorePublishesItsTab
   next.step(1);
   next.episode_step(1);
   next.old_state(move.outcome.next);
-  feed(Payload(ToTransition(spec, 0, 0, move)));
-  feed(Payload(next));
+  wire::Transition transition = ToTransition(spec, 0, 0, move);
+  if (folded) {
+    transition.next_tick().push_back(next);
+    feed(Payload(transition));
+  } else {
+    feed(Payload(transition));
+    feed(Payload(next));
+  }
   const std::vector<wire::AgentAction> answered = actions();
   ASSERT_EQ(answered.size(), 2u) << "no answer to Tick(1) on version 0";
   EXPECT_EQ(answered[1].step(), 1u);
   EXPECT_EQ(static_cast<int>(answered[1].action()), RealAction(spec, next_table, 1, next.old_state(), 0));
+}
+
+TEST(RoleMachines, ALockstepAgentAnswersTheNextTickBeforeTheStorePublishesItsTable) {
+  ExpectTheAgentAnswersTheNextTickFromVersionT(/*folded=*/false);
+}
+
+// The same Tick inside Transition(0) is taken as that Transition and then it.
+TEST(RoleMachines, ALockstepAgentAnswersATickInsideTheTransitionAsOneSentAfterIt) {
+  ExpectTheAgentAnswersTheNextTickFromVersionT(/*folded=*/true);
 }
 
 // An async walker plays its groups in the order of their states, whatever the

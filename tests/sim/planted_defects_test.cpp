@@ -104,10 +104,10 @@ TEST(PlantedDefects, RestartedStoreForgettingTheEpisodeLogIsFound) {
   // checkpoint: the referee finishes, the store and every other role never do.
   // (Seed 81 before the agents answered a step ahead of the store, 204 before
   // the store logged steps between full checkpoints and wrote a full one on
-  // resuming.)
+  // resuming, 20 before the Ticks rode inside the Transitions.)
   SimConfig config = SmallRun(RunMode::kLockstep, ParseFaults("crash"), /*episodes=*/50);
   config.factory = &factory;
-  ExpectFound(config, "liveness", /*expected_seed=*/20);
+  ExpectFound(config, "liveness", /*expected_seed=*/41);
 }
 
 TEST(PlantedDefects, WalkerKeepingStatesItWasReassignedAwayFromIsFound) {
