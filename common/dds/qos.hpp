@@ -2,18 +2,19 @@
 // The one table of endpoint QoS per topic kind (participant and transport
 // settings live in the XML profiles of deploy/profiles/). The rules:
 //
-//   | kind              | reliability | durability      | history        | instances x per-instance |
+//   | kind              | reliability | durability      | history        | instances x per-instance
+//   |
 //   |-------------------|-------------|-----------------|----------------|--------------------------|
-//   | GameSpec          | reliable    | transient-local | keep-last 1    | 1 x 1                    |
-//   | Tick, Transition  | reliable    | volatile        | keep-last 64   | 1 x 64                   |
-//   | Action            | reliable    | volatile        | keep-last 16   | 64 x 16                  |
-//   | Reinforcement     | reliable    | volatile        | keep-all       | 1024 x 64 (writer 1 x 64)|
-//   | AutomatonShard    | reliable    | transient-local | keep-last 1    | 8192 x 1                 |
-//   | StoreStats        | reliable    | transient-local | keep-last 1    | 1 x 1                    |
-//   | WalkerHeartbeat   | best-effort | volatile        | keep-last 1    | 1024 x 1, liveliness 1 s |
-//   | WalkerAssignment  | reliable    | transient-local | keep-last 1    | 1024 x 1                 |
-//   | EpisodeReport     | reliable    | transient-local | keep-last 256  | 1 x 256                  |
-//   | Bench             | reliable    | volatile        | keep-all       | 1 x 256                  |
+//   | GameSpec          | reliable    | transient-local | keep-last 1    | 1 x 1 | | Tick,
+//   Transition  | reliable    | volatile        | keep-last 64   | 1 x 64                   | |
+//   Action            | reliable    | volatile        | keep-last 16   | 64 x 16                  |
+//   | Reinforcement     | reliable    | volatile        | keep-all       | 1024 x 64 (writer 1 x
+//   64)| | AutomatonShard    | reliable    | transient-local | keep-last 1    | 8192 x 1 | |
+//   StoreStats        | reliable    | transient-local | keep-last 1    | 1 x 1                    |
+//   | WalkerHeartbeat   | best-effort | volatile        | keep-last 1    | 1024 x 1, liveliness 1 s
+//   | | WalkerAssignment  | reliable    | transient-local | keep-last 1    | 1024 x 1 | |
+//   EpisodeReport     | reliable    | transient-local | keep-last 256  | 1 x 256                  |
+//   | Bench             | reliable    | volatile        | keep-all       | 1 x 256 |
 //
 // Why: Fast DDS 2.9.1 defaults to max_instances = 10, which silently caps any
 // keyed topic, so every kind sets finite, consistent limits (max_samples =
@@ -22,7 +23,8 @@
 // blocks up to kMaxBlocking) instead of silent loss; a reinforcement writer
 // publishes ONE source (its history holds one instance: when it is full each
 // write carries a heartbeat and the store acks at once; measured with
-// lamas-dds-bench, 1-reinforcement batches went from ~640/s to ~25-35k/s). State
+// lamas-dds-bench, 1-reinforcement batches went from ~640/s to ~25-35k/s); no
+// other writer piggybacks heartbeats (each made every reader ack). State
 // topics are keep-last 1 because only the newest value matters. Reliable
 // writers heartbeat every 20 ms while samples are unacknowledged (nothing when
 // idle) and readers answer at once, so repairs and keep-all back-pressure

@@ -60,5 +60,19 @@ TEST(Qos, ReinforcementsKeepAllSoASlowStoreMeansBackPressureNotLoss) {
   EXPECT_EQ(qos.reliability().kind, fdds::RELIABLE_RELIABILITY_QOS);
 }
 
+TEST(Qos, OnlyKeepAllWritersPiggybackHeartbeatsSoOtherReadersDoNotAckEveryWrite) {
+  int keep_all = 0;
+  for (const TopicKind kind : kAllKinds) {
+    const auto qos = WriterQos(kind);
+    SCOPED_TRACE(static_cast<int>(kind));
+    const bool all = qos.history().kind == fdds::KEEP_ALL_HISTORY_QOS;
+    keep_all += all ? 1 : 0;
+    EXPECT_EQ(qos.reliable_writer_qos().disable_heartbeat_piggyback, !all);
+    // The periodic heartbeat still asks for acknowledgements and repairs.
+    EXPECT_EQ(qos.reliable_writer_qos().times.heartbeatPeriod, ToDuration(kHeartbeatPeriod));
+  }
+  EXPECT_EQ(keep_all, 2);  // reinforcements and the benchmark's streams
+}
+
 }  // namespace
 }  // namespace lamas::dds
