@@ -122,6 +122,7 @@ def main():
         g["s_send_shard"] = at(store, "send", "shard", t + 1)
         g["s_wrote_shard"] = at(store, "write", "shard", t + 1)
         g["a_take_shard"] = max_of([at(a, "take", "shard", t + 1) for a in agents])
+        g["a_take_tick"] = max_of([at(a, "take", "tick", t + 1) for a in agents])
         g["a_send_act"] = max_of([at(a, "send", "action", t + 1) for a in agents])
         g["r_take_act"] = at(ref, "take", "action", t + 1, max)
         g["r_send_tr2"] = at(ref, "send", "transition", t + 1)
@@ -139,10 +140,12 @@ def main():
             ("4' store: shard write", g["s_send_shard"], g["s_wrote_shard"]),
             ("5 hop  store sends shard(t+1) -> last agent takes it", g["s_send_shard"], g["a_take_shard"]),
             ("5' hop store sends shard(t+1) -> last walker takes it", g["s_send_shard"], g["w_take_shard"]),
-            ("6 agent: takes shard -> sends action (last agent)", g["a_take_shard"], g["a_send_act"]),
+            # The agent answers Tick(t+1) from version t, before shard(t+1) (docs/protocol.md).
+            ("6 agent: takes Tick(t+1) -> sends action(t+1) (last agent)", g["a_take_tick"], g["a_send_act"]),
             ("7 hop  last agent sends action -> referee takes the last", g["a_send_act"], g["r_take_act"]),
             ("8 referee: last action -> sends Transition(t+1)", g["r_take_act"], g["r_send_tr2"]),
             ("= step: referee sends Transition(t) -> Transition(t+1)", g["r_send_tr"], g["r_send_tr2"]),
+            ("= agent round trip: sends Tick(t+1) -> takes the last action", g["r_send_tr"], g["r_take_act"]),
         ]
         for name, a, b in chain:
             seg[name].append(us(a, b))
