@@ -99,8 +99,8 @@ fdds::DataWriterQos WriterQos(const TopicPolicy& policy) {
   qos.reliable_writer_qos().times.heartbeatPeriod = ToDuration(kHeartbeatPeriod);
   // Only a keep-all writer needs a heartbeat with its writes (its history
   // fills, and it waits for the acknowledgement). Anywhere else each one made
-  // every reader answer with an ACKNACK: 3.3 of a lockstep step's 24 datagrams
-  // and their wake-ups (docs/dds-figures.md, 2026-12-21); the periodic
+  // every reader answer with an ACKNACK: 4.2 of a lockstep step's 25.7
+  // datagrams, and their wake-ups (docs/dds-figures.md, 22 Dec); the periodic
   // heartbeat still asks for acknowledgements and repairs every 20 ms.
   qos.reliable_writer_qos().disable_heartbeat_piggyback = !policy.keep_all;
   return qos;

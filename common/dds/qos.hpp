@@ -2,19 +2,19 @@
 // The one table of endpoint QoS per topic kind (participant and transport
 // settings live in the XML profiles of deploy/profiles/). The rules:
 //
-//   | kind              | reliability | durability      | history        | instances x per-instance
-//   |
-//   |-------------------|-------------|-----------------|----------------|--------------------------|
-//   | GameSpec          | reliable    | transient-local | keep-last 1    | 1 x 1 | | Tick,
-//   Transition  | reliable    | volatile        | keep-last 64   | 1 x 64                   | |
-//   Action            | reliable    | volatile        | keep-last 16   | 64 x 16                  |
-//   | Reinforcement     | reliable    | volatile        | keep-all       | 1024 x 64 (writer 1 x
-//   64)| | AutomatonShard    | reliable    | transient-local | keep-last 1    | 8192 x 1 | |
-//   StoreStats        | reliable    | transient-local | keep-last 1    | 1 x 1                    |
-//   | WalkerHeartbeat   | best-effort | volatile        | keep-last 1    | 1024 x 1, liveliness 1 s
-//   | | WalkerAssignment  | reliable    | transient-local | keep-last 1    | 1024 x 1 | |
-//   EpisodeReport     | reliable    | transient-local | keep-last 256  | 1 x 256                  |
-//   | Bench             | reliable    | volatile        | keep-all       | 1 x 256 |
+//   | kind             | reliability | durability      | history       | instances x per-instance |
+//   |------------------|-------------|-----------------|---------------|--------------------------|
+//   | GameSpec         | reliable    | transient-local | keep-last 1   | 1 x 1                    |
+//   | Tick, Transition | reliable    | volatile        | keep-last 1024| 1 x 1024                 |
+//   | Action           | reliable    | volatile        | keep-last 16  | 64 x 16                  |
+//   | Reinforcement    | reliable    | volatile        | keep-all      | 1024 x 64 (writer 1 x 64)|
+//   | AutomatonShard   | reliable    | transient-local | keep-last 1   | 8192 x 1                 |
+//   | StoreStats       | reliable    | transient-local | keep-last 1   | 256 x 1 (one a partition)|
+//   | WalkerHeartbeat  | best-effort | volatile        | keep-last 1   | 1024 x 1, liveliness 1 s |
+//   | WalkerAssignment | reliable    | transient-local | keep-last 1   | 1024 x 1                 |
+//   | EpisodeReport    | reliable    | transient-local | keep-last 256 | 1 x 256                  |
+//   | Bench            | reliable    | volatile        | keep-all      | 1 x 256                  |
+//   Only the keep-all writers piggyback heartbeats on their writes.
 //
 // Why: Fast DDS 2.9.1 defaults to max_instances = 10, which silently caps any
 // keyed topic, so every kind sets finite, consistent limits (max_samples =

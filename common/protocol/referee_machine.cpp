@@ -598,21 +598,24 @@ class RefereeMachine::Impl {
 
 RefereeMachine::RefereeMachine(RefereeConfig config) : impl_(std::make_unique<Impl>(*this, std::move(config))) {}
 RefereeMachine::~RefereeMachine() = default;
+namespace {
 // Every entry folds the Ticks it publishes into the Transitions before them.
-void RefereeMachine::start(Time now, Outbox& out) {
+template <class Entry>
+void Folded(Outbox& out, Entry entry) {
   const std::size_t from = out.effects.size();
-  impl_->start(now, out);
+  entry();
   FoldNextTicks(out, from);
+}
+}  // namespace
+
+void RefereeMachine::start(Time now, Outbox& out) {
+  Folded(out, [&] { impl_->start(now, out); });
 }
 void RefereeMachine::on_input(Time now, const Input& input, Outbox& out) {
-  const std::size_t from = out.effects.size();
-  impl_->on_input(now, input, out);
-  FoldNextTicks(out, from);
+  Folded(out, [&] { impl_->on_input(now, input, out); });
 }
 void RefereeMachine::on_timer(Time now, Outbox& out) {
-  const std::size_t from = out.effects.size();
-  impl_->on_timer(now, out);
-  FoldNextTicks(out, from);
+  Folded(out, [&] { impl_->on_timer(now, out); });
 }
 Time RefereeMachine::next_timer() const { return impl_->next_timer(); }
 bool RefereeMachine::finished() const { return impl_->finished(); }
