@@ -3,11 +3,17 @@
 #include <algorithm>
 #include <array>
 #include <atomic>
+#include <condition_variable>
 #include <cstring>
+#include <exception>
+#include <functional>
 #include <iostream>
 #include <map>
+#include <mutex>
 #include <optional>
+#include <thread>
 #include <tuple>
+#include <utility>
 
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 
@@ -56,18 +62,31 @@ class Channel {
   // Records the channel's samples into `trace` (when it is enabled, also when
   // DDS's receive thread saw them arrive).
   virtual void trace_into(HopTrace& trace) = 0;
+  // DDS's receive thread calls `serve` after each sample arrives.
+  virtual void serve_on_receive(std::function<void()> serve) = 0;
+  // Installs the reader's listener, once, after the two above and before the
+  // role runs: a listener is never changed under way.
+  virtual void listen() = 0;
   std::function<void(const Payload&)> observe;
 };
 
-// The receive thread's time of the first sample since the last take (hop
-// traces only: the hand-off from that thread to the service's).
-class ArrivalProbe : public eprosima::fastdds::dds::DataReaderListener {
+// What DDS's receive thread does when a sample arrives: note the time of the
+// first one since the last take (hop traces: the hand-off from that thread to
+// the one that takes it), then serve the role when it is served there.
+class ArrivalListener : public eprosima::fastdds::dds::DataReaderListener {
  public:
   void on_data_available(eprosima::fastdds::dds::DataReader*) override {
-    std::int64_t none = 0;
-    first_.compare_exchange_strong(none, HopTrace::Now());
+    if (probing) {
+      std::int64_t none = 0;
+      first_.compare_exchange_strong(none, HopTrace::Now());
+    }
+    if (serve) serve();
   }
   std::int64_t take() { return first_.exchange(0); }
+
+  // Both set before the listener is installed, and kept.
+  bool probing = false;
+  std::function<void()> serve;
 
  private:
   std::atomic<std::int64_t> first_{0};
@@ -77,14 +96,12 @@ template <class T>
 class ReaderChannel : public Channel {
  public:
   explicit ReaderChannel(const dds::Topic<T>& topic) : reader_(topic) {}
-  ~ReaderChannel() override {
-    if (trace_ != nullptr && trace_->enabled()) reader_.native().set_listener(nullptr);
-  }
+  ~ReaderChannel() override { reader_.native().set_listener(nullptr); }
   const dds::ReaderBase& reader() const override { return reader_; }
   Topic topic() const override { return TopicOfType<T>(); }
 
   bool pump(Role& role, Time now, Outbox& out) override {
-    const std::int64_t arrived = trace_->enabled() ? probe_.take() : 0;
+    const std::int64_t arrived = trace_->enabled() ? listener_.take() : 0;
     auto samples = reader_.take_samples(kSamplesPerPass);
     if (arrived != 0 && !samples.empty() && samples.front().valid) {
       trace_->note(HopTrace::Event::kArrive, Payload(std::in_place_type<T>, samples.front().data), arrived);
@@ -104,9 +121,18 @@ class ReaderChannel : public Channel {
     return more;
   }
 
+  void serve_on_receive(std::function<void()> serve) override {
+    listener_.serve = std::move(serve);
+  }
   void trace_into(HopTrace& trace) override {
     trace_ = &trace;
-    if (trace.enabled()) reader_.native().set_listener(&probe_, eprosima::fastdds::dds::StatusMask::data_available());
+    listener_.probing = trace.enabled();
+  }
+  void listen() override {
+    if (listener_.probing || listener_.serve) {
+      reader_.native().set_listener(&listener_,
+                                    eprosima::fastdds::dds::StatusMask::data_available());
+    }
   }
 
  private:
@@ -126,7 +152,7 @@ class ReaderChannel : public Channel {
   }
 
   dds::Reader<T> reader_;
-  ArrivalProbe probe_;
+  ArrivalListener listener_;
   HopTrace* trace_ = nullptr;
   Payload payload_;
   std::map<protocol::WriterId, std::string> key_of_;
@@ -193,6 +219,30 @@ struct WriterSet<std::variant<T...>> {
         },
         payload);
   }
+  // True when writing `payload` can neither create a writer nor wait, so
+  // that DDS's receive thread may do it: creating an endpoint there deadlocks
+  // (that thread holds the receiver's lock that creation takes), and a
+  // keep-all writer whose history is full waits for acknowledgements that
+  // only that thread would read (for up to kMaxBlocking, then the sample is
+  // lost). Asking Fast DDS whether all is acknowledged instead cost 18 % of
+  // the main job's speed; handing the batch writes over costs nothing
+  // measurable (docs/dds-figures.md, 22 Dec).
+  bool writes_at_once(const Payload& payload) const {
+    return std::visit(
+        [&](const auto& sample) {
+          using S = std::decay_t<decltype(sample)>;
+          const dds::Writer<S>* writer = std::get<std::unique_ptr<dds::Writer<S>>>(writers).get();
+          if constexpr (std::is_same_v<S, wire::ReinforcementBatch>) {
+            if (sample.partition() != 0) {
+              const auto it = partition_writers.find(static_cast<int>(sample.partition()));
+              writer = it == partition_writers.end() ? nullptr : it->second.get();
+            }
+          }
+          return writer != nullptr && writer->native().get_qos().history().kind !=
+                                          eprosima::fastdds::dds::KEEP_ALL_HISTORY_QOS;
+        },
+        payload);
+  }
   // Waits until every matched reader acknowledged the writers' samples.
   void flush(std::chrono::milliseconds timeout) {
     const auto deadline = std::chrono::steady_clock::now() + timeout;
@@ -219,6 +269,15 @@ struct ChannelMaker<std::variant<T...>> {
   }
 };
 
+// Which roles DDS's receive thread serves (RoleHost::Impl::serve_received):
+// one thread hand-off fewer per sample (docs/dds-figures.md, 22 Dec). Not the
+// walkers: their work is writing batches, which are never written on that
+// thread (WriterSet::writes_at_once), so every pass would be handed over.
+bool ServedOnReceiveThread(protocol::RoleKind kind) {
+  return kind == protocol::RoleKind::kReferee || kind == protocol::RoleKind::kStore ||
+         kind == protocol::RoleKind::kAgent;
+}
+
 }  // namespace
 
 Time SteadyNow() { return std::chrono::steady_clock::now().time_since_epoch(); }
@@ -226,17 +285,26 @@ Time SteadyNow() { return std::chrono::steady_clock::now().time_since_epoch(); }
 class RoleHost::Impl {
  public:
   Impl(NetNode& node, protocol::RoleKind kind, std::string prefix, protocol::PartitionId seat)
-      : prefix_(std::move(prefix)), trace_(HopTrace::FromEnvironment(prefix_)) {
+      : served_on_receive_(ServedOnReceiveThread(kind)),
+        prefix_(std::move(prefix)),
+        trace_(HopTrace::FromEnvironment(prefix_)) {
     writers_.open(node, protocol::TopicsWrittenBy(kind));
     ChannelMaker<Payload>::open(node, protocol::TopicsReadBy(kind, seat.count), seat.index, channels_);
     for (const auto& c : channels_) {
       c->trace_into(trace_);
+      if (served_on_receive_) c->serve_on_receive([this] { serve_received(); });
+      c->listen();
       loop_.attach(c->reader());
       if (c->topic() == Topic::kAction) actions_ = &c->reader();
       if (c->topic() == Topic::kGameSpec) {
         c->observe = [this](const Payload& p) {
           const auto& spec = std::get<wire::GameSpec>(p);
-          if (spec.partitions() <= static_cast<std::uint32_t>(protocol::kMaxPartitions)) {
+          if (spec.partitions() > static_cast<std::uint32_t>(protocol::kMaxPartitions)) return;
+          // Not on the receive thread (writes_at_once): the service thread
+          // opens them before it serves again.
+          if (on_receive_thread_) {
+            partitions_to_open_ = static_cast<int>(spec.partitions());
+          } else {
             writers_.open_partitions(static_cast<int>(spec.partitions()));
           }
         };
@@ -245,6 +313,7 @@ class RoleHost::Impl {
   }
 
   RunEnd run(Role& role, StopSource& stop, const Handlers& handlers) {
+    if (served_on_receive_) return run_serving_on_receive(role, stop, handlers);
     StopScope scope(stop, loop_);
     Outbox out;
     role.start(SteadyNow(), out);
@@ -275,6 +344,168 @@ class RoleHost::Impl {
   }
 
  private:
+  // The role served on DDS's receive thread (ServedOnReceiveThread): a sample
+  // is taken and its effects written on the thread that received it, without
+  // waking this one. This thread serves what that one could not: a sample
+  // that arrived while the role was busy, the timers, the matched-writer
+  // counts, and the rest of a pass handed over (serve_received).
+  RunEnd run_serving_on_receive(Role& role, StopSource& stop, const Handlers& handlers) {
+    StopScope scope(stop, loop_);
+    Serving serving(*this);
+    serving.take();
+    handlers_ = &handlers;
+    role_ = &role;
+    role.start(SteadyNow(), out_);
+    bool more = true;  // what arrived before role_ was set
+    RunEnd end = RunEnd::kFinished;
+    for (;;) {
+      // Holding busy_ (taken, or handed over with the pass's effects left).
+      if (failure_) std::rethrow_exception(std::exchange(failure_, nullptr));
+      if (const int partitions = partitions_to_open_.exchange(0))
+        writers_.open_partitions(partitions);
+      execute(role, out_, handlers);
+      if (more || missed_.exchange(false)) more = pass();
+      report_matches(role, out_);
+      if (!role.finished() && role.next_timer() <= SteadyNow()) role.on_timer(SteadyNow(), out_);
+      execute(role, out_, handlers);
+      const bool done = role.finished();
+      const Time next = role.next_timer();
+      serving.release();
+      if (done) break;
+      if (!more && !missed_) {
+        const Time now = SteadyNow();
+        // At most 20 ms, so that a stop is seen soon (the WaitSet is not waited on).
+        Time wait = next == protocol::kNever ? kStopCheck : std::max(Time(0), next - now);
+        wait = std::min<Time>(wait, kStopCheck);
+        planned_wake_ = (now + wait).count();
+        {
+          std::unique_lock<std::mutex> lock(wake_mutex_);
+          wake_.wait_for(lock, wait, [&] { return missed_.load() || rearm_; });
+          rearm_ = false;
+        }
+        planned_wake_ = protocol::kNever.count();
+      }
+      if (loop_.wait(Time(0)).stopped) {
+        end = RunEnd::kStopped;
+        break;
+      }
+      serving.take();
+    }
+    serving.end();
+    if (failure_)
+      std::rethrow_exception(std::exchange(failure_, nullptr));  // thrown as the run ended
+    if (end == RunEnd::kFinished) writers_.flush(std::chrono::milliseconds(3000));
+    return end;
+  }
+
+  // The service thread's hold on busy_ while it serves on the receive
+  // thread's side. However the run ends (finished, stopped, or an exception),
+  // no pass is under way on the receive thread once it has, and none starts.
+  class Serving {
+   public:
+    explicit Serving(Impl& host) : host_(host) {}
+    ~Serving() { end(); }
+    void take() {
+      host_.acquire();
+      holding_ = true;
+    }
+    void release() {
+      holding_ = false;
+      host_.busy_ = false;
+    }
+    void end() {
+      if (std::exchange(ended_, true)) return;
+      if (!holding_) take();  // a pass under way on the receive thread ends first
+      host_.role_ = nullptr;
+      host_.out_.effects.clear();  // a stopped role's handed-over effects are dropped
+      release();
+    }
+
+   private:
+    Impl& host_;
+    bool holding_ = false;
+    bool ended_ = false;
+  };
+
+  // On DDS's receive thread, after a sample arrived.
+  void serve_received() {
+    if (role_.load() == nullptr) return;  // not serving (yet, or any more)
+    bool idle = false;
+    if (!busy_.compare_exchange_strong(idle, true)) {
+      // The service thread (or this thread, writing to one of its own
+      // readers) is serving: it makes another pass before it sleeps.
+      notify([&] { missed_ = true; });
+      return;
+    }
+    if (role_.load() == nullptr) {  // the run ended after the check above
+      busy_ = false;
+      return;
+    }
+    on_receive_thread_ = true;
+    bool more = false;
+    try {
+      more = pass();
+    } catch (...) {
+      failure_ = std::current_exception();  // the service thread throws it
+    }
+    on_receive_thread_ = false;
+    if (failure_ || !out_.effects.empty() || partitions_to_open_ != 0) {
+      // An effect this thread must not carry out (execute), writers to open
+      // or a failure: busy_ stays taken, and the service thread goes on.
+      notify([&] {
+        handed_over_ = true;
+        missed_ = true;
+      });
+      return;
+    }
+    const Role& role = *role_.load();
+    // A timer the pass brought forward (an async store's next publication)
+    // wakes the service thread, which sleeps until the old one.
+    const bool sooner = role.next_timer() < Time(planned_wake_.load());
+    const bool finished = role.finished();
+    busy_ = false;
+    // Only then: a wake-up is what serving here saves.
+    if (more || finished) {
+      notify([&] { missed_ = true; });
+    } else if (sooner) {
+      notify([&] { rearm_ = true; });
+    }
+  }
+
+  template <class Change>
+  void notify(Change change) {
+    {
+      std::lock_guard<std::mutex> lock(wake_mutex_);
+      change();
+    }
+    wake_.notify_one();
+  }
+
+  // One pass over every channel; the caller holds busy_. True when a channel
+  // may have more, or when the pass stopped at an effect the receive thread
+  // must not carry out (left in out_).
+  bool pass() {
+    bool more = false;
+    Role& role = *role_.load();
+    for (const auto& channel : channels_) {
+      if (role.finished()) break;
+      more |= channel->pump(role, SteadyNow(), out_);
+      if (!execute(role, out_, *handlers_)) return true;
+    }
+    return more;
+  }
+
+  // Takes busy_: from a pass that handed over, or after a pass under way on
+  // the receive thread (one sample's work: microseconds, a whole-table
+  // publication at most).
+  void acquire() {
+    for (bool idle = false;; idle = false) {
+      if (handed_over_.exchange(false)) return;
+      if (busy_.compare_exchange_weak(idle, true)) return;
+      std::this_thread::yield();
+    }
+  }
+
   void report_matches(Role& role, Outbox& out) {
     if (actions_ == nullptr) return;
     eprosima::fastdds::dds::SubscriptionMatchedStatus status;
@@ -284,16 +515,21 @@ class RoleHost::Impl {
     role.on_input(SteadyNow(), protocol::WritersMatched{Topic::kAction, matched_}, out);
   }
 
-  void execute(Role& role, Outbox& out, const Handlers& handlers) {
-    Time shard_writes{};
-    for (const Effect& effect : out.effects) {
+  // Carries out the effects in order. False when it stopped, on the receive
+  // thread, before a write that could wait there (WriterSet::writes_at_once):
+  // that effect and the rest stay in `out`.
+  bool execute(Role& role, Outbox& out, const Handlers& handlers) {
+    std::size_t done = 0;
+    for (; done < out.effects.size(); ++done) {
+      const Effect& effect = out.effects[done];
       if (const auto* payload = std::get_if<Payload>(&effect)) {
+        if (on_receive_thread_ && !writers_.writes_at_once(*payload)) break;
         const bool shard = protocol::TopicOf(*payload) == Topic::kShard;  // only shard writes are timed
         const Time before = shard ? SteadyNow() : Time{};
         trace_.note(HopTrace::Event::kSend, *payload);
         writers_.write(*payload);
         trace_.note(HopTrace::Event::kWrite, *payload);
-        if (shard) shard_writes += SteadyNow() - before;
+        if (shard) shard_writes_ += SteadyNow() - before;
         if (handlers.published) handlers.published(*payload);
       } else if (const auto* line = std::get_if<protocol::LogLine>(&effect)) {
         std::cerr << prefix_ << ": " << line->text << std::endl;
@@ -306,13 +542,33 @@ class RoleHost::Impl {
         if (handlers.finished) handlers.finished(*finished);
       }
     }
-    out.effects.clear();
-    if (shard_writes > Time(0) && !role.finished()) {
-      role.on_input(SteadyNow(), protocol::WriteCost{Topic::kShard, shard_writes}, out);
+    out.effects.erase(out.effects.begin(), out.effects.begin() + static_cast<std::ptrdiff_t>(done));
+    if (!out.effects.empty()) return false;
+    if (shard_writes_ > Time(0) && !role.finished()) {
+      role.on_input(SteadyNow(), protocol::WriteCost{Topic::kShard, shard_writes_}, out);
       LAMAS_CHECK(out.effects.empty(), "a write cost is taken in without effects");
     }
+    shard_writes_ = Time(0);
+    return true;
   }
 
+  static constexpr Time kStopCheck = std::chrono::milliseconds(20);
+  const bool served_on_receive_;
+  // Serving on the receive thread: whoever holds busy_ serves the role.
+  std::atomic<bool> busy_{false};
+  std::atomic<bool> missed_{false};       // a sample arrived while busy: pass again
+  std::atomic<bool> handed_over_{false};  // busy_ passed to the service thread
+  std::atomic<int> partitions_to_open_{0};
+  bool on_receive_thread_ = false;  // the busy_ holder is the receive thread
+  std::exception_ptr failure_;      // thrown on the receive thread, for the service thread
+  std::mutex wake_mutex_;
+  std::condition_variable wake_;
+  bool rearm_ = false;  // under wake_mutex_: a sooner timer
+  std::atomic<Role*> role_{nullptr};
+  std::atomic<std::int64_t> planned_wake_{protocol::kNever.count()};
+  const Handlers* handlers_ = nullptr;
+  Outbox out_;
+  Time shard_writes_{};
   std::string prefix_;
   HopTrace trace_;
   WriterSet<Payload> writers_;

@@ -7,8 +7,11 @@
 // the writer's identity, turn DDS status into InstanceGone and WritersMatched,
 // call the role's timer when due, and carry out its effects in order:
 // publish -> write, LogLine -> stderr, CheckpointWrite and RunFinished -> the
-// caller's handlers. Time is steady_clock's; nothing else of the protocol
-// lives here.
+// caller's handlers. The referee, store and agents are served on DDS's
+// receive thread instead, which hands the service thread the writes that
+// could wait there (keep-all batches), the writers to create and any
+// exception (run() throws it). Time is steady_clock's; nothing else of the
+// protocol lives here.
 //
 //   NetNode node(options.node);
 //   AgentMachine agent(config);
