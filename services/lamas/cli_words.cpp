@@ -75,6 +75,14 @@ std::string ParseErrorLine(const CLI::App& app, const CLI::ParseError& error) {
     return where + ": unexpected argument " + words + " (see " + where + " --help)";
   }
   std::string message = error.what();
+  if (dynamic_cast<const CLI::ArgumentMismatch*>(&error) != nullptr) {
+    // CLI11 writes "--flag: At Most 1 required but received 2" for a flag given twice.
+    const std::string twice = ": At Most 1 required but received ";
+    if (const auto at = message.find(twice); at != std::string::npos) {
+      return where + ": " + message.substr(0, at) + " given " + message.substr(at + twice.size()) +
+             " times; give it once";
+    }
+  }
   if (dynamic_cast<const CLI::ValidationError*>(&error) != nullptr) {
     // CLI11 writes "--flag: <what the validator said>".
     if (const auto colon = message.find(": "); colon != std::string::npos) message.replace(colon, 2, " ");

@@ -22,7 +22,8 @@ std::string Nearest(const std::string& word, const std::vector<std::string>& can
 
 // The one line `lamas` prints for a CLI11 parse error of `app`: an unknown flag
 // or argument with the nearest known flag of the subcommand it was given to, a
-// failed check as "--flag must be ...".
+// failed check as "--flag must be ...", a flag given twice as "--flag given 2
+// times; give it once".
 std::string ParseErrorLine(const CLI::App& app, const CLI::ParseError& error);
 
 }  // namespace lamas

@@ -79,6 +79,13 @@ TEST(LamasCli, UnknownFlagsAndCommandsGetTheNearestSuggestion) {
   ExpectRefusal("trian --episodes 3", "lamas: unknown command 'trian' (did you mean train?) (see lamas help)");
 }
 
+TEST(LamasCli, AFlagGivenTwiceIsRefusedInWords) {
+  ExpectRefusal("train --episodes 3 --episodes 4",
+                "lamas train: --episodes given 2 times; give it once");
+  ExpectRefusal("launch --walkers 2 --walkers 0 --walkers 1",
+                "lamas launch: --walkers given 3 times; give it once");
+}
+
 TEST(LamasCli, VersionAndHelpWork) {
   const auto version = RunCommand(kLamas + " --version");
   EXPECT_EQ(version.exit_code, 0);
