@@ -62,11 +62,10 @@ class Channel {
   // Records the channel's samples into `trace` (when it is enabled, also when
   // DDS's receive thread saw them arrive).
   virtual void trace_into(HopTrace& trace) = 0;
-  // DDS's receive thread calls `serve` after each sample arrives.
-  virtual void serve_on_receive(std::function<void()> serve) = 0;
-  // Installs the reader's listener, once, after the two above and before the
-  // role runs: a listener is never changed under way.
-  virtual void listen() = 0;
+  // Installs the reader's listener, once, after trace_into and before the
+  // role runs (a listener is never changed under way): DDS's receive thread
+  // then calls `serve`, when there is one, after each sample arrives.
+  virtual void listen(std::function<void()> serve) = 0;
   std::function<void(const Payload&)> observe;
 };
 
@@ -84,7 +83,7 @@ class ArrivalListener : public eprosima::fastdds::dds::DataReaderListener {
   }
   std::int64_t take() { return first_.exchange(0); }
 
-  // Both set before the listener is installed, and kept.
+  // Both set before the listener is installed (ReaderChannel::listen), and kept.
   bool probing = false;
   std::function<void()> serve;
 
@@ -121,14 +120,12 @@ class ReaderChannel : public Channel {
     return more;
   }
 
-  void serve_on_receive(std::function<void()> serve) override {
-    listener_.serve = std::move(serve);
-  }
   void trace_into(HopTrace& trace) override {
     trace_ = &trace;
     listener_.probing = trace.enabled();
   }
-  void listen() override {
+  void listen(std::function<void()> serve) override {
+    listener_.serve = std::move(serve);
     if (listener_.probing || listener_.serve) {
       reader_.native().set_listener(&listener_,
                                     eprosima::fastdds::dds::StatusMask::data_available());
@@ -282,6 +279,15 @@ bool ServedOnReceiveThread(protocol::RoleKind kind) {
 
 Time SteadyNow() { return std::chrono::steady_clock::now().time_since_epoch(); }
 
+namespace {
+// How long to sleep at `now` for a role whose next timer is `next`: until
+// then, and at most `at_most`. In nanoseconds: cast to whole milliseconds, a
+// timer less than 1 ms ahead became a 0 ms wait, i.e. a spin until it was due.
+Time WaitFor(Time next, Time now, Time at_most) {
+  return next == protocol::kNever ? at_most : std::min(std::max(Time(0), next - now), at_most);
+}
+}  // namespace
+
 class RoleHost::Impl {
  public:
   Impl(NetNode& node, protocol::RoleKind kind, std::string prefix, protocol::PartitionId seat)
@@ -292,8 +298,7 @@ class RoleHost::Impl {
     ChannelMaker<Payload>::open(node, protocol::TopicsReadBy(kind, seat.count), seat.index, channels_);
     for (const auto& c : channels_) {
       c->trace_into(trace_);
-      if (served_on_receive_) c->serve_on_receive([this] { serve_received(); });
-      c->listen();
+      c->listen(served_on_receive_ ? std::function<void()>([this] { serve_received(); }) : nullptr);
       loop_.attach(c->reader());
       if (c->topic() == Topic::kAction) actions_ = &c->reader();
       if (c->topic() == Topic::kGameSpec) {
@@ -315,29 +320,18 @@ class RoleHost::Impl {
   RunEnd run(Role& role, StopSource& stop, const Handlers& handlers) {
     if (served_on_receive_) return run_serving_on_receive(role, stop, handlers);
     StopScope scope(stop, loop_);
-    Outbox out;
-    role.start(SteadyNow(), out);
-    execute(role, out, handlers);
+    handlers_ = &handlers;
+    role_ = &role;  // no listener serves it: only this thread passes
+    role.start(SteadyNow(), out_);
+    execute(role, out_, handlers);
     bool more = false;
     while (!role.finished()) {
-      const Time now = SteadyNow();
-      const Time next = role.next_timer();
-      Time wait = next == protocol::kNever ? std::chrono::milliseconds(200) : std::max(Time(0), next - now);
-      wait = std::min<Time>(wait, std::chrono::milliseconds(200));
-      if (more) wait = Time(0);
-      // In nanoseconds: cast to whole milliseconds, a timer less than 1 ms
-      // ahead became a 0 ms wait, i.e. a spin until it was due.
+      const Time wait =
+          more ? Time(0) : WaitFor(role.next_timer(), SteadyNow(), std::chrono::milliseconds(200));
       if (loop_.wait(wait).stopped) return RunEnd::kStopped;
       trace_.mark(HopTrace::Event::kWake);
-      more = false;
-      for (const auto& channel : channels_) {
-        more |= channel->pump(role, SteadyNow(), out);
-        execute(role, out, handlers);
-        if (role.finished()) break;
-      }
-      report_matches(role, out);
-      if (!role.finished() && role.next_timer() <= SteadyNow()) role.on_timer(SteadyNow(), out);
-      execute(role, out, handlers);
+      more = pass();
+      serve_status_and_timer(role, out_, handlers);
     }
     writers_.flush(std::chrono::milliseconds(3000));
     return RunEnd::kFinished;
@@ -365,9 +359,7 @@ class RoleHost::Impl {
         writers_.open_partitions(partitions);
       execute(role, out_, handlers);
       if (more || missed_.exchange(false)) more = pass();
-      report_matches(role, out_);
-      if (!role.finished() && role.next_timer() <= SteadyNow()) role.on_timer(SteadyNow(), out_);
-      execute(role, out_, handlers);
+      serve_status_and_timer(role, out_, handlers);
       const bool done = role.finished();
       const Time next = role.next_timer();
       serving.release();
@@ -375,8 +367,7 @@ class RoleHost::Impl {
       if (!more && !missed_) {
         const Time now = SteadyNow();
         // At most 20 ms, so that a stop is seen soon (the WaitSet is not waited on).
-        Time wait = next == protocol::kNever ? kStopCheck : std::max(Time(0), next - now);
-        wait = std::min<Time>(wait, kStopCheck);
+        const Time wait = WaitFor(next, now, kStopCheck);
         planned_wake_ = (now + wait).count();
         {
           std::unique_lock<std::mutex> lock(wake_mutex_);
@@ -481,16 +472,17 @@ class RoleHost::Impl {
     wake_.notify_one();
   }
 
-  // One pass over every channel; the caller holds busy_. True when a channel
-  // may have more, or when the pass stopped at an effect the receive thread
-  // must not carry out (left in out_).
+  // One pass over every channel by the thread that serves the role (holding
+  // busy_ when listeners serve it too). True when a channel
+  // may have more. On the receive thread it stops at an effect that thread
+  // must not carry out (left in out_; serve_received hands it over).
   bool pass() {
     bool more = false;
     Role& role = *role_.load();
     for (const auto& channel : channels_) {
       if (role.finished()) break;
       more |= channel->pump(role, SteadyNow(), out_);
-      if (!execute(role, out_, *handlers_)) return true;
+      if (!execute(role, out_, *handlers_)) break;
     }
     return more;
   }
@@ -504,6 +496,14 @@ class RoleHost::Impl {
       if (busy_.compare_exchange_weak(idle, true)) return;
       std::this_thread::yield();
     }
+  }
+
+  // What both loops do after the samples: the matched writers, then the
+  // role's timer when due, and their effects.
+  void serve_status_and_timer(Role& role, Outbox& out, const Handlers& handlers) {
+    report_matches(role, out);
+    if (!role.finished() && role.next_timer() <= SteadyNow()) role.on_timer(SteadyNow(), out);
+    execute(role, out, handlers);
   }
 
   void report_matches(Role& role, Outbox& out) {
@@ -564,7 +564,7 @@ class RoleHost::Impl {
   std::mutex wake_mutex_;
   std::condition_variable wake_;
   bool rearm_ = false;  // under wake_mutex_: a sooner timer
-  std::atomic<Role*> role_{nullptr};
+  std::atomic<Role*> role_{nullptr};  // the role run (and served, while set)
   std::atomic<std::int64_t> planned_wake_{protocol::kNever.count()};
   const Handlers* handlers_ = nullptr;
   Outbox out_;
